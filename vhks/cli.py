@@ -1,0 +1,148 @@
+"""Command line: ``vhks describe MESH ...``."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import sys
+from collections.abc import Sequence
+
+from vhks import __version__
+from vhks.describe import NORMALIZATIONS, SIGNATURES, DescribeConfig, Description, describe
+from vhks.errors import VhksError
+from vhks.spectrum import SOLVERS
+
+logger = logging.getLogger("vhks")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of the ``vhks`` command."""
+    parser = argparse.ArgumentParser(
+        prog="vhks", description="Shape description by volumetric heat kernel signatures."
+    )
+    parser.add_argument("--version", action="version", version=f"vhks {__version__}")
+    parser.add_argument("-v", "--verbose", action="store_true", help="log progress")
+    commands = parser.add_subparsers(dest="command", required=True)
+    _add_describe(
+        commands.add_parser(
+            "describe",
+            help="voxelize a mesh and compute its per-voxel signatures",
+            description="Voxelize a closed mesh, compute the Neumann Laplacian's smallest "
+            "eigenpairs and the per-voxel VHKS; print a summary.",
+        )
+    )
+    return parser
+
+
+def _add_describe(sub: argparse.ArgumentParser) -> None:
+    defaults = DescribeConfig()
+    sub.add_argument("mesh", help="mesh file (off, obj, ply, stl, glb)")
+    sub.add_argument("--format", help="mesh format when the file name has no usable extension")
+    grid = sub.add_mutually_exclusive_group()
+    grid.add_argument(
+        "--pitch", type=float, help="fixed voxel edge in mesh units (times then in voxel^2)"
+    )
+    grid.add_argument(
+        "--target-voxels",
+        type=int,
+        default=defaults.target_voxels,
+        help=f"volume-normalized mode: solid volume in voxels (default {defaults.target_voxels})",
+    )
+    sub.add_argument(
+        "--supersampling",
+        type=int,
+        default=defaults.supersampling,
+        help="fine voxels per cell edge for fill fractions; 1 gives binary voxels "
+        f"(default {defaults.supersampling})",
+    )
+    sub.add_argument(
+        "--times",
+        type=float,
+        nargs="+",
+        metavar="T",
+        help="time scales, ascending (l^2, or voxel^2 with --pitch)",
+    )
+    count = sub.add_mutually_exclusive_group()
+    count.add_argument("--k", type=int, help="use exactly K eigenpairs")
+    count.add_argument(
+        "--k-max",
+        type=int,
+        default=defaults.k_max,
+        help=f"cap on the adaptive eigenpair count (default {defaults.k_max})",
+    )
+    sub.add_argument(
+        "--tol",
+        type=float,
+        default=defaults.truncation_tol,
+        help=f"largest estimated relative truncation error (default {defaults.truncation_tol})",
+    )
+    sub.add_argument("--signature", choices=SIGNATURES, default=defaults.signature)
+    sub.add_argument("--normalization", choices=NORMALIZATIONS, default=defaults.normalization)
+    sub.add_argument("--solver", choices=SOLVERS, default=defaults.solver)
+    sub.add_argument("--out", help="write the arrays to this .npz file")
+    sub.add_argument("--json", action="store_true", help="print the summary as JSON")
+
+
+def _config_from_args(args: argparse.Namespace) -> DescribeConfig:
+    return DescribeConfig(
+        pitch=args.pitch,
+        target_voxels=args.target_voxels,
+        supersampling=args.supersampling,
+        times=tuple(args.times) if args.times else None,
+        k=args.k,
+        k_max=args.k_max,
+        truncation_tol=args.tol,
+        signature=args.signature,
+        normalization=args.normalization,
+        solver=args.solver,
+    )
+
+
+def _print_summary(description: Description) -> None:
+    s = description.summary()
+    stages = "  ".join(f"{name} {seconds:.3f}s" for name, seconds in s["timings"].items())
+    times = ", ".join(f"{t:g}" for t in s["times"])
+    lines = [
+        f"voxels        {s['voxels']}  ({s['components']} component(s), volume {s['volume']:.6g})",
+        f"pitch         {s['pitch']:.6g}",
+        f"eigenpairs    {s['eigenpairs']}  (solver {s['solver']})",
+        f"truncation    {s['truncation_error']:.2e}  (estimated relative heat-trace error)",
+        f"signature     {s['signature']}, {s['descriptor_dim']} values per voxel",
+        f"times         {times}  ({s['time_unit']})",
+        f"time          {sum(s['timings'].values()):.3f}s  ({stages})",
+    ]
+    sys.stdout.write("\n".join(lines) + "\n")
+
+
+def run_describe(args: argparse.Namespace) -> int:
+    """Run ``vhks describe``; returns the exit status."""
+    description = describe(args.mesh, _config_from_args(args), file_type=args.format)
+    if args.out:
+        description.save_npz(args.out)
+    if args.json:
+        sys.stdout.write(json.dumps(description.summary(), indent=2) + "\n")
+    else:
+        _print_summary(description)
+    return 0
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``vhks`` command."""
+    args = build_parser().parse_args(argv)
+    logging.basicConfig(
+        level=logging.INFO if args.verbose else logging.WARNING,
+        format="%(levelname)s %(name)s: %(message)s",
+    )
+    try:
+        return run_describe(args)
+    except VhksError as exc:
+        sys.stderr.write(f"vhks: error: {exc}\n")
+        return 2
+    except OSError as exc:
+        sys.stderr.write(f"vhks: error: {exc}\n")
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,362 @@
+"""The one call from a mesh to its descriptors: :func:`describe`.
+
+The CLI and the service both go through :func:`describe` with a frozen,
+validated :class:`DescribeConfig`, so a setting means the same everywhere.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import math
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Literal
+
+import numpy as np
+import trimesh
+
+from vhks import mesh as mesh_io
+from vhks.errors import ConfigError
+from vhks.laplacian import neumann_laplacian
+from vhks.signatures import (
+    DEFAULT_SI_TIMES,
+    DEFAULT_TIMES,
+    TimeUnit,
+    shapedna,
+    si_vhks,
+    vhks,
+)
+from vhks.spectrum import SOLVERS, truncated_spectrum
+from vhks.voxelize import Solid, voxelize
+
+logger = logging.getLogger(__name__)
+
+SIGNATURES: tuple[str, ...] = ("vhks", "si-vhks")
+NORMALIZATIONS: tuple[str, ...] = ("none", "trace")
+
+
+@dataclass(frozen=True)
+class DescribeConfig:
+    """Settings of :func:`describe`; validated on construction.
+
+    Attributes
+    ----------
+    pitch : float, optional
+        Fixed cell edge in mesh units (the paper's mode; times then in voxel²).
+        When None (the default), volume normalization: the solid holds about
+        ``target_voxels`` cells and times are in ℓ².
+    target_voxels : int
+        Solid volume in cells in volume-normalized mode.
+    supersampling : int
+        Fine voxels per cell edge for fill and conductance (1: binary voxels).
+    times : tuple of float, optional
+        Time scales; None gives :data:`~vhks.signatures.DEFAULT_TIMES` for
+        ``vhks`` and :data:`~vhks.signatures.DEFAULT_SI_TIMES` for ``si-vhks``.
+    k : int, optional
+        Compute exactly this many eigenpairs (no adaptive truncation).
+    k_max : int
+        Cap on the adaptive eigenpair count.
+    truncation_tol : float
+        Largest estimated relative heat-trace truncation error at the smallest time.
+    signature : {"vhks", "si-vhks"}
+        Local descriptor.
+    normalization : {"none", "trace"}
+        For ``vhks``: ``"trace"`` divides K by its volume mean at each time.
+    n_frequencies : int
+        For ``si-vhks``: low frequencies kept.
+    min_component_fraction : float
+        Components below this fraction of the largest one's volume are dropped.
+    solver : str
+        Eigen-solver back end (see :data:`vhks.spectrum.SOLVERS`).
+    limits : MeshLimits
+        Caps on the input mesh.
+    """
+
+    pitch: float | None = None
+    target_voxels: int = 10_000
+    supersampling: int = 3
+    times: tuple[float, ...] | None = None
+    k: int | None = None
+    k_max: int = 150
+    truncation_tol: float = 0.01
+    signature: Literal["vhks", "si-vhks"] = "vhks"
+    normalization: Literal["none", "trace"] = "none"
+    n_frequencies: int = 6
+    min_component_fraction: float = 0.01
+    solver: str = "auto"
+    limits: mesh_io.MeshLimits = field(default_factory=mesh_io.MeshLimits)
+
+    def __post_init__(self) -> None:
+        if self.times is not None:
+            object.__setattr__(self, "times", tuple(float(t) for t in self.times))
+        _check(
+            self.pitch is None or (math.isfinite(self.pitch) and self.pitch > 0),
+            f"pitch must be a positive number, got {self.pitch}",
+        )
+        _check(
+            1 <= self.target_voxels <= 5_000_000,
+            f"target_voxels must lie in [1, 5e6], got {self.target_voxels}",
+        )
+        _check(
+            1 <= self.supersampling <= 8,
+            f"supersampling must lie in [1, 8], got {self.supersampling}",
+        )
+        _check(
+            self.signature in SIGNATURES,
+            f"unknown signature {self.signature!r}; choose one of {', '.join(SIGNATURES)}",
+        )
+        _check(
+            self.normalization in NORMALIZATIONS,
+            f"unknown normalization {self.normalization!r}; choose 'none' or 'trace'",
+        )
+        _check(
+            self.solver in SOLVERS,
+            f"unknown solver {self.solver!r}; choose one of {', '.join(SOLVERS)}",
+        )
+        _check(self.k is None or self.k >= 1, f"k must be at least 1, got {self.k}")
+        _check(1 <= self.k_max <= 5000, f"k_max must lie in [1, 5000], got {self.k_max}")
+        _check(
+            0 < self.truncation_tol < 1,
+            f"truncation_tol must lie in (0, 1), got {self.truncation_tol}",
+        )
+        _check(
+            0 <= self.min_component_fraction <= 1,
+            f"min_component_fraction must lie in [0, 1], got {self.min_component_fraction}",
+        )
+        times = self.time_scales
+        _check(len(times) >= 1, "at least one time scale is needed")
+        _check(
+            all(math.isfinite(t) and t > 0 for t in times),
+            f"time scales must be positive numbers, got {list(times)}",
+        )
+        _check(list(times) == sorted(set(times)), "time scales must be distinct and ascending")
+        if self.signature == "si-vhks":
+            _check(len(times) >= 3, "si-vhks needs at least 3 time scales")
+            _check(
+                1 <= self.n_frequencies <= len(times) // 2,
+                f"n_frequencies must lie in [1, {len(times) // 2}], got {self.n_frequencies}",
+            )
+
+    @property
+    def time_scales(self) -> tuple[float, ...]:
+        """The time scales in use, in ℓ² (volume-normalized) or voxel² (pitch mode)."""
+        if self.times is not None:
+            return self.times
+        return DEFAULT_SI_TIMES if self.signature == "si-vhks" else DEFAULT_TIMES
+
+    def to_dict(self) -> dict:
+        """JSON-ready settings, times resolved."""
+        out = asdict(self)
+        out["times"] = list(self.time_scales)
+        return out
+
+
+def _check(condition: bool, message: str) -> None:
+    if not condition:
+        raise ConfigError(message)
+
+
+@dataclass(frozen=True)
+class Description:
+    """A described solid: its cells, local descriptors and spectrum.
+
+    Attributes
+    ----------
+    voxels : np.ndarray of int32, shape (N, 3)
+        Grid indices of the cells.
+    origin : np.ndarray, shape (3,)
+        Mesh-unit centre of cell (0, 0, 0).
+    pitch : float
+        Cell edge, mesh units.
+    weights : np.ndarray, shape (N,)
+        Volume of the solid in each cell, mesh-unit³ (fill · h³): the measure
+        to integrate descriptors over.
+    times : np.ndarray, shape (T,)
+        Time scales in ``time_unit``.
+    time_unit : str
+        ``"l^2"`` (volume-normalized) or ``"voxel^2"`` (pitch mode).
+    descriptor : np.ndarray, shape (N, D)
+        Local descriptor per cell: D = T for vhks, n_frequencies for si-vhks.
+    eigenvalues : np.ndarray, shape (k,)
+        Eigenvalues used, 1 / mesh-unit².
+    volume : float
+        Solid volume, mesh-unit³.
+    n_components : int
+        Connected components of the solid.
+    truncation_error : float
+        Estimated relative heat-trace truncation error at the smallest time.
+    solver : str
+        Eigen-solver back end used.
+    timings : dict of str to float
+        Seconds per stage: load, voxelize, operator, spectrum, signature.
+    config : DescribeConfig
+        Settings used.
+    """
+
+    voxels: np.ndarray
+    origin: np.ndarray
+    pitch: float
+    weights: np.ndarray
+    times: np.ndarray
+    time_unit: str
+    descriptor: np.ndarray
+    eigenvalues: np.ndarray
+    volume: float
+    n_components: int
+    truncation_error: float
+    solver: str
+    timings: dict[str, float]
+    config: DescribeConfig
+
+    @property
+    def n_voxels(self) -> int:
+        """Number of cells N."""
+        return len(self.voxels)
+
+    @property
+    def shapedna(self) -> np.ndarray:
+        """Volumetric ShapeDNA λ V^(2/3) of the non-zero eigenvalues, shape (k − c,)."""
+        return shapedna(self.eigenvalues, self.volume, self.n_components)
+
+    def summary(self) -> dict:
+        """JSON-ready figures: sizes, pitch, eigenpairs, truncation and timings."""
+        return {
+            "voxels": self.n_voxels,
+            "volume": self.volume,
+            "pitch": self.pitch,
+            "components": self.n_components,
+            "eigenpairs": len(self.eigenvalues),
+            "truncation_error": self.truncation_error,
+            "solver": self.solver,
+            "signature": self.config.signature,
+            "times": self.times.tolist(),
+            "time_unit": self.time_unit,
+            "descriptor_dim": int(self.descriptor.shape[1]),
+            "timings": dict(self.timings),
+        }
+
+    def save_npz(self, path: str | Path) -> None:
+        """Write the arrays and a JSON summary to a compressed ``.npz`` file.
+
+        Keys: ``voxels`` (N×3 int32), ``origin`` (3), ``pitch``, ``weights`` (N),
+        ``times`` (T), ``descriptor`` (N×D), ``eigenvalues`` (k), ``shapedna``,
+        ``volume`` and ``summary`` (JSON text, settings included).
+        """
+        summary = self.summary() | {"config": self.config.to_dict()}
+        np.savez_compressed(
+            path,
+            voxels=self.voxels,
+            origin=self.origin,
+            pitch=np.float64(self.pitch),
+            weights=self.weights,
+            times=self.times,
+            descriptor=self.descriptor,
+            eigenvalues=self.eigenvalues,
+            shapedna=self.shapedna,
+            volume=np.float64(self.volume),
+            summary=np.array(json.dumps(summary)),
+        )
+
+
+def describe(
+    source: trimesh.Trimesh | str | Path | bytes,
+    config: DescribeConfig | None = None,
+    file_type: str | None = None,
+) -> Description:
+    """Describe a mesh by its volumetric heat kernel signatures.
+
+    Parameters
+    ----------
+    source : trimesh.Trimesh, str, Path or bytes
+        A mesh, a mesh file path, or mesh file bytes (then ``file_type`` is needed).
+    config : DescribeConfig, optional
+        Settings; defaults when omitted.
+    file_type : str, optional
+        Format of ``source`` bytes or override of a path's extension.
+
+    Returns
+    -------
+    Description
+        Cells, descriptors, eigenvalues and per-stage timings.
+
+    Raises
+    ------
+    MeshError
+        For an unusable mesh (see :func:`vhks.mesh.load_mesh`).
+    ConfigError
+        For settings that cannot be applied to this mesh.
+    """
+    config = config or DescribeConfig()
+    timings: dict[str, float] = {}
+    clock = time.perf_counter()
+
+    def lap(stage: str) -> None:
+        nonlocal clock
+        now = time.perf_counter()
+        timings[stage] = now - clock
+        clock = now
+
+    if isinstance(source, trimesh.Trimesh):
+        mesh_io.validate_mesh(source, config.limits)
+        surface = source
+    else:
+        surface = mesh_io.load_mesh(source, file_type, config.limits)
+    lap("load")
+    solid = voxelize(
+        surface,
+        pitch=config.pitch,
+        target_voxels=config.target_voxels,
+        supersampling=config.supersampling,
+        min_component_fraction=config.min_component_fraction,
+    )
+    lap("voxelize")
+    laplacian = neumann_laplacian(solid)
+    lap("operator")
+    unit = _time_unit(solid, config)
+    times = np.asarray(config.time_scales, dtype=np.float64)
+    spectrum = truncated_spectrum(
+        laplacian,
+        solid.mass,
+        t_min=float(unit.to_mesh_time(times[:1])[0]),
+        tol=config.truncation_tol,
+        k_max=config.k_max,
+        k=config.k,
+        solver=config.solver,
+    )
+    lap("spectrum")
+    if config.signature == "si-vhks":
+        descriptor = si_vhks(spectrum, times, unit, config.n_frequencies)
+    else:
+        descriptor = vhks(spectrum, times, unit, config.normalization)
+    lap("signature")
+    logger.info(
+        "described %d cells with %d eigenpairs (truncation %.2g) in %.2f s",
+        solid.n_voxels,
+        spectrum.k,
+        spectrum.truncation_error,
+        sum(timings.values()),
+    )
+    return Description(
+        voxels=solid.voxels,
+        origin=solid.origin,
+        pitch=solid.pitch,
+        weights=solid.mass,
+        times=times,
+        time_unit=unit.name,
+        descriptor=descriptor,
+        eigenvalues=spectrum.eigenvalues,
+        volume=solid.volume,
+        n_components=solid.n_components,
+        truncation_error=spectrum.truncation_error,
+        solver=spectrum.solver,
+        timings=timings,
+        config=config,
+    )
+
+
+def _time_unit(solid: Solid, config: DescribeConfig) -> TimeUnit:
+    if config.pitch is not None:
+        return TimeUnit.pitch(solid.pitch)
+    return TimeUnit.volume_normalized(solid.volume)

@@ -1,0 +1,215 @@
+"""Mesh input: load a triangle mesh from a path or from bytes, and validate it.
+
+Loading never touches another file: the bytes are handed to trimesh with an
+explicit ``file_type`` and no resolver, so an OBJ ``mtllib`` or a GLTF external
+``uri`` cannot make the loader read the file system.
+"""
+
+from __future__ import annotations
+
+import io
+import logging
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import trimesh
+
+from vhks.errors import MeshError
+
+logger = logging.getLogger(__name__)
+
+SUPPORTED_FORMATS: tuple[str, ...] = ("off", "obj", "ply", "stl", "glb")
+"""File formats accepted by :func:`load_mesh` (lower-case extensions)."""
+
+
+@dataclass(frozen=True)
+class MeshLimits:
+    """Caps on the size of an input mesh.
+
+    Attributes
+    ----------
+    max_bytes : int
+        Largest accepted file, in bytes.
+    max_vertices : int
+        Largest accepted number of vertices.
+    max_faces : int
+        Largest accepted number of triangles.
+    """
+
+    max_bytes: int = 256 * 2**20
+    max_vertices: int = 2_000_000
+    max_faces: int = 4_000_000
+
+
+def normalize_format(file_type: str) -> str:
+    """Return the canonical lower-case format name, or raise :class:`MeshError`.
+
+    Parameters
+    ----------
+    file_type : str
+        A format name or file extension, with or without a leading dot.
+
+    Returns
+    -------
+    str
+        One of :data:`SUPPORTED_FORMATS`.
+    """
+    name = file_type.strip().lower().lstrip(".")
+    if name not in SUPPORTED_FORMATS:
+        supported = ", ".join(SUPPORTED_FORMATS)
+        raise MeshError(f"unsupported mesh format {file_type!r}; supported: {supported}")
+    return name
+
+
+def load_mesh(
+    source: str | Path | bytes,
+    file_type: str | None = None,
+    limits: MeshLimits | None = None,
+) -> trimesh.Trimesh:
+    """Load and validate a triangle mesh.
+
+    Parameters
+    ----------
+    source : str, Path or bytes
+        A file path, or the file's content.
+    file_type : str, optional
+        Format name (see :data:`SUPPORTED_FORMATS`). Required for bytes; for a
+        path it defaults to the file's extension.
+    limits : MeshLimits, optional
+        Size caps; the defaults of :class:`MeshLimits` when omitted.
+
+    Returns
+    -------
+    trimesh.Trimesh
+        One mesh (a GLB scene is flattened with its node transforms applied),
+        with duplicate vertices merged.
+
+    Raises
+    ------
+    MeshError
+        If the file is missing, empty, of an unsupported format, unparsable,
+        has no faces, non-finite coordinates, a degenerate bounding box, or
+        exceeds a cap.
+    """
+    limits = limits or MeshLimits()
+    if isinstance(source, bytes | bytearray | memoryview):
+        if file_type is None:
+            raise MeshError("a format name is required when loading a mesh from bytes")
+        data = bytes(source)
+    else:
+        path = Path(source)
+        file_type = file_type or path.suffix
+        if not file_type:
+            raise MeshError(f"cannot tell the format of {path.name!r}: it has no extension")
+        normalize_format(file_type)
+        if not path.is_file():
+            raise MeshError(f"no such file: {path}")
+        size = path.stat().st_size
+        if size > limits.max_bytes:
+            raise MeshError(f"file is {size} bytes, more than the cap of {limits.max_bytes}")
+        data = path.read_bytes()
+    return load_mesh_bytes(data, file_type, limits)
+
+
+def load_mesh_bytes(
+    data: bytes, file_type: str, limits: MeshLimits | None = None
+) -> trimesh.Trimesh:
+    """Parse mesh bytes of a known format and validate the result.
+
+    Parameters
+    ----------
+    data : bytes
+        File content.
+    file_type : str
+        Format name (see :data:`SUPPORTED_FORMATS`).
+    limits : MeshLimits, optional
+        Size caps.
+
+    Returns
+    -------
+    trimesh.Trimesh
+        The validated mesh.
+
+    Raises
+    ------
+    MeshError
+        See :func:`load_mesh`.
+    """
+    limits = limits or MeshLimits()
+    fmt = normalize_format(file_type)
+    if len(data) == 0:
+        raise MeshError("the mesh file is empty")
+    if len(data) > limits.max_bytes:
+        raise MeshError(f"file is {len(data)} bytes, more than the cap of {limits.max_bytes}")
+    mesh = _parse(data, fmt)
+    validate_mesh(mesh, limits)
+    return mesh
+
+
+def _parse(data: bytes, fmt: str) -> trimesh.Trimesh:
+    try:
+        loaded = trimesh.load(
+            io.BytesIO(data),
+            file_type=fmt,
+            resolver=None,
+            process=True,
+            skip_materials=True,
+        )
+    except MeshError:
+        raise
+    except Exception as exc:  # trimesh raises many types for malformed input
+        raise MeshError(f"cannot parse the {fmt} data: {_describe_exception(exc)}") from exc
+    if isinstance(loaded, trimesh.Scene):
+        meshes = [g for g in loaded.dump() if isinstance(g, trimesh.Trimesh)]
+        if not meshes:
+            raise MeshError(f"the {fmt} scene holds no triangle mesh")
+        loaded = trimesh.util.concatenate(meshes)
+    if not isinstance(loaded, trimesh.Trimesh):
+        raise MeshError(f"the {fmt} data holds no triangle mesh (got {type(loaded).__name__})")
+    return loaded
+
+
+def _describe_exception(exc: Exception) -> str:
+    text = str(exc).strip().splitlines()
+    return text[0][:200] if text else type(exc).__name__
+
+
+def validate_mesh(mesh: trimesh.Trimesh, limits: MeshLimits | None = None) -> None:
+    """Check that a mesh can be voxelized.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+        The mesh to check.
+    limits : MeshLimits, optional
+        Size caps.
+
+    Raises
+    ------
+    MeshError
+        Naming the first problem found.
+    """
+    limits = limits or MeshLimits()
+    vertices = np.asarray(mesh.vertices)
+    faces = np.asarray(mesh.faces)
+    if len(vertices) == 0:
+        raise MeshError("the mesh has no vertices")
+    if len(faces) == 0:
+        raise MeshError("the mesh has no faces")
+    if len(vertices) > limits.max_vertices:
+        raise MeshError(
+            f"the mesh has {len(vertices)} vertices, more than the cap of {limits.max_vertices}"
+        )
+    if len(faces) > limits.max_faces:
+        raise MeshError(f"the mesh has {len(faces)} faces, more than the cap of {limits.max_faces}")
+    if not np.all(np.isfinite(vertices)):
+        raise MeshError("the mesh has non-finite vertex coordinates (NaN or infinity)")
+    used = vertices[np.unique(faces)]
+    extents = used.max(axis=0) - used.min(axis=0)
+    scale = float(extents.max())
+    if scale <= 0 or float(extents.min()) <= 1e-9 * scale:
+        raise MeshError(
+            "the mesh's bounding box is degenerate (flat or a point): "
+            f"extents {np.array2string(extents, precision=4)}"
+        )

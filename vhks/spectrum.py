@@ -1,0 +1,321 @@
+"""Spectrum: the smallest eigenpairs of the Neumann Laplacian, truncated adaptively.
+
+At the time scales used, exp(−λ_l t) dies fast, so only the first few dozen
+eigenpairs matter. :func:`truncated_spectrum` computes eigenpairs until the
+estimated truncation error of the heat trace at the smallest time is below a
+tolerance, and reports that estimate.
+
+The truncation estimate extrapolates the eigenvalue count beyond the last
+computed eigenvalue λ_k by Weyl's law fitted through it, N(λ) = k (λ / λ_k)^(3/2),
+which over-estimates the growth of a Neumann spectrum (its surface term grows
+like λ, slower than λ^(3/2)); the tail of the heat trace is then
+
+    Σ_{l>k} exp(−λ_l t) ≈ ∫_{λ_k}^∞ exp(−λ t) dN(λ)
+                       = (3/2) k λ_k^(−3/2) Γ(3/2) t^(−3/2) Q(3/2, λ_k t),
+
+with Q the regularized upper incomplete gamma function. The reported
+``truncation_error`` is this tail divided by the kept heat trace
+Σ_{l≤k} exp(−λ_l t): the relative error of the volume integral of K_t(x, x).
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.linalg
+import scipy.sparse as sp
+import scipy.sparse.linalg as sla
+from scipy import special
+from threadpoolctl import threadpool_limits
+
+from vhks.errors import ConfigError
+
+logger = logging.getLogger(__name__)
+
+SOLVERS: tuple[str, ...] = ("auto", "cholmod", "superlu", "dense")
+"""Eigen-solver back ends: shift-invert Lanczos over CHOLMOD (cholespy) or SuperLU
+factors, or LAPACK on the dense matrix; ``auto`` picks dense for small problems
+and CHOLMOD otherwise."""
+
+DENSE_MAX_SIZE = 1500
+"""Problems up to this size are solved densely by ``auto``."""
+
+_GROUP_GAP = 1e-6  # relative gap below which two eigenvalues form one group
+_ARPACK_TOL = 1e-8  # eigenvalues agree with tol=0 to ~1e-14 at half the cost
+
+
+@dataclass(frozen=True)
+class Spectrum:
+    """Eigenpairs of L φ = λ φ, mass-orthonormal.
+
+    Attributes
+    ----------
+    eigenvalues : np.ndarray, shape (k,)
+        Ascending, in 1 / mesh-unit².
+    eigenvectors : np.ndarray, shape (N, k)
+        Columns φ_l with Σ_x φ_l(x) φ_m(x) m_x = δ_lm (m_x the cell mass), so
+        φ² has units 1 / volume.
+    truncation_error : float
+        Estimated relative error of the heat trace at the smallest time scale
+        from the modes left out (see the module notes); NaN when no time scale
+        was given.
+    solver : str
+        Back end that computed the pairs.
+    mass : np.ndarray, shape (N,)
+        Cell masses m_x, mesh-unit³, of the inner product.
+    """
+
+    eigenvalues: np.ndarray
+    eigenvectors: np.ndarray
+    truncation_error: float
+    solver: str
+    mass: np.ndarray
+
+    @property
+    def volume(self) -> float:
+        """Σ m_x, mesh-unit³."""
+        return float(self.mass.sum())
+
+    @property
+    def k(self) -> int:
+        """Number of eigenpairs."""
+        return len(self.eigenvalues)
+
+
+def eigenpairs(
+    laplacian: sp.sparray, mass: np.ndarray, k: int, solver: str = "auto"
+) -> tuple[np.ndarray, np.ndarray, str]:
+    """The ``k`` smallest eigenpairs of the symmetric Laplacian.
+
+    Parameters
+    ----------
+    laplacian : scipy.sparse array, shape (N, N)
+        Symmetric form M^(−1/2) S M^(−1/2) (see :func:`vhks.laplacian.neumann_laplacian`).
+    mass : np.ndarray, shape (N,)
+        Cell masses m_x.
+    k : int
+        Number of pairs, 1 ≤ k ≤ N.
+    solver : str
+        One of :data:`SOLVERS`.
+
+    Returns
+    -------
+    eigenvalues : np.ndarray, shape (k,)
+        Ascending.
+    eigenvectors : np.ndarray, shape (N, k)
+        Mass-orthonormal.
+    solver : str
+        The back end used.
+    """
+    n = laplacian.shape[0]
+    if solver not in SOLVERS:
+        raise ConfigError(f"unknown solver {solver!r}; choose one of {', '.join(SOLVERS)}")
+    if not 1 <= k <= n:
+        raise ConfigError(f"cannot compute {k} eigenpairs of a {n} x {n} operator")
+    if solver == "auto":
+        solver = "dense" if n <= DENSE_MAX_SIZE or k >= n - 1 else "cholmod"
+    if solver != "dense" and k >= n - 1:
+        raise ConfigError(f"{solver} needs k < N - 1 (k={k}, N={n}); use the dense solver")
+    with threadpool_limits(1):
+        # One BLAS thread: the LAPACK, CHOLMOD and OpenMP runtimes in one process
+        # otherwise fight over the cores (measured 1.4-1.7x slower on 2 cores).
+        if solver == "dense":
+            values, vectors = scipy.linalg.eigh(laplacian.toarray(), subset_by_index=(0, k - 1))
+        else:
+            values, vectors = _shift_invert(laplacian, k, solver)
+    order = np.argsort(values)
+    values = np.maximum(values[order], 0.0)
+    vectors = vectors[:, order] / np.sqrt(mass)[:, None]
+    return values, vectors, solver
+
+
+def _shift_invert(laplacian: sp.sparray, k: int, solver: str) -> tuple[np.ndarray, np.ndarray]:
+    n = laplacian.shape[0]
+    # A small negative shift keeps L − σI positive definite: σ = 0 would factor
+    # a singular matrix (the constant mode).
+    sigma = -1e-3 * float(np.median(laplacian.diagonal())) / 6
+    shifted = sp.csr_array(laplacian - sigma * sp.eye_array(n, format="csr"))
+    inverse = _cholmod_inverse(shifted) if solver == "cholmod" else _superlu_inverse(shifted)
+    start = np.random.default_rng(0).standard_normal(n)  # reproducible Lanczos start
+    return sla.eigsh(
+        laplacian, k=k, sigma=sigma, which="LM", OPinv=inverse, v0=start, tol=_ARPACK_TOL
+    )
+
+
+def _cholmod_inverse(matrix: sp.csr_array) -> sla.LinearOperator:
+    import cholespy
+
+    factor = cholespy.CholeskySolverD(
+        matrix.shape[0],
+        matrix.indptr.astype(np.int32),
+        matrix.indices.astype(np.int32),
+        matrix.data.astype(np.float64),
+        cholespy.MatrixType.CSR,
+    )
+
+    def solve(rhs: np.ndarray) -> np.ndarray:
+        rhs = np.ascontiguousarray(rhs, dtype=np.float64)
+        out = np.empty_like(rhs)
+        factor.solve(rhs, out)
+        return out
+
+    return sla.LinearOperator(matrix.shape, matvec=solve, matmat=solve, dtype=np.float64)
+
+
+def _superlu_inverse(matrix: sp.csr_array) -> sla.LinearOperator:
+    factor = sla.splu(sp.csc_matrix(matrix))
+    return sla.LinearOperator(matrix.shape, matvec=factor.solve, dtype=np.float64)
+
+
+def heat_trace_tail(eigenvalues: np.ndarray, t: float) -> float:
+    """Weyl-extrapolated heat trace of the modes beyond the last eigenvalue.
+
+    Parameters
+    ----------
+    eigenvalues : np.ndarray, shape (k,)
+        The first k eigenvalues, ascending, 1 / mesh-unit².
+    t : float
+        Time, mesh-unit².
+
+    Returns
+    -------
+    float
+        Estimate of Σ_{l>k} exp(−λ_l t) (see the module notes).
+    """
+    k = len(eigenvalues)
+    lam = float(eigenvalues[-1])
+    if lam <= 0:
+        return math.inf
+    x = lam * t
+    return 1.5 * k * math.gamma(1.5) * float(special.gammaincc(1.5, x)) / x**1.5
+
+
+def relative_truncation_error(eigenvalues: np.ndarray, t: float) -> float:
+    """Estimated relative heat-trace error of keeping exactly these eigenvalues.
+
+    Parameters
+    ----------
+    eigenvalues : np.ndarray, shape (k,)
+        Ascending, 1 / mesh-unit².
+    t : float
+        Time, mesh-unit².
+
+    Returns
+    -------
+    float
+        Tail estimate divided by Σ_{l≤k} exp(−λ_l t).
+    """
+    kept = float(np.exp(-eigenvalues * t).sum())
+    return heat_trace_tail(eigenvalues, t) / kept
+
+
+def truncated_spectrum(
+    laplacian: sp.sparray,
+    mass: np.ndarray,
+    t_min: float,
+    tol: float = 0.01,
+    k_max: int = 150,
+    k: int | None = None,
+    solver: str = "auto",
+) -> Spectrum:
+    """Eigenpairs up to an adaptive count, or exactly ``k`` of them.
+
+    Parameters
+    ----------
+    laplacian : scipy.sparse array, shape (N, N)
+        Symmetric Laplacian, 1 / mesh-unit².
+    mass : np.ndarray, shape (N,)
+        Cell masses, mesh-unit³.
+    t_min : float
+        Smallest time scale of the signature, mesh-unit².
+    tol : float
+        Largest accepted estimated relative truncation error at ``t_min``.
+    k_max : int
+        Cap on the adaptive count.
+    k : int, optional
+        Compute exactly this many pairs (no adaptation).
+    solver : str
+        One of :data:`SOLVERS`.
+
+    Returns
+    -------
+    Spectrum
+        The pairs and the truncation estimate. The adaptive cut never splits a
+        group of repeated eigenvalues (symmetric shapes), since that would make
+        the heat kernel depend on an arbitrary basis of the group.
+    """
+    n = laplacian.shape[0]
+    if k is not None:
+        values, vectors, used = eigenpairs(laplacian, mass, min(k, n), solver)
+        return Spectrum(values, vectors, _error(values, t_min), used, mass)
+    if not 0 < tol < 1:
+        raise ConfigError(f"truncation tolerance must lie in (0, 1), got {tol}")
+    if k_max < 1:
+        raise ConfigError(f"k_max must be at least 1, got {k_max}")
+    limit = min(k_max + 1, n)  # one guard pair beyond the cap to see the gap
+    count = min(limit, _initial_count(float(mass.sum()), t_min, tol))
+    while True:
+        values, vectors, used = eigenpairs(laplacian, mass, count, solver)
+        keep = _adaptive_cut(values, t_min, tol, k_max)
+        if keep is not None or count >= limit:
+            break
+        count = min(limit, _grown_count(values, t_min, tol))
+    if keep is None:
+        keep = _last_gap(values, min(k_max, n))
+    logger.debug("kept %d of %d computed eigenpairs", keep, count)
+    values, vectors = values[:keep], vectors[:, :keep]
+    return Spectrum(values, vectors, _error(values, t_min), used, mass)
+
+
+def _error(values: np.ndarray, t_min: float) -> float:
+    return relative_truncation_error(values, t_min) if np.isfinite(t_min) else math.nan
+
+
+def _initial_count(volume: float, t_min: float, tol: float) -> int:
+    """Weyl's volume term at the eigenvalue where the relative tail reaches tol."""
+    lam = float(special.gammainccinv(1.5, tol)) / t_min
+    return int(1.5 * volume * lam**1.5 / (6 * math.pi**2)) + 16
+
+
+def _grown_count(values: np.ndarray, t_min: float, tol: float) -> int:
+    """Count at which the fitted Weyl tail would meet the tolerance, plus a margin."""
+    kept = float(np.exp(-values * t_min).sum())
+    lam_k, k = float(values[-1]), len(values)
+    lo, hi = lam_k, lam_k
+    while _weyl_tail(k, lam_k, hi, t_min) > tol * kept:
+        lo, hi = hi, 2 * hi
+    for _ in range(40):
+        mid = (lo + hi) / 2
+        lo, hi = (mid, hi) if _weyl_tail(k, lam_k, mid, t_min) > tol * kept else (lo, mid)
+    return int(1.2 * k * (hi / lam_k) ** 1.5) + 8
+
+
+def _weyl_tail(k: int, lam_k: float, lam: float, t: float) -> float:
+    """Tail beyond ``lam`` of the Weyl count fitted through (lam_k, k)."""
+    return 1.5 * k * math.gamma(1.5) * float(special.gammaincc(1.5, lam * t)) / (lam_k * t) ** 1.5
+
+
+def _has_gap(values: np.ndarray, i: int) -> bool:
+    """True when pairs [0, i) and [i, ...) are not in one repeated group."""
+    return values[i] - values[i - 1] > _GROUP_GAP * max(abs(values[i]), 1e-300)
+
+
+def _adaptive_cut(values: np.ndarray, t_min: float, tol: float, k_max: int) -> int | None:
+    """Smallest count ≤ k_max meeting the tolerance at a group boundary, else None."""
+    kept = np.cumsum(np.exp(-values * t_min))
+    for count in range(1, min(k_max, len(values) - 1) + 1):
+        tail = heat_trace_tail(values[:count], t_min)
+        if tail <= tol * kept[count - 1] and _has_gap(values, count):
+            return count
+    return None
+
+
+def _last_gap(values: np.ndarray, k_max: int) -> int:
+    """Largest count ≤ k_max at a group boundary (all computed pairs if none)."""
+    for count in range(min(k_max, len(values) - 1), 0, -1):
+        if _has_gap(values, count):
+            return count
+    return min(k_max, len(values))

@@ -55,7 +55,10 @@ class DescribeConfig:
         Time scales; None gives :data:`~vhks.signatures.DEFAULT_TIMES` for
         ``vhks`` and :data:`~vhks.signatures.DEFAULT_SI_TIMES` for ``si-vhks``.
     k : int, optional
-        Compute exactly this many eigenpairs (no adaptive truncation).
+        Compute exactly this many eigenpairs (no adaptive truncation). For
+        ``si-vhks`` the default is ``k_max``: its window reaches below the
+        truncated spectrum's shortest time by design (see
+        :data:`~vhks.signatures.DEFAULT_SI_TIMES`).
     k_max : int
         Cap on the adaptive eigenpair count.
     truncation_tol : float
@@ -145,6 +148,13 @@ class DescribeConfig:
         if self.times is not None:
             return self.times
         return DEFAULT_SI_TIMES if self.signature == "si-vhks" else DEFAULT_TIMES
+
+    @property
+    def eigenpair_count(self) -> int | None:
+        """Fixed eigenpair count, or None for adaptive truncation."""
+        if self.k is None and self.signature == "si-vhks":
+            return self.k_max
+        return self.k
 
     def to_dict(self) -> dict:
         """JSON-ready settings, times resolved."""
@@ -322,8 +332,9 @@ def describe(
         t_min=float(unit.to_mesh_time(times[:1])[0]),
         tol=config.truncation_tol,
         k_max=config.k_max,
-        k=config.k,
+        k=config.eigenpair_count,
         solver=config.solver,
+        boundary_area=float(surface.area),
     )
     lap("spectrum")
     if config.signature == "si-vhks":

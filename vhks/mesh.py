@@ -144,6 +144,9 @@ def load_mesh_bytes(
         raise MeshError(f"file is {len(data)} bytes, more than the cap of {limits.max_bytes}")
     mesh = _parse(data, fmt)
     validate_mesh(mesh, limits)
+    # Merging duplicate vertices (STL stores each triangle's corners) makes
+    # shared edges share vertices, which the rasterizer's parity relies on.
+    mesh.merge_vertices()
     return mesh
 
 
@@ -153,7 +156,7 @@ def _parse(data: bytes, fmt: str) -> trimesh.Trimesh:
             io.BytesIO(data),
             file_type=fmt,
             resolver=None,
-            process=True,
+            process=False,
             skip_materials=True,
         )
     except MeshError:

@@ -34,8 +34,14 @@ DEFAULT_TIMES: tuple[float, ...] = tuple(round(t / 16, 3) for t in PAPER_TIMES)
 64 … 256 ℓ², which retrieved best of the sets measured (isometry mAP 0.99
 against 0.945 for the paper's values read as ℓ²)."""
 
-DEFAULT_SI_TIMES: tuple[float, ...] = tuple(2.0 ** (i / 4) for i in range(24, 49))
-"""Default SI-VHKS sampling, ℓ²: t = 2^(τ/4), τ = 24 … 48 (64 … 4096 ℓ²)."""
+DEFAULT_SI_TIMES: tuple[float, ...] = tuple(2.0 ** (i / 4) for i in range(-8, 65))
+"""Default SI-VHKS sampling: t = 2^(τ/4), τ = −8 … 64 (1/4 … 65536, in ℓ² or voxel²).
+
+The window must reach the flat ends of log K on both sides — below the
+truncated spectrum's shortest time and past the slowest mode's — so that a
+change of scale is a shift of a signal that vanishes at the window's ends, which
+|FFT| ignores. Measured: with an exactly rescaled spectrum (×2), SI-VHKS moved by
+1 % on this window, and by 15 % on 1 … 65536."""
 
 
 @dataclass(frozen=True)

@@ -29,7 +29,6 @@ import scipy.linalg
 import scipy.sparse as sp
 import scipy.sparse.linalg as sla
 from scipy import special
-from threadpoolctl import threadpool_limits
 
 from vhks.errors import ConfigError
 
@@ -119,15 +118,17 @@ def eigenpairs(
         solver = "dense" if n <= DENSE_MAX_SIZE or k >= n - 1 else "cholmod"
     if solver != "dense" and k >= n - 1:
         raise ConfigError(f"{solver} needs k < N - 1 (k={k}, N={n}); use the dense solver")
-    with threadpool_limits(1):
-        # One BLAS thread: the LAPACK, CHOLMOD and OpenMP runtimes in one process
-        # otherwise fight over the cores (measured 1.4-1.7x slower on 2 cores).
-        if solver == "dense":
-            values, vectors = scipy.linalg.eigh(laplacian.toarray(), subset_by_index=(0, k - 1))
-        else:
-            values, vectors = _shift_invert(laplacian, k, solver)
-    order = np.argsort(values)
-    values = np.maximum(values[order], 0.0)
+    if solver == "dense":
+        values, vectors = scipy.linalg.eigh(laplacian.toarray(), subset_by_index=(0, k - 1))
+    else:
+        # Lanczos finds the copies of a repeated eigenvalue late; guard pairs
+        # beyond k keep a group at the edge complete.
+        values, vectors = _shift_invert(laplacian, min(n - 2, k + 4 + k // 20), solver)
+    order = np.argsort(values)[:k]
+    values = values[order]
+    # The null space (one constant per component) is exact; round-off leaves
+    # ~1e-15 ||L||, which exp(-λ t) would feel at very large t.
+    values[values < 1e-10 * float(laplacian.diagonal().max())] = 0.0
     vectors = vectors[:, order] / np.sqrt(mass)[:, None]
     return values, vectors, solver
 
@@ -220,6 +221,7 @@ def truncated_spectrum(
     k_max: int = 150,
     k: int | None = None,
     solver: str = "auto",
+    boundary_area: float | None = None,
 ) -> Spectrum:
     """Eigenpairs up to an adaptive count, or exactly ``k`` of them.
 
@@ -239,6 +241,9 @@ def truncated_spectrum(
         Compute exactly this many pairs (no adaptation).
     solver : str
         One of :data:`SOLVERS`.
+    boundary_area : float, optional
+        Area of the solid's boundary, mesh-unit²: sharpens the first guess of
+        the count, which saves a second solve.
 
     Returns
     -------
@@ -256,7 +261,7 @@ def truncated_spectrum(
     if k_max < 1:
         raise ConfigError(f"k_max must be at least 1, got {k_max}")
     limit = min(k_max + 1, n)  # one guard pair beyond the cap to see the gap
-    count = min(limit, _initial_count(float(mass.sum()), t_min, tol))
+    count = min(limit, initial_count(float(mass.sum()), boundary_area, t_min, tol))
     while True:
         values, vectors, used = eigenpairs(laplacian, mass, count, solver)
         keep = _adaptive_cut(values, t_min, tol, k_max)
@@ -274,10 +279,33 @@ def _error(values: np.ndarray, t_min: float) -> float:
     return relative_truncation_error(values, t_min) if np.isfinite(t_min) else math.nan
 
 
-def _initial_count(volume: float, t_min: float, tol: float) -> int:
-    """Weyl's volume term at the eigenvalue where the relative tail reaches tol."""
+def initial_count(volume: float, area: float | None, t_min: float, tol: float) -> int:
+    """First guess of the eigenpair count, from Weyl's law for the Neumann problem.
+
+    N(λ) ≈ V λ^(3/2) / (6π²) + A λ / (16π) at λ = Q⁻¹(3/2, tol) / t_min, where the
+    fitted tail of :func:`heat_trace_tail` is near ``tol``; scaled by 1.35, since
+    the two-term law undercounts voxel spectra by about a quarter (measured on
+    24 TOSCA and SHREC'07 solids at 1e4 voxels: the kept count was 69-100).
+
+    Parameters
+    ----------
+    volume : float
+        Solid volume, mesh-unit³.
+    area : float, optional
+        Boundary area, mesh-unit²; the surface term is left out when None.
+    t_min : float
+        Smallest time, mesh-unit².
+    tol : float
+        Truncation tolerance.
+
+    Returns
+    -------
+    int
+        Suggested number of eigenpairs to compute.
+    """
     lam = float(special.gammainccinv(1.5, tol)) / t_min
-    return int(1.5 * volume * lam**1.5 / (6 * math.pi**2)) + 16
+    count = volume * lam**1.5 / (6 * math.pi**2) + (area or 0.0) * lam / (16 * math.pi)
+    return int(1.35 * count) + 4
 
 
 def _grown_count(values: np.ndarray, t_min: float, tol: float) -> int:

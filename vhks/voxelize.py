@@ -43,6 +43,7 @@ from __future__ import annotations
 
 import itertools
 import logging
+import math
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -184,7 +185,7 @@ def voxelize(
     origin, shape = grid_for_bounds(np.asarray(mesh.bounds), pitch)
     r = supersampling
     fine_shape = (shape[0] * r, shape[1] * r, shape[2] * r)
-    if np.prod(fine_shape, dtype=np.int64) > _MAX_FINE_VOXELS:
+    if math.prod(fine_shape) > _MAX_FINE_VOXELS:
         raise ConfigError(
             f"pitch {pitch:g} with supersampling {r} needs a grid of {fine_shape} voxels, "
             "too large: use a larger pitch or fewer target voxels"
@@ -281,17 +282,18 @@ def rasterize(
         True where the centre is inside.
     """
     triangles = np.asarray(mesh.vertices, dtype=np.float64)[np.asarray(mesh.faces)]
-    inside_votes = np.zeros(shape, dtype=np.int8)
-    valid_votes = np.zeros(shape, dtype=np.int8)
-    raw_inside = np.zeros(shape, dtype=np.int8)
+    inside_votes = np.zeros(shape, dtype=np.uint8)
+    valid_votes = np.zeros(shape, dtype=np.uint8)
+    raw_inside = np.zeros(shape, dtype=np.uint8)
     for axis in range(3):
         parity, valid_columns = _axis_parity(triangles, origin, shape, pitch, axis)
-        valid = np.expand_dims(valid_columns, axis).astype(np.int8)
+        valid = np.expand_dims(valid_columns, axis).astype(np.uint8)
         raw_inside += parity
         inside_votes += parity * valid
         valid_votes += valid
-    tie = (2 * inside_votes == valid_votes) & (raw_inside >= 2)
-    return (2 * inside_votes > valid_votes) | tie
+    inside_votes *= 2
+    tie = (inside_votes == valid_votes) & (raw_inside >= 2)
+    return (inside_votes > valid_votes) | tie
 
 
 def _aggregate(
@@ -420,9 +422,11 @@ def _axis_parity(
         first_after = np.floor((hit_depth - origin[axis]) / pitch).astype(np.int64) + 1
         np.clip(first_after, 0, nw, out=first_after)
         counts += np.bincount((iu * nv + iv) * (nw + 1) + first_after, minlength=counts.size)
-    toggles = counts.reshape(nu, nv, nw + 1)
-    parity = (np.cumsum(toggles[:, :, :nw], axis=2) & 1).astype(np.int8)
-    valid_columns = (toggles.sum(axis=2) & 1) == 0
+    # Only parities matter, so uint8 sums that wrap modulo 256 are exact here.
+    toggles = counts.astype(np.uint8).reshape(nu, nv, nw + 1)
+    parity = np.cumsum(toggles[:, :, :nw], axis=2, dtype=np.uint8)
+    parity &= 1
+    valid_columns = (toggles.sum(axis=2, dtype=np.uint8) & 1) == 0
     return np.moveaxis(parity, 2, axis), valid_columns
 
 

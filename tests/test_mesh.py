@@ -1,0 +1,107 @@
+"""Mesh loading and validation: every bad input names its problem."""
+
+from __future__ import annotations
+
+import io
+
+import numpy as np
+import pytest
+import trimesh
+
+from vhks.errors import MeshError
+from vhks.mesh import SUPPORTED_FORMATS, MeshLimits, load_mesh, load_mesh_bytes
+
+
+def _export(mesh: trimesh.Trimesh, fmt: str) -> bytes:
+    data = mesh.export(file_type=fmt)
+    return data.encode() if isinstance(data, str) else data
+
+
+@pytest.mark.parametrize("fmt", SUPPORTED_FORMATS)
+def test_each_format_round_trips(box_mesh, fmt):
+    loaded = load_mesh_bytes(_export(box_mesh, fmt), fmt)
+    assert loaded.is_watertight
+    assert len(loaded.faces) == 12
+    np.testing.assert_allclose(loaded.volume, 60.0, rtol=1e-6)
+
+
+def test_load_from_path_uses_extension(tmp_path, box_mesh):
+    path = tmp_path / "box.PLY"
+    path.write_bytes(_export(box_mesh, "ply"))
+    assert len(load_mesh(path).faces) == 12
+
+
+def test_glb_scene_is_flattened_with_transforms():
+    scene = trimesh.Scene()
+    scene.add_geometry(trimesh.creation.box(extents=(1, 1, 1)))
+    scene.add_geometry(
+        trimesh.creation.box(extents=(1, 1, 1)),
+        transform=trimesh.transformations.translation_matrix((3, 0, 0)),
+    )
+    mesh = load_mesh_bytes(scene.export(file_type="glb"), "glb")
+    assert len(mesh.faces) == 24
+    np.testing.assert_allclose(mesh.bounds, [[-0.5, -0.5, -0.5], [3.5, 0.5, 0.5]], atol=1e-6)
+
+
+def test_obj_material_library_is_not_read(tmp_path, monkeypatch):
+    secret = tmp_path / "materials.mtl"
+    secret.write_text("newmtl leak\nKd 1 0 0\n")
+    obj = (
+        f"mtllib {secret}\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"
+    )
+    opened = []
+    real_open = open
+
+    def spy(file, *args, **kwargs):
+        opened.append(str(file))
+        return real_open(file, *args, **kwargs)
+
+    monkeypatch.setattr("builtins.open", spy)
+    mesh = load_mesh_bytes(obj.encode(), "obj")
+    assert len(mesh.faces) == 4
+    assert str(secret) not in opened
+
+
+@pytest.mark.parametrize(
+    ("data", "fmt", "message"),
+    [
+        (b"", "ply", "empty"),
+        (b"this is not a mesh", "ply", "cannot parse"),
+        (b"OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n", "off", "no faces"),
+        (b"OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 nan\n3 0 1 3\n", "off", "non-finite"),
+        (b"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "off", "degenerate"),
+        (b"solid x\nendsolid x\n", "step", "unsupported mesh format"),
+    ],
+)
+def test_bad_bytes_raise_named_error(data, fmt, message):
+    with pytest.raises(MeshError, match=message):
+        load_mesh_bytes(data, fmt)
+
+
+def test_bytes_without_format_are_refused(box_mesh):
+    with pytest.raises(MeshError, match="format name is required"):
+        load_mesh(_export(box_mesh, "ply"))
+
+
+def test_missing_file_and_missing_extension(tmp_path):
+    with pytest.raises(MeshError, match="no such file"):
+        load_mesh(tmp_path / "absent.ply")
+    with pytest.raises(MeshError, match="no extension"):
+        load_mesh(tmp_path / "noext")
+
+
+def test_caps_on_size_faces_and_vertices(box_mesh):
+    data = _export(box_mesh, "ply")
+    with pytest.raises(MeshError, match="more than the cap"):
+        load_mesh_bytes(data, "ply", MeshLimits(max_bytes=len(data) - 1))
+    with pytest.raises(MeshError, match="12 faces, more than the cap of 11"):
+        load_mesh_bytes(data, "ply", MeshLimits(max_faces=11))
+    with pytest.raises(MeshError, match="8 vertices, more than the cap of 7"):
+        load_mesh_bytes(data, "ply", MeshLimits(max_vertices=7))
+
+
+def test_stl_vertices_are_merged(box_mesh):
+    buffer = io.BytesIO(_export(box_mesh, "stl"))
+    mesh = load_mesh_bytes(buffer.getvalue(), "stl")
+    assert len(mesh.vertices) == 8
+    assert mesh.is_watertight

@@ -1,0 +1,135 @@
+"""Eigenpairs against the closed-form Neumann spectrum of a box, and the truncation rule."""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pytest
+import trimesh
+
+from vhks.errors import ConfigError
+from vhks.laplacian import neumann_laplacian
+from vhks.spectrum import (
+    eigenpairs,
+    heat_trace_tail,
+    relative_truncation_error,
+    truncated_spectrum,
+)
+from vhks.voxelize import voxelize
+
+
+def box_spectrum(a: int, b: int, c: int, pitch: float) -> np.ndarray:
+    """Eigenvalues of the discrete Neumann Laplacian on a x b x c voxels, ascending.
+
+    λ = (4/h²)[sin²(πl/2a) + sin²(πm/2b) + sin²(πn/2c)], 0 ≤ l < a, 0 ≤ m < b, 0 ≤ n < c.
+    """
+    axes = [np.sin(np.pi * np.arange(n) / (2 * n)) ** 2 for n in (a, b, c)]
+    total = axes[0][:, None, None] + axes[1][None, :, None] + axes[2][None, None, :]
+    return np.sort(4 * total.ravel() / pitch**2)
+
+
+def box_solid(a: int, b: int, c: int, pitch: float, supersampling: int = 1):
+    mesh = trimesh.creation.box(extents=(a * pitch, b * pitch, c * pitch))
+    mesh.apply_translation((0.123, -4.5, 7.0))
+    solid = voxelize(mesh, pitch=pitch, supersampling=supersampling)
+    assert solid.shape == (a, b, c)
+    return solid
+
+
+@pytest.mark.parametrize(
+    ("dims", "pitch", "solver", "k", "supersampling"),
+    [
+        ((5, 4, 3), 0.5, "dense", 60, 1),
+        ((12, 9, 7), 0.25, "cholmod", 40, 1),
+        ((12, 9, 7), 0.25, "superlu", 40, 1),
+        ((10, 8, 6), 2.0, "cholmod", 30, 3),
+    ],
+)
+def test_box_spectrum_matches_closed_form(dims, pitch, solver, k, supersampling):
+    solid = box_solid(*dims, pitch, supersampling)
+    values, _, used = eigenpairs(neumann_laplacian(solid), solid.mass, k, solver)
+    assert used == solver
+    expected = box_spectrum(*dims, pitch)[:k]
+    assert abs(values[0]) < 1e-10 / pitch**2
+    np.testing.assert_allclose(values[1:], expected[1:], rtol=1e-8)
+
+
+def test_eigenvectors_are_mass_orthonormal(blob_mesh):
+    solid = voxelize(blob_mesh, pitch=0.12, supersampling=3)
+    values, vectors, _ = eigenpairs(neumann_laplacian(solid), solid.mass, 20, "cholmod")
+    gram = vectors.T @ (solid.mass[:, None] * vectors)
+    np.testing.assert_allclose(gram, np.eye(20), atol=1e-8)
+    # the first is the constant 1 / sqrt(V)
+    np.testing.assert_allclose(np.abs(vectors[:, 0]), 1 / np.sqrt(solid.volume), rtol=1e-6)
+
+
+def test_solvers_agree_on_a_curved_solid(blob_mesh):
+    solid = voxelize(blob_mesh, pitch=0.15, supersampling=3)
+    laplacian = neumann_laplacian(solid)
+    dense = eigenpairs(laplacian, solid.mass, 25, "dense")[0]
+    for solver in ("cholmod", "superlu"):
+        np.testing.assert_allclose(
+            eigenpairs(laplacian, solid.mass, 25, solver)[0][1:], dense[1:], rtol=1e-8
+        )
+
+
+def test_adaptive_truncation_meets_tolerance_and_cuts_between_groups():
+    # A cube has eigenvalue groups of multiplicity 3 and 6: the cut must not split one.
+    solid = box_solid(8, 8, 8, 1.0)
+    laplacian = neumann_laplacian(solid)
+    t_min = 2.0
+    spectrum = truncated_spectrum(laplacian, solid.mass, t_min=t_min, tol=0.01, k_max=150)
+    exact = box_spectrum(8, 8, 8, 1.0)
+    k = spectrum.k
+    assert spectrum.truncation_error <= 0.01
+    assert spectrum.truncation_error == pytest.approx(
+        relative_truncation_error(spectrum.eigenvalues, t_min)
+    )
+    assert exact[k] - exact[k - 1] > 1e-6 * exact[k]
+    # the smallest count meeting the rule at a group boundary
+    kept = np.cumsum(np.exp(-exact * t_min))
+    smaller = [
+        c
+        for c in range(1, k)
+        if heat_trace_tail(exact[:c], t_min) <= 0.01 * kept[c - 1]
+        and exact[c] - exact[c - 1] > 1e-6 * exact[c]
+    ]
+    assert smaller == []
+
+
+def test_truncation_estimate_tracks_the_true_tail():
+    # On a box the whole spectrum is known: compare the estimate to the exact tail.
+    exact = box_spectrum(20, 16, 12, 1.0)
+    t = 3.0
+    for k in (40, 80, 160):
+        true_tail = np.exp(-exact[k:] * t).sum()
+        estimate = heat_trace_tail(exact[:k], t)
+        assert true_tail <= estimate <= 4 * true_tail
+
+
+def test_forced_k_is_exact_and_cap_is_respected(blob_mesh):
+    solid = voxelize(blob_mesh, pitch=0.1, supersampling=1)
+    laplacian = neumann_laplacian(solid)
+    assert truncated_spectrum(laplacian, solid.mass, t_min=1e-4, k=17).k == 17
+    capped = truncated_spectrum(laplacian, solid.mass, t_min=1e-4, k_max=30)
+    assert capped.k <= 30
+    assert capped.truncation_error > 0.01  # too few pairs for so small a time: reported
+
+
+def test_bad_requests_are_config_errors(blob_mesh):
+    solid = voxelize(blob_mesh, pitch=0.3, supersampling=1)
+    laplacian = neumann_laplacian(solid)
+    with pytest.raises(ConfigError):
+        eigenpairs(laplacian, solid.mass, solid.n_voxels + 1)
+    with pytest.raises(ConfigError):
+        eigenpairs(laplacian, solid.mass, 5, "magic")
+    with pytest.raises(ConfigError):
+        truncated_spectrum(laplacian, solid.mass, t_min=1.0, tol=0)
+
+
+def test_box_groups_are_what_the_closed_form_says():
+    # sanity of the reference itself: multiplicities of a cube's first levels
+    values = box_spectrum(6, 6, 6, 1.0)
+    levels = [len(list(g)) for _, g in itertools.groupby(np.round(values[:10], 10))]
+    assert levels[:3] == [1, 3, 3]

@@ -9,10 +9,11 @@ import sys
 import numpy as np
 import pytest
 
-from conftest import make_blob
 from vhks import DescribeConfig, describe
 from vhks.cli import main
 from vhks.errors import ConfigError
+
+from conftest import make_blob
 
 
 @pytest.fixture

@@ -6,13 +6,14 @@ import numpy as np
 import pytest
 import trimesh
 
-from conftest import rotate_90
 from vhks.describe import DescribeConfig, describe
 from vhks.errors import ConfigError
 from vhks.laplacian import neumann_laplacian
 from vhks.signatures import TimeUnit, heat_kernel_diagonal, shapedna, si_vhks, vhks
 from vhks.spectrum import Spectrum, truncated_spectrum
 from vhks.voxelize import voxelize
+
+from conftest import rotate_90
 
 FAST = {"target_voxels": 2500, "k_max": 80}
 

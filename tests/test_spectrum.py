@@ -57,7 +57,7 @@ def test_box_spectrum_matches_closed_form(dims, pitch, solver, k, supersampling)
 
 def test_eigenvectors_are_mass_orthonormal(blob_mesh):
     solid = voxelize(blob_mesh, pitch=0.12, supersampling=3)
-    values, vectors, _ = eigenpairs(neumann_laplacian(solid), solid.mass, 20, "cholmod")
+    _, vectors, _ = eigenpairs(neumann_laplacian(solid), solid.mass, 20, "cholmod")
     gram = vectors.T @ (solid.mass[:, None] * vectors)
     np.testing.assert_allclose(gram, np.eye(20), atol=1e-8)
     # the first is the constant 1 / sqrt(V)

@@ -6,9 +6,10 @@ import numpy as np
 import pytest
 import trimesh
 
-from conftest import make_blob, rotate_90
 from vhks.errors import ConfigError, MeshError
 from vhks.voxelize import voxelize
+
+from conftest import make_blob, rotate_90
 
 
 @pytest.mark.parametrize("supersampling", [1, 3])

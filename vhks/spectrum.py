@@ -283,9 +283,10 @@ def initial_count(volume: float, area: float | None, t_min: float, tol: float) -
     """First guess of the eigenpair count, from Weyl's law for the Neumann problem.
 
     N(λ) ≈ V λ^(3/2) / (6π²) + A λ / (16π) at λ = Q⁻¹(3/2, tol) / t_min, where the
-    fitted tail of :func:`heat_trace_tail` is near ``tol``; scaled by 1.35, since
-    the two-term law undercounts voxel spectra by about a quarter (measured on
-    24 TOSCA and SHREC'07 solids at 1e4 voxels: the kept count was 69-100).
+    fitted tail of :func:`heat_trace_tail` is near ``tol``; scaled by 1.15, since
+    the two-term law undercounts voxel spectra (measured on 24 TOSCA and SHREC'07
+    solids at 1e4 voxels: the kept count was 69-100, 1.1-1.3x the law's), and
+    a second, larger solve is the fallback when the guess falls short.
 
     Parameters
     ----------
@@ -305,7 +306,7 @@ def initial_count(volume: float, area: float | None, t_min: float, tol: float) -
     """
     lam = float(special.gammainccinv(1.5, tol)) / t_min
     count = volume * lam**1.5 / (6 * math.pi**2) + (area or 0.0) * lam / (16 * math.pi)
-    return int(1.35 * count) + 4
+    return int(1.15 * count) + 4
 
 
 def _grown_count(values: np.ndarray, t_min: float, tol: float) -> int:

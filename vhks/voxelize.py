@@ -29,7 +29,8 @@ Cells
 The solid is described on cells of edge ``pitch``; each cell is split into
 ``supersampling``³ fine voxels. A cell's ``fill`` is the fraction of its fine
 voxels inside, and the ``conductance`` between two face-adjacent cells is the
-fraction of their shared face crossed by inside fine-voxel pairs. This is a
+fraction of their shared face crossed by inside fine-voxel pairs, but at least
+the harmonic mean of the two fills (see :func:`_aggregate`). This is a
 cut-cell finite-volume description: thin parts keep their mass and
 connectivity, and the heat kernel converges much faster with resolution than
 on binary voxels. With ``supersampling=1`` it is exactly the paper's binary
@@ -319,6 +320,13 @@ def _aggregate(
         link_keys.append(a[both] * len(cells) + b[both])
     keys, counts = np.unique(np.concatenate(link_keys), return_counts=True)
     links = np.stack(np.divmod(keys, len(cells)), axis=1)
+    # Fine sampling misses necks thinner than a fine voxel and would trap heat
+    # in the tips beyond them (ear and finger tips: 10x the heat kernel of a
+    # 1e5-voxel reference). The harmonic mean of the two fills, the face
+    # coefficient of a diffusion whose conductivity is the fill, bounds the
+    # conductance from below.
+    fill_i, fill_j = fill[links[:, 0]], fill[links[:, 1]]
+    conductance = np.maximum(counts / r**2, 2 * fill_i * fill_j / (fill_i + fill_j))
     voxels = np.stack(np.unravel_index(cells, shape), axis=1).astype(np.int32)
     return Solid(
         voxels=voxels,
@@ -327,7 +335,7 @@ def _aggregate(
         pitch=pitch,
         fill=fill,
         links=links,
-        conductance=counts / r**2,
+        conductance=conductance,
         supersampling=r,
     )
 

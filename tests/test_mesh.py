@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import io
+import json
+import struct
 
 import numpy as np
 import pytest
@@ -105,3 +107,45 @@ def test_stl_vertices_are_merged(box_mesh):
     mesh = load_mesh_bytes(buffer.getvalue(), "stl")
     assert len(mesh.vertices) == 8
     assert mesh.is_watertight
+
+
+def _glb_with_external_buffer(uri: str, byte_length: int) -> bytes:
+    gltf = {
+        "asset": {"version": "2.0"},
+        "buffers": [{"uri": uri, "byteLength": byte_length}],
+        "bufferViews": [
+            {"buffer": 0, "byteOffset": 0, "byteLength": 36},
+            {"buffer": 0, "byteOffset": 36, "byteLength": 6},
+        ],
+        "accessors": [
+            {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+             "max": [1, 1, 0], "min": [0, 0, 0]},
+            {"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"},
+        ],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+        "nodes": [{"mesh": 0}],
+        "scenes": [{"nodes": [0]}],
+        "scene": 0,
+    }
+    text = json.dumps(gltf).encode()
+    text += b" " * (-len(text) % 4)
+    chunk = struct.pack("<I4s", len(text), b"JSON") + text
+    return struct.pack("<4sII", b"glTF", 2, 12 + len(chunk)) + chunk
+
+
+def test_glb_external_buffer_is_not_read(tmp_path, monkeypatch):
+    payload = np.array([0, 0, 0, 1, 0, 0, 0, 1, 0], dtype=np.float32).tobytes()
+    payload += np.array([0, 1, 2], dtype=np.uint16).tobytes() + b"\0\0"
+    secret = tmp_path / "secret.bin"
+    secret.write_bytes(payload)
+    opened = []
+    real_open = open
+
+    def spy(file, *args, **kwargs):
+        opened.append(str(file))
+        return real_open(file, *args, **kwargs)
+
+    monkeypatch.setattr("builtins.open", spy)
+    with pytest.raises(MeshError):
+        load_mesh_bytes(_glb_with_external_buffer(str(secret), len(payload)), "glb")
+    assert str(secret) not in opened

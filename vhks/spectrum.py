@@ -85,7 +85,11 @@ class Spectrum:
 
 
 def eigenpairs(
-    laplacian: sp.sparray, mass: np.ndarray, k: int, solver: str = "auto"
+    laplacian: sp.sparray,
+    mass: np.ndarray,
+    k: int,
+    solver: str = "auto",
+    guard: int | None = None,
 ) -> tuple[np.ndarray, np.ndarray, str]:
     """The ``k`` smallest eigenpairs of the symmetric Laplacian.
 
@@ -99,6 +103,10 @@ def eigenpairs(
         Number of pairs, 1 ≤ k ≤ N.
     solver : str
         One of :data:`SOLVERS`.
+    guard : int, optional
+        Extra pairs computed by Lanczos and dropped, so that a repeated
+        eigenvalue at the edge is complete (Lanczos finds its copies late);
+        default 4 + k // 20.
 
     Returns
     -------
@@ -121,9 +129,8 @@ def eigenpairs(
     if solver == "dense":
         values, vectors = scipy.linalg.eigh(laplacian.toarray(), subset_by_index=(0, k - 1))
     else:
-        # Lanczos finds the copies of a repeated eigenvalue late; guard pairs
-        # beyond k keep a group at the edge complete.
-        values, vectors = _shift_invert(laplacian, min(n - 2, k + 4 + k // 20), solver)
+        extra = 4 + k // 20 if guard is None else guard
+        values, vectors = _shift_invert(laplacian, min(n - 2, k + extra), solver)
     order = np.argsort(values)[:k]
     values = values[order]
     # The null space (one constant per component) is exact; round-off leaves
@@ -263,7 +270,9 @@ def truncated_spectrum(
     limit = min(k_max + 1, n)  # one guard pair beyond the cap to see the gap
     count = min(limit, initial_count(float(mass.sum()), boundary_area, t_min, tol))
     while True:
-        values, vectors, used = eigenpairs(laplacian, mass, count, solver)
+        # The cut lands on a gap of the computed pairs, so two guard pairs
+        # suffice to see a repeated group at the edge.
+        values, vectors, used = eigenpairs(laplacian, mass, count, solver, guard=2)
         keep = _adaptive_cut(values, t_min, tol, k_max)
         if keep is not None or count >= limit:
             break

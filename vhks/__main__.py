@@ -1,0 +1,7 @@
+"""``python -m vhks`` runs the command line."""
+
+import sys
+
+from vhks.cli import main
+
+sys.exit(main())

@@ -59,8 +59,7 @@ def resample(description: Description, points: np.ndarray) -> np.ndarray:
     grid[tuple(description.voxels.T)] = description.descriptor
     # outside cells take their nearest inside cell's value, so the boundary
     # is interpolated from inside values only
-    nearest = ndimage.distance_transform_edt(~occupied, return_distances=False,
-                                             return_indices=True)
+    nearest = ndimage.distance_transform_edt(~occupied, return_distances=False, return_indices=True)
     grid = grid[tuple(nearest)]
     axes = [description.origin[a] + np.arange(shape[a]) * description.pitch for a in range(3)]
     return RegularGridInterpolator(axes, grid, bounds_error=False, fill_value=None)(points)
@@ -101,10 +100,13 @@ def timing_table(meshes: dict[str, trimesh.Trimesh], config: DescribeConfig) -> 
     ]
     for stage in stages:
         values = np.array([r[2].timings[stage] for r in rows])
-        lines.append(f"| {stage} | {np.median(values):.3f} | {values.min():.3f} | "
-                     f"{values.max():.3f} |")
-    lines.append(f"| **end to end** (describe, mesh in memory) | **{np.median(totals):.3f}** | "
-                 f"{totals.min():.3f} | {totals.max():.3f} |")
+        lines.append(
+            f"| {stage} | {np.median(values):.3f} | {values.min():.3f} | {values.max():.3f} |"
+        )
+    lines.append(
+        f"| **end to end** (describe, mesh in memory) | **{np.median(totals):.3f}** | "
+        f"{totals.min():.3f} | {totals.max():.3f} |"
+    )
     counts = np.array([len(r[2].eigenvalues) for r in rows])
     cells = np.array([r[2].n_voxels for r in rows])
     errors = np.array([r[2].truncation_error for r in rows])
@@ -188,8 +190,12 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--data", default=os.environ.get("VHKS_DATA", "../shared/data/meshes"))
     parser.add_argument("--out", help="also write the tables to this markdown file")
-    parser.add_argument("--reference-shapes", type=int, default=len(REFERENCE_SHAPES),
-                        help="how many reference shapes to use (each costs ~2 minutes)")
+    parser.add_argument(
+        "--reference-shapes",
+        type=int,
+        default=len(REFERENCE_SHAPES),
+        help="how many reference shapes to use (each costs ~2 minutes)",
+    )
     parser.add_argument("--limit", type=int, help="time at most this many TOSCA meshes")
     args = parser.parse_args(argv)
     default = DescribeConfig()

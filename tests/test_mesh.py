@@ -118,8 +118,14 @@ def _glb_with_external_buffer(uri: str, byte_length: int) -> bytes:
             {"buffer": 0, "byteOffset": 36, "byteLength": 6},
         ],
         "accessors": [
-            {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
-             "max": [1, 1, 0], "min": [0, 0, 0]},
+            {
+                "bufferView": 0,
+                "componentType": 5126,
+                "count": 3,
+                "type": "VEC3",
+                "max": [1, 1, 0],
+                "min": [0, 0, 0],
+            },
             {"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"},
         ],
         "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],

@@ -138,3 +138,25 @@ def test_a_solid_too_thin_for_the_grid_is_an_error():
 def test_bad_settings_are_config_errors(kwargs):
     with pytest.raises(ConfigError):
         voxelize(make_blob(2), **kwargs)
+
+
+def test_surface_sampling_equals_the_dense_fine_grid(blob_mesh):
+    from vhks.voxelize import cut_cells, grid_for_bounds, rasterize
+
+    r, pitch = 3, 0.2
+    origin, shape = grid_for_bounds(np.asarray(blob_mesh.bounds), pitch)
+    solid = cut_cells(blob_mesh, origin, shape, pitch, r)
+    fine = rasterize(
+        blob_mesh, origin - (r - 1) / 2 * pitch / r, tuple(3 * s for s in shape), pitch / r
+    )
+    blocks = fine.reshape(shape[0], r, shape[1], r, shape[2], r).sum(axis=(1, 3, 5)) / r**3
+    np.testing.assert_array_equal(np.argwhere(blocks > 0), solid.voxels)
+    np.testing.assert_array_equal(blocks[blocks > 0], solid.fill)
+    # conductance: inside fine pairs across each face, over r²
+    along_x = (
+        (fine[r - 1 : -1 : r] & fine[r::r])
+        .reshape(shape[0] - 1, shape[1], r, shape[2], r)
+        .sum(axis=(2, 4))
+    )
+    x_links = solid.links[solid.voxels[solid.links[:, 1], 0] != solid.voxels[solid.links[:, 0], 0]]
+    assert len(x_links) == np.count_nonzero(along_x)

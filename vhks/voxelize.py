@@ -184,21 +184,13 @@ def voxelize(
             raise ConfigError(f"target_voxels must be at least 1, got {target_voxels}")
         pitch = volume_normalized_pitch(mesh, target_voxels)
     origin, shape = grid_for_bounds(np.asarray(mesh.bounds), pitch)
-    r = supersampling
-    fine_shape = (shape[0] * r, shape[1] * r, shape[2] * r)
-    if math.prod(fine_shape) > _MAX_FINE_VOXELS:
+    if math.prod(shape) * supersampling**3 > _MAX_FINE_VOXELS:
         raise ConfigError(
-            f"pitch {pitch:g} with supersampling {r} needs a grid of {fine_shape} voxels, "
-            "too large: use a larger pitch or fewer target voxels"
+            f"pitch {pitch:g} with supersampling {supersampling} needs a grid of {shape} "
+            f"cells of {supersampling}^3 voxels, too large: use a larger pitch or fewer "
+            "target voxels"
         )
-    fine_origin = origin - (r - 1) / 2 * (pitch / r)
-    inside = rasterize(mesh, fine_origin, fine_shape, pitch / r)
-    if not inside.any():
-        raise MeshError(
-            "the mesh encloses no volume at this resolution (is it an open surface, "
-            "or thinner than one voxel?)"
-        )
-    solid = _aggregate(inside, r, origin, shape, pitch)
+    solid = cut_cells(mesh, origin, shape, pitch, supersampling)
     return keep_components(solid, min_component_fraction)
 
 
@@ -297,39 +289,69 @@ def rasterize(
     return (inside_votes > valid_votes) | tie
 
 
-def _aggregate(
-    inside: np.ndarray, r: int, origin: np.ndarray, shape: tuple[int, int, int], pitch: float
+def cut_cells(
+    mesh: trimesh.Trimesh,
+    origin: np.ndarray,
+    shape: tuple[int, int, int],
+    pitch: float,
+    supersampling: int,
 ) -> Solid:
-    """Cells of r³ fine voxels: fill fractions and face conductances."""
-    fine_index = np.argwhere(inside)
-    cell_of_fine = np.ravel_multi_index((fine_index // r).T, shape)
-    cells, cell_id = np.unique(cell_of_fine, return_inverse=True)
-    fill = np.bincount(cell_id, minlength=len(cells)) / r**3
-    fine_id = np.full(inside.shape, -1, dtype=np.int64)
-    fine_id[inside] = cell_id
-    link_keys = []
-    for axis in range(3):
-        # Fine pairs across a cell face: between fine layers r·m − 1 and r·m.
-        lower = [slice(None)] * 3
-        upper = [slice(None)] * 3
-        lower[axis] = slice(r - 1, inside.shape[axis] - 1, r)
-        upper[axis] = slice(r, inside.shape[axis], r)
-        a = fine_id[tuple(lower)]
-        b = fine_id[tuple(upper)]
-        both = (a >= 0) & (b >= 0)
-        link_keys.append(a[both] * len(cells) + b[both])
-    keys, counts = np.unique(np.concatenate(link_keys), return_counts=True)
-    links = np.stack(np.divmod(keys, len(cells)), axis=1)
-    # Fine sampling misses necks thinner than a fine voxel and would trap heat
-    # in the tips beyond them (ear and finger tips: 10x the heat kernel of a
-    # 1e5-voxel reference). The harmonic mean of the two fills, the face
-    # coefficient of a diffusion whose conductivity is the fill, bounds the
-    # conductance from below.
-    fill_i, fill_j = fill[links[:, 0]], fill[links[:, 1]]
-    conductance = np.maximum(counts / r**2, 2 * fill_i * fill_j / (fill_i + fill_j))
-    voxels = np.stack(np.unravel_index(cells, shape), axis=1).astype(np.int32)
+    """Cells of ``supersampling``³ fine voxels: fill fractions and face conductances.
+
+    Only the cells that a triangle's bounding box touches are sampled finely; any
+    other cell lies wholly inside or wholly outside, which its centre tells. The
+    cost therefore grows with the surface, not with the bounding box.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+        The surface.
+    origin, shape, pitch
+        The cell grid (see :func:`grid_for_bounds`).
+    supersampling : int
+        Fine voxels per cell edge, r.
+
+    Returns
+    -------
+    Solid
+        All cells holding part of the solid (components not yet filtered).
+
+    Raises
+    ------
+    MeshError
+        If no cell holds any of the solid.
+    """
+    r = supersampling
+    triangles = np.asarray(mesh.vertices, dtype=np.float64)[np.asarray(mesh.faces)]
+    centre_inside = rasterize(mesh, origin, shape, pitch)
+    surface = _surface_cells(triangles, origin, shape, pitch) if r > 1 else np.zeros(shape, bool)
+    surface_index = np.argwhere(surface)
+    offsets = np.stack(np.unravel_index(np.arange(r**3), (r, r, r)), axis=1)
+    fine_points = (surface_index[:, None, :] * r + offsets[None]).reshape(-1, 3)
+    fine_origin = origin - (r - 1) / 2 * (pitch / r)
+    fine_shape = (shape[0] * r, shape[1] * r, shape[2] * r)
+    fine_inside = _inside_at(triangles, fine_points, fine_origin, fine_shape, pitch / r)
+    surface_blocks = fine_inside.reshape(-1, r, r, r)
+
+    whole = centre_inside & ~surface
+    partial = np.zeros(shape, dtype=bool)
+    partial[tuple(surface_index.T)] = surface_blocks.any(axis=(1, 2, 3))
+    occupied = whole | partial
+    if not occupied.any():
+        raise MeshError(
+            "the mesh encloses no volume at this resolution (is it an open surface, "
+            "or thinner than one voxel?)"
+        )
+    voxels = np.argwhere(occupied)
+    cell_id = np.full(shape, -1, dtype=np.int64)
+    cell_id[occupied] = np.arange(len(voxels))
+    blocks = np.ones((len(voxels), r, r, r), dtype=bool)
+    keep_surface = surface_blocks.any(axis=(1, 2, 3))
+    blocks[cell_id[tuple(surface_index[keep_surface].T)]] = surface_blocks[keep_surface]
+    fill = blocks.sum(axis=(1, 2, 3)) / r**3
+    links, conductance = _cell_links(occupied, cell_id, blocks, fill)
     return Solid(
-        voxels=voxels,
+        voxels=voxels.astype(np.int32),
         shape=shape,
         origin=origin,
         pitch=pitch,
@@ -338,6 +360,65 @@ def _aggregate(
         conductance=conductance,
         supersampling=r,
     )
+
+
+def _cell_links(
+    occupied: np.ndarray, cell_id: np.ndarray, blocks: np.ndarray, fill: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Face-adjacent cell pairs with inside fine-voxel pairs across the face."""
+    r = blocks.shape[1]
+    links, conductance = [], []
+    for axis in range(3):
+        lower = [slice(None)] * 3
+        upper = [slice(None)] * 3
+        lower[axis] = slice(0, -1)
+        upper[axis] = slice(1, None)
+        both = occupied[tuple(lower)] & occupied[tuple(upper)]
+        a = cell_id[tuple(lower)][both]
+        b = cell_id[tuple(upper)][both]
+        # last fine layer of the lower cell against the first of the upper one
+        crossing = blocks[a].take(r - 1, axis=axis + 1) & blocks[b].take(0, axis=axis + 1)
+        count = crossing.sum(axis=(1, 2))
+        linked = count > 0
+        a, b, count = a[linked], b[linked], count[linked]
+        # Fine sampling misses necks thinner than a fine voxel and would trap
+        # heat in the tips beyond them (ear and finger tips: 10x the heat
+        # kernel of a 1e5-voxel reference). The harmonic mean of the two
+        # fills, the face coefficient of a diffusion whose conductivity is the
+        # fill, bounds the conductance from below.
+        harmonic = 2 * fill[a] * fill[b] / (fill[a] + fill[b])
+        links.append(np.stack([a, b], axis=1))
+        conductance.append(np.maximum(count / r**2, harmonic))
+    return np.concatenate(links), np.concatenate(conductance)
+
+
+def _surface_cells(
+    triangles: np.ndarray, origin: np.ndarray, shape: tuple[int, int, int], pitch: float
+) -> np.ndarray:
+    """Cells that some triangle's bounding box overlaps, as a boolean grid."""
+    # cell i spans [origin + (i - 1/2) h, origin + (i + 1/2) h)
+    lo = np.floor((triangles.min(axis=1) - origin) / pitch + 0.5).astype(np.int64)
+    hi = np.floor((triangles.max(axis=1) - origin) / pitch + 0.5).astype(np.int64)
+    lo = np.clip(lo, 0, np.array(shape) - 1)
+    hi = np.clip(hi, 0, np.array(shape) - 1)
+    spans = hi - lo + 1
+    n_cells = spans.prod(axis=1)
+    surface = np.zeros(math.prod(shape), dtype=bool)
+    for chunk in _chunk_slices(n_cells, _MAX_CANDIDATES):
+        counts = n_cells[chunk]
+        tri = np.repeat(np.arange(len(counts)), counts)
+        local = np.arange(len(tri)) - np.repeat(np.cumsum(counts) - counts, counts)
+        span = spans[chunk][tri]
+        index = lo[chunk][tri] + np.stack(
+            [
+                local // (span[:, 1] * span[:, 2]),
+                (local // span[:, 2]) % span[:, 1],
+                local % span[:, 2],
+            ],
+            axis=1,
+        )
+        surface[np.ravel_multi_index(index.T, shape)] = True
+    return surface.reshape(shape)
 
 
 def keep_components(solid: Solid, min_component_fraction: float = 0.01) -> Solid:
@@ -387,14 +468,14 @@ def keep_components(solid: Solid, min_component_fraction: float = 0.01) -> Solid
     )
 
 
-def _axis_parity(
+def _crossing_keys(
     triangles: np.ndarray,
     origin: np.ndarray,
     shape: tuple[int, int, int],
     pitch: float,
     axis: int,
-) -> tuple[np.ndarray, np.ndarray]:
-    """Inside parity of every voxel centre for rays along one axis.
+) -> np.ndarray:
+    """Crossings of the grid columns along one axis, as flat toggle indices.
 
     Parameters
     ----------
@@ -407,10 +488,10 @@ def _axis_parity(
 
     Returns
     -------
-    parity : np.ndarray of int8, shape ``shape``
-        1 where an odd number of crossings lie before the voxel centre.
-    valid_columns : np.ndarray of bool, shape ``shape`` without ``axis``
-        False for columns crossed an odd number of times.
+    np.ndarray of int64, shape (H,)
+        For each crossing, ``column * (nw + 1) + w``, where ``column = iu * nv + iv``
+        indexes the other two axes in order and w is the first voxel beyond the
+        crossing along the ray (0 … nw): the crossing toggles voxels w … nw − 1.
     """
     u_axis, v_axis = (a for a in range(3) if a != axis)
     nu, nv, nw = shape[u_axis], shape[v_axis], shape[axis]
@@ -421,21 +502,87 @@ def _axis_parity(
     hi = np.minimum(np.floor(plane.max(axis=1)).astype(np.int64), [nu - 1, nv - 1])
     spans = np.clip(hi - lo + 1, 0, None)
     n_columns = spans[:, 0] * spans[:, 1]
-    counts = np.zeros(nu * nv * (nw + 1), dtype=np.int64)
+    keys = []
     for chunk in _chunk_slices(n_columns, _MAX_CANDIDATES):
         iu, iv, hit_depth = _column_crossings(
             plane[chunk], depth[chunk], lo[chunk], spans[chunk], n_columns[chunk]
         )
-        # A crossing at depth d toggles every voxel centre beyond it.
         first_after = np.floor((hit_depth - origin[axis]) / pitch).astype(np.int64) + 1
         np.clip(first_after, 0, nw, out=first_after)
-        counts += np.bincount((iu * nv + iv) * (nw + 1) + first_after, minlength=counts.size)
+        keys.append((iu * nv + iv) * (nw + 1) + first_after)
+    return np.concatenate(keys) if keys else np.zeros(0, dtype=np.int64)
+
+
+def _axis_parity(
+    triangles: np.ndarray,
+    origin: np.ndarray,
+    shape: tuple[int, int, int],
+    pitch: float,
+    axis: int,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Inside parity of every voxel centre for rays along one axis.
+
+    Returns
+    -------
+    parity : np.ndarray of uint8, shape ``shape``
+        1 where an odd number of crossings lie before the voxel centre.
+    valid_columns : np.ndarray of bool, shape ``shape`` without ``axis``
+        False for columns crossed an odd number of times.
+    """
+    u_axis, v_axis = (a for a in range(3) if a != axis)
+    nu, nv, nw = shape[u_axis], shape[v_axis], shape[axis]
+    keys = _crossing_keys(triangles, origin, shape, pitch, axis)
+    counts = np.bincount(keys, minlength=nu * nv * (nw + 1))
     # Only parities matter, so uint8 sums that wrap modulo 256 are exact here.
     toggles = counts.astype(np.uint8).reshape(nu, nv, nw + 1)
     parity = np.cumsum(toggles[:, :, :nw], axis=2, dtype=np.uint8)
     parity &= 1
     valid_columns = (toggles.sum(axis=2, dtype=np.uint8) & 1) == 0
     return np.moveaxis(parity, 2, axis), valid_columns
+
+
+def _inside_at(
+    triangles: np.ndarray,
+    points: np.ndarray,
+    origin: np.ndarray,
+    shape: tuple[int, int, int],
+    pitch: float,
+) -> np.ndarray:
+    """The inside test of :func:`rasterize` at some voxels of a grid only.
+
+    Parameters
+    ----------
+    triangles : np.ndarray, shape (M, 3, 3)
+        Triangle corners, mesh units.
+    points : np.ndarray of int, shape (P, 3)
+        Grid indices of the voxels to test.
+    origin, shape, pitch
+        The grid.
+
+    Returns
+    -------
+    np.ndarray of bool, shape (P,)
+        Same answers as ``rasterize(...)[tuple(points.T)]``.
+    """
+    inside_votes = np.zeros(len(points), dtype=np.uint8)
+    valid_votes = np.zeros(len(points), dtype=np.uint8)
+    raw_inside = np.zeros(len(points), dtype=np.uint8)
+    for axis in range(3):
+        u_axis, v_axis = (a for a in range(3) if a != axis)
+        nv, nw = shape[v_axis], shape[axis]
+        keys = np.sort(_crossing_keys(triangles, origin, shape, pitch, axis))
+        column = (points[:, u_axis] * nv + points[:, v_axis]) * (nw + 1)
+        start = np.searchsorted(keys, column, side="left")
+        before = np.searchsorted(keys, column + points[:, axis], side="right") - start
+        total = np.searchsorted(keys, column + nw, side="right") - start
+        parity = (before & 1).astype(np.uint8)
+        valid = ((total & 1) == 0).astype(np.uint8)
+        raw_inside += parity
+        inside_votes += parity * valid
+        valid_votes += valid
+    inside_votes *= 2
+    tie = (inside_votes == valid_votes) & (raw_inside >= 2)
+    return (inside_votes > valid_votes) | tie
 
 
 def _chunk_slices(weights: np.ndarray, budget: int) -> list[slice]:

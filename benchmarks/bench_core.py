@@ -82,7 +82,7 @@ def timed(mesh, config: DescribeConfig) -> tuple[Description, float]:
     return description, time.perf_counter() - start
 
 
-def timing_table(meshes: dict[str, trimesh.Trimesh], config: DescribeConfig) -> list[str]:
+def timing_table(meshes: dict[str, trimesh.Trimesh | Path], config: DescribeConfig) -> list[str]:
     rows = []
     for name, mesh in meshes.items():
         description, total = timed(mesh, config)
@@ -206,8 +206,9 @@ def main(argv: list[str] | None = None) -> int:
         lines.append(f"(no mesh data at {args.data}: real-mesh benchmarks skipped)")
     else:
         files = sorted(tosca.glob("*/*.ply"))[: args.limit]
+        # timed from the file: parsing is part of end to end
+        lines += timing_table({f"{p.parent.name}/{p.stem}": p for p in files}, default)
         meshes = {f"{p.parent.name}/{p.stem}": load_mesh(p) for p in files}
-        lines += timing_table(meshes, default)
         chosen = {n: meshes[n] for n in REFERENCE_SHAPES[: args.reference_shapes] if n in meshes}
         if chosen:
             lines += accuracy_table(chosen, default)

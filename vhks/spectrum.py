@@ -268,7 +268,7 @@ def truncated_spectrum(
     if k_max < 1:
         raise ConfigError(f"k_max must be at least 1, got {k_max}")
     limit = min(k_max + 1, n)  # one guard pair beyond the cap to see the gap
-    count = min(limit, initial_count(float(mass.sum()), boundary_area, t_min, tol))
+    count = _near_limit(initial_count(float(mass.sum()), boundary_area, t_min, tol), limit)
     while True:
         # The cut lands on a gap of the computed pairs, so two guard pairs
         # suffice to see a repeated group at the edge.
@@ -276,12 +276,21 @@ def truncated_spectrum(
         keep = _adaptive_cut(values, t_min, tol, k_max)
         if keep is not None or count >= limit:
             break
-        count = min(limit, _grown_count(values, t_min, tol))
+        count = _near_limit(_grown_count(values, t_min, tol), limit)
     if keep is None:
         keep = _last_gap(values, min(k_max, n))
     logger.debug("kept %d of %d computed eigenpairs", keep, count)
     values, vectors = values[:keep], vectors[:, :keep]
     return Spectrum(values, vectors, _error(values, t_min), used, mass)
+
+
+def _near_limit(count: int, limit: int) -> int:
+    """The count to compute, rounded up to the limit when close to it.
+
+    A solve for 80 % of the limit followed by one for all of it costs more than
+    the second alone.
+    """
+    return limit if count > 0.8 * limit else count
 
 
 def _error(values: np.ndarray, t_min: float) -> float:

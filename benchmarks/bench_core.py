@@ -104,7 +104,7 @@ def timing_table(meshes: dict[str, trimesh.Trimesh | Path], config: DescribeConf
             f"| {stage} | {np.median(values):.3f} | {values.min():.3f} | {values.max():.3f} |"
         )
     lines.append(
-        f"| **end to end** (describe, mesh in memory) | **{np.median(totals):.3f}** | "
+        f"| **end to end** | **{np.median(totals):.3f}** | "
         f"{totals.min():.3f} | {totals.max():.3f} |"
     )
     counts = np.array([len(r[2].eigenvalues) for r in rows])

@@ -276,7 +276,9 @@ def truncated_spectrum(
         keep = _adaptive_cut(values, t_min, tol, k_max)
         if keep is not None or count >= limit:
             break
-        count = _near_limit(_grown_count(values, t_min, tol), limit)
+        # grow at least a little: a count that meets the rule only inside a
+        # repeated group must not be asked for again
+        count = _near_limit(max(_grown_count(values, t_min, tol), count + 16), limit)
     if keep is None:
         keep = _last_gap(values, min(k_max, n))
     logger.debug("kept %d of %d computed eigenpairs", keep, count)

@@ -1,10 +1,11 @@
-"""Command line: ``vhks describe MESH ...``."""
+"""Command line: ``vhks describe MESH ...`` and ``vhks benchmark ...``."""
 
 from __future__ import annotations
 
 import argparse
 import json
 import logging
+import os
 import sys
 from collections.abc import Sequence
 
@@ -24,6 +25,14 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"vhks {__version__}")
     parser.add_argument("-v", "--verbose", action="store_true", help="log progress")
     commands = parser.add_subparsers(dest="command", required=True)
+    _add_benchmark(
+        commands.add_parser(
+            "benchmark",
+            help="SHREC'10-style retrieval benchmark with mAP tables",
+            description="Describe the null shapes and their transformed queries (cached), "
+            "rank the queries against the nulls and print mAP by transformation and strength.",
+        )
+    )
     _add_describe(
         commands.add_parser(
             "describe",
@@ -84,6 +93,60 @@ def _add_describe(sub: argparse.ArgumentParser) -> None:
     sub.add_argument("--json", action="store_true", help="print the summary as JSON")
 
 
+def _add_benchmark(sub: argparse.ArgumentParser) -> None:
+    from vhks.evaluation.benchmark import METHODS
+    from vhks.evaluation.transformations import TRANSFORMATIONS
+
+    sub.add_argument(
+        "--data",
+        default=os.environ.get("VHKS_DATA", "../shared/data/meshes"),
+        help="data folder with tosca_5k/ and sumner/ (default $VHKS_DATA or ../shared/data/meshes)",
+    )
+    sub.add_argument("--method", choices=METHODS, default="vhks")
+    sub.add_argument("--out", default="benchmark-results", help="tables and descriptor cache")
+    sub.add_argument("--workers", type=int, default=1, help="processes computing descriptors")
+    sub.add_argument("--seed", type=int, default=0, help="seed of transformations and words")
+    sub.add_argument(
+        "--transformations",
+        nargs="+",
+        choices=list(TRANSFORMATIONS),
+        metavar="NAME",
+        help="subset of the synthetic transformations",
+    )
+    sub.add_argument("--target-voxels", type=int, default=DescribeConfig().target_voxels)
+
+
+def run_benchmark(args: argparse.Namespace) -> int:
+    """Run ``vhks benchmark``; returns the exit status."""
+    from pathlib import Path
+
+    from tqdm import tqdm
+
+    from vhks.evaluation.benchmark import run_benchmark as run
+
+    data = Path(args.data)
+    if not data.is_dir():
+        raise VhksError(f"no data folder at {data}")
+    if args.workers < 1:
+        raise VhksError(f"--workers must be at least 1, got {args.workers}")
+    result = run(
+        data,
+        args.method,
+        Path(args.out),
+        seed=args.seed,
+        config=DescribeConfig(target_voxels=args.target_voxels),
+        workers=args.workers,
+        transformations=args.transformations,
+        progress=lambda it, total: tqdm(it, total=total, desc=f"{args.method} features"),
+    )
+    sys.stdout.write(result.markdown() + "\n")
+    sys.stdout.write(
+        f"\n{len(result.queries)} shapes, {result.seconds:.2f} s per shape; "
+        f"table written to {Path(args.out) / (args.method + '.md')}\n"
+    )
+    return 0
+
+
 def _config_from_args(args: argparse.Namespace) -> DescribeConfig:
     return DescribeConfig(
         pitch=args.pitch,
@@ -135,7 +198,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         format="%(levelname)s %(name)s: %(message)s",
     )
     try:
-        return run_describe(args)
+        return run_benchmark(args) if args.command == "benchmark" else run_describe(args)
     except VhksError as exc:
         sys.stderr.write(f"vhks: error: {exc}\n")
         return 2

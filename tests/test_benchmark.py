@@ -1,0 +1,88 @@
+"""The retrieval benchmark runner on a tiny data folder built in code."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import trimesh
+
+from vhks.cli import main
+from vhks.describe import DescribeConfig
+from vhks.evaluation import benchmark
+from vhks.evaluation.benchmark import collect_queries, run_benchmark
+
+from conftest import make_blob
+
+FAST = DescribeConfig(target_voxels=1200, k_max=50)
+
+
+@pytest.fixture(scope="module")
+def data(tmp_path_factory):
+    root = tmp_path_factory.mktemp("data")
+    shapes = {
+        "blob": make_blob(3),
+        "bar": trimesh.creation.box(extents=(3.0, 1.0, 0.8)).subdivide().subdivide(),
+    }
+    for name, mesh in shapes.items():
+        folder = root / "tosca_5k" / name
+        folder.mkdir(parents=True)
+        for pose in range(3):
+            # other "poses": small rotations, which change the grid but not the solid
+            turned = mesh.copy().apply_transform(
+                trimesh.transformations.rotation_matrix(0.3 * pose, (0.2, 1, 0.4))
+            )
+            (folder / f"{name}{pose}.ply").write_bytes(turned.export(file_type="ply"))
+    return root
+
+
+def test_queries_have_one_null_per_class(data):
+    queries = collect_queries(data, ["scale"], strengths=(1, 5))
+    nulls = [q for q in queries if q.transformation == "null"]
+    assert [q.path.name for q in nulls] == ["bar0.ply", "blob0.ply"]
+    # the two other poses of a class are dealt to strengths 1 and 2: only 1 is asked for
+    assert sum(q.transformation == "isometry" for q in queries) == 2
+    assert sum(q.transformation == "scale" for q in queries) == 4
+
+
+def test_run_writes_a_table_and_reuses_the_cache(data, tmp_path, monkeypatch):
+    result = run_benchmark(data, "vhks", tmp_path, config=FAST, transformations=["noise"])
+    assert set(result.table) == {"isometry", "noise"}
+    values = np.array([v for row in result.table.values() for v in row if not np.isnan(v)])
+    assert np.all((values >= 0.5) & (values <= 1.0))  # 2 nulls: a miss still scores 1/2
+    assert (tmp_path / "vhks.md").read_text().startswith("| vhks | ≤ 1 |")
+    assert result.distances.shape == (len(result.queries), 2)
+
+    def fail(*args, **kwargs):
+        raise AssertionError("cached features were recomputed")
+
+    monkeypatch.setattr(benchmark, "compute_features", fail)
+    again = run_benchmark(data, "vhks", tmp_path, config=FAST, transformations=["noise"])
+    np.testing.assert_array_equal(again.distances, result.distances)
+
+
+@pytest.mark.parametrize("method", ["hks", "shapedna"])
+def test_baselines_run(data, tmp_path, method):
+    result = run_benchmark(data, method, tmp_path, config=FAST, transformations=["scale"])
+    assert result.table["scale"][4] > 0.5 - 1e-9
+
+
+def test_cli_benchmark(data, tmp_path, capsys):
+    status = main(
+        [
+            "benchmark",
+            "--data",
+            str(data),
+            "--out",
+            str(tmp_path),
+            "--method",
+            "vhks",
+            "--transformations",
+            "holes",
+            "--target-voxels",
+            "1200",
+        ]
+    )
+    assert status == 0
+    printed = capsys.readouterr().out
+    assert "| holes |" in printed and "| isometry |" in printed
+    assert main(["benchmark", "--data", str(tmp_path / "absent")]) == 2

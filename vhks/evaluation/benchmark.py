@@ -1,0 +1,356 @@
+"""SHREC'10-style robust retrieval benchmark: null database, transformed queries, mAP tables.
+
+The database holds one null shape per class (a file named ``*reference*``, else
+the lowest pose number); queries are the other poses of the class (isometry) and
+every synthetic transformation of each null at strengths 1 … 5. A query's single
+relevant shape is its class's null; the table gives, like the paper's Table 1,
+the mAP over the queries of each transformation with strength ≤ n.
+
+Isometry queries are not graded by the data: the other poses of a class, in
+file order, are dealt to strengths 1, 2, …, 5, 1, 2, … so that each column
+holds a growing share of them.
+
+Descriptors are cached per method and query under ``out/cache``; a rerun only
+computes what is missing.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import logging
+import multiprocessing
+import re
+from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from vhks.bof import Vocabulary, l1_distances, sample_descriptors
+from vhks.describe import DescribeConfig, describe
+from vhks.errors import ConfigError
+from vhks.evaluation.metrics import mean_average_precision
+from vhks.evaluation.transformations import STRENGTHS, TRANSFORMATIONS, transform
+from vhks.mesh import load_mesh
+
+logger = logging.getLogger(__name__)
+
+METHODS: tuple[str, ...] = ("vhks", "si-vhks", "hks", "shapedna")
+ISOMETRY_COLLECTIONS: tuple[str, ...] = ("tosca_5k", "sumner")
+SHAPEDNA_LENGTH = 40  # normalized eigenvalues compared by ShapeDNA
+
+
+@dataclass(frozen=True)
+class Query:
+    """One shape of the benchmark: a null, another pose, or a transformed null.
+
+    Attributes
+    ----------
+    label : str
+        Class of the shape (its relevant null's class).
+    path : Path
+        Mesh file the shape comes from.
+    transformation : str
+        ``"null"``, ``"isometry"`` or a key of :data:`TRANSFORMATIONS`.
+    strength : int
+        0 for nulls, 1 … 5 otherwise.
+    """
+
+    label: str
+    path: Path
+    transformation: str
+    strength: int
+
+    def key(self, method: str, seed: int) -> str:
+        """Cache key of this shape's descriptors under a method."""
+        text = json.dumps([method, str(self.path), self.transformation, self.strength, seed])
+        return hashlib.sha1(text.encode()).hexdigest()[:16]
+
+
+def _pose_number(path: Path) -> int:
+    numbers = re.findall(r"(\d+)", path.stem)
+    return int(numbers[-1]) if numbers else -1
+
+
+def _is_null(path: Path) -> bool:
+    return "reference" in path.stem or "null" in path.stem
+
+
+def collect_queries(
+    data: Path, transformations: Sequence[str] | None = None, strengths: Sequence[int] = STRENGTHS
+) -> list[Query]:
+    """Nulls and queries of the isometry collections under a data folder.
+
+    Parameters
+    ----------
+    data : Path
+        Folder holding ``tosca_5k/`` and/or ``sumner/``, one subfolder per class.
+    transformations : sequence of str, optional
+        Synthetic transformations to include; all when omitted.
+    strengths : sequence of int
+        Strengths to include.
+
+    Returns
+    -------
+    list of Query
+        Nulls first, then the queries.
+    """
+    names = list(TRANSFORMATIONS) if transformations is None else list(transformations)
+    unknown = [n for n in names if n not in TRANSFORMATIONS]
+    if unknown:
+        raise ConfigError(f"unknown transformations: {', '.join(unknown)}")
+    nulls, queries = [], []
+    for collection in ISOMETRY_COLLECTIONS:
+        for folder in sorted(p for p in (data / collection).glob("*") if p.is_dir()):
+            files = sorted(folder.glob("*.ply"), key=lambda p: (not _is_null(p), _pose_number(p)))
+            if len(files) < 1:
+                continue
+            label = f"{collection}/{folder.name}"
+            nulls.append(Query(label, files[0], "null", 0))
+            for i, path in enumerate(files[1:]):
+                strength = i % 5 + 1
+                if strength in strengths:
+                    queries.append(Query(label, path, "isometry", strength))
+            for name in names:
+                queries.extend(Query(label, files[0], name, s) for s in strengths)
+    return nulls + queries
+
+
+def _shape_mesh(query: Query, seed: int):
+    mesh = load_mesh(query.path)
+    if query.transformation in ("null", "isometry"):
+        return mesh
+    return transform(mesh, query.transformation, query.strength, seed)
+
+
+def compute_features(method: str, query: Query, seed: int, config: DescribeConfig) -> dict:
+    """Local descriptors (or a global vector) of one benchmark shape.
+
+    Returns
+    -------
+    dict
+        ``descriptor`` (N × D) and ``weights`` (N) for bag methods, or
+        ``vector`` (L) for ShapeDNA; plus ``seconds``.
+    """
+    import time
+
+    from vhks.surface import surface_hks
+
+    start = time.perf_counter()
+    mesh = _shape_mesh(query, seed)
+    if method == "hks":
+        surface = surface_hks(mesh)
+        out = {"descriptor": surface.descriptor, "weights": surface.weights}
+    elif method == "shapedna":
+        description = describe(mesh, config)
+        dna = description.shapedna[:SHAPEDNA_LENGTH]
+        out = {"vector": np.pad(dna, (0, SHAPEDNA_LENGTH - len(dna)), constant_values=np.nan)}
+    else:
+        signature_config = config if method == "vhks" else _si_config(config)
+        description = describe(mesh, signature_config)
+        out = {"descriptor": description.descriptor, "weights": description.weights}
+    out["seconds"] = time.perf_counter() - start
+    return out
+
+
+def _si_config(config: DescribeConfig) -> DescribeConfig:
+    from dataclasses import replace
+
+    return replace(config, signature="si-vhks", times=None)
+
+
+def _task(args: tuple) -> tuple[str, float]:
+    method, query, seed, config, path = args
+    features = compute_features(method, query, seed, config)
+    np.savez(path, **{k: np.asarray(v) for k, v in features.items()})
+    return str(path), float(features["seconds"])
+
+
+def _limit_threads() -> None:
+    # several workers on few cores: one BLAS thread each avoids oversubscription
+    from threadpoolctl import threadpool_limits
+
+    threadpool_limits(1)
+
+
+def ensure_features(
+    method: str,
+    queries: list[Query],
+    cache: Path,
+    seed: int = 0,
+    config: DescribeConfig | None = None,
+    workers: int = 1,
+    progress: Callable | None = None,
+) -> list[Path]:
+    """Compute the missing cached features of the queries.
+
+    Parameters
+    ----------
+    method : str
+        One of :data:`METHODS`.
+    queries : list of Query
+        Shapes to describe.
+    cache : Path
+        Cache folder; one ``.npz`` per shape.
+    seed : int
+        Transformation seed.
+    config : DescribeConfig, optional
+        Settings of the volumetric methods.
+    workers : int
+        Processes; 1 computes in this process.
+    progress : callable, optional
+        Wraps an iterable with a progress bar, ``progress(iterable, total=n)``.
+
+    Returns
+    -------
+    list of Path
+        The cache file of each query, in order.
+    """
+    if method not in METHODS:
+        raise ConfigError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
+    config = config or DescribeConfig()
+    folder = cache / method
+    folder.mkdir(parents=True, exist_ok=True)
+    paths = [folder / f"{q.key(method, seed)}.npz" for q in queries]
+    missing = [
+        (method, q, seed, config, p) for q, p in zip(queries, paths, strict=True) if not p.exists()
+    ]
+    if missing:
+        logger.info("computing %d of %d %s features", len(missing), len(queries), method)
+        wrap = progress or (lambda it, total: it)
+        if workers > 1:
+            context = multiprocessing.get_context("spawn")  # no forked BLAS state
+            with ProcessPoolExecutor(workers, context, initializer=_limit_threads) as pool:
+                for _ in wrap(pool.map(_task, missing), total=len(missing)):
+                    pass
+        else:
+            for item in wrap(missing, total=len(missing)):
+                _task(item)
+    return paths
+
+
+def _distances(method: str, features: list[dict], nulls: list[int], seed: int) -> np.ndarray:
+    """Query-to-null distances, shape (n_shapes, n_nulls)."""
+    if method == "shapedna":
+        vectors = np.array([f["vector"] for f in features])
+        length = int(np.min(np.sum(np.isfinite(vectors), axis=1)))
+        logs = np.log(vectors[:, :length])
+        return np.array([np.abs(logs[nulls] - row).sum(axis=1) for row in logs])
+    training = np.concatenate(
+        [
+            sample_descriptors(
+                features[i]["descriptor"], features[i]["weights"], 2000, seed
+            ).descriptors
+            for i in nulls
+        ]
+    )
+    vocabulary = Vocabulary(64, seed=seed).fit(training)
+    bags = np.array([vocabulary.encode(f["descriptor"], f["weights"]) for f in features])
+    return np.array([l1_distances(bag, bags[nulls]) for bag in bags])
+
+
+@dataclass(frozen=True)
+class BenchmarkResult:
+    """mAP by transformation and strength ≤ n, and the distance matrix.
+
+    Attributes
+    ----------
+    method : str
+    table : dict of str to list of float
+        Per transformation, mAP for strength ≤ 1 … ≤ 5.
+    distances : np.ndarray, shape (n_shapes, n_nulls)
+    queries : list of Query
+    seconds : float
+        Mean feature time per shape (computed ones only).
+    """
+
+    method: str
+    table: dict[str, list[float]]
+    distances: np.ndarray
+    queries: list[Query]
+    seconds: float
+
+    def markdown(self) -> str:
+        """The table laid out like the paper's Table 1, in percent."""
+        strengths = list(STRENGTHS)
+        lines = [
+            f"| {self.method} | " + " | ".join(f"≤ {s}" for s in strengths) + " |",
+            "|---|" + "---|" * len(strengths),
+        ]
+        for name, values in self.table.items():
+            cells = " | ".join("" if np.isnan(v) else f"{100 * v:.2f}" for v in values)
+            lines.append(f"| {name} | {cells} |")
+        return "\n".join(lines)
+
+
+def run_benchmark(
+    data: Path,
+    method: str,
+    out: Path,
+    seed: int = 0,
+    config: DescribeConfig | None = None,
+    workers: int = 1,
+    transformations: Sequence[str] | None = None,
+    progress: Callable | None = None,
+) -> BenchmarkResult:
+    """Describe, encode and rank the benchmark; write ``out/{method}.md``.
+
+    Parameters
+    ----------
+    data : Path
+        Data folder (see :func:`collect_queries`).
+    method : str
+        One of :data:`METHODS`.
+    out : Path
+        Output folder (tables and the descriptor cache).
+    seed : int
+        Seed of the transformations and of the vocabulary.
+    config : DescribeConfig, optional
+        Settings of the volumetric methods.
+    workers : int
+        Processes computing features.
+    transformations : sequence of str, optional
+        Synthetic transformations (all when omitted).
+    progress : callable, optional
+        Progress-bar wrapper (see :func:`ensure_features`).
+
+    Returns
+    -------
+    BenchmarkResult
+    """
+    queries = collect_queries(data, transformations)
+    if not queries:
+        raise ConfigError(f"no benchmark shapes under {data} (expected tosca_5k/ or sumner/)")
+    paths = ensure_features(method, queries, out / "cache", seed, config, workers, progress)
+    features = []
+    for path in paths:
+        with np.load(path) as stored:
+            features.append({k: stored[k] for k in stored.files})
+    nulls = [i for i, q in enumerate(queries) if q.transformation == "null"]
+    distances = _distances(method, features, nulls, seed)
+    null_labels = np.array([queries[i].label for i in nulls])
+    table = {}
+    names = ["isometry", *(transformations or TRANSFORMATIONS)]
+    for name in names:
+        row = []
+        for strength in STRENGTHS:
+            chosen = [
+                i
+                for i, q in enumerate(queries)
+                if q.transformation == name and q.strength <= strength
+            ]
+            row.append(
+                mean_average_precision(
+                    distances[chosen], np.array([queries[i].label for i in chosen]), null_labels
+                )
+                if chosen
+                else float("nan")
+            )
+        table[name] = row
+    seconds = float(np.mean([f["seconds"] for f in features]))
+    result = BenchmarkResult(method, table, distances, queries, seconds)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / f"{method}.md").write_text(result.markdown() + "\n")
+    return result

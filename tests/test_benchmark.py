@@ -9,7 +9,7 @@ import trimesh
 from vhks.cli import main
 from vhks.describe import DescribeConfig
 from vhks.evaluation import benchmark
-from vhks.evaluation.benchmark import collect_queries, run_benchmark
+from vhks.evaluation.benchmark import collect_queries, run_benchmark, run_class_benchmark
 
 from conftest import make_blob
 
@@ -32,6 +32,9 @@ def data(tmp_path_factory):
                 trimesh.transformations.rotation_matrix(0.3 * pose, (0.2, 1, 0.4))
             )
             (folder / f"{name}{pose}.ply").write_bytes(turned.export(file_type="ply"))
+            classes = root / "shrec07_watertight" / name
+            classes.mkdir(parents=True, exist_ok=True)
+            (classes / f"{pose}.ply").write_bytes(turned.export(file_type="ply"))
     return root
 
 
@@ -86,3 +89,11 @@ def test_cli_benchmark(data, tmp_path, capsys):
     printed = capsys.readouterr().out
     assert "| holes |" in printed and "| isometry |" in printed
     assert main(["benchmark", "--data", str(tmp_path / "absent")]) == 2
+
+
+def test_class_benchmark_separates_two_classes(data, tmp_path):
+    result = run_class_benchmark(data, "vhks", tmp_path, config=FAST)
+    assert set(result.by_class) == {"bar", "blob"}
+    # a bar and a blob differ far more than rotated copies of each
+    assert result.overall == (1.0, 1.0)
+    assert (tmp_path / "vhks-classes.md").exists()

@@ -114,6 +114,13 @@ def _add_benchmark(sub: argparse.ArgumentParser) -> None:
         help="subset of the synthetic transformations",
     )
     sub.add_argument("--target-voxels", type=int, default=DescribeConfig().target_voxels)
+    sub.add_argument(
+        "--suite",
+        choices=("robust", "classes"),
+        default="robust",
+        help="robust: transformed queries against nulls (tosca_5k, sumner); "
+        "classes: leave-one-out by class (shrec07_watertight)",
+    )
 
 
 def run_benchmark(args: argparse.Namespace) -> int:
@@ -123,21 +130,39 @@ def run_benchmark(args: argparse.Namespace) -> int:
     from tqdm import tqdm
 
     from vhks.evaluation.benchmark import run_benchmark as run
+    from vhks.evaluation.benchmark import run_class_benchmark
 
     data = Path(args.data)
     if not data.is_dir():
         raise VhksError(f"no data folder at {data}")
     if args.workers < 1:
         raise VhksError(f"--workers must be at least 1, got {args.workers}")
+
+    def progress(iterable, total):
+        return tqdm(iterable, total=total, desc=f"{args.method} features")
+
+    config = DescribeConfig(target_voxels=args.target_voxels)
+    if args.suite == "classes":
+        classes = run_class_benchmark(
+            data,
+            args.method,
+            Path(args.out),
+            seed=args.seed,
+            config=config,
+            workers=args.workers,
+            progress=progress,
+        )
+        sys.stdout.write(classes.markdown() + "\n")
+        return 0
     result = run(
         data,
         args.method,
         Path(args.out),
         seed=args.seed,
-        config=DescribeConfig(target_voxels=args.target_voxels),
+        config=config,
         workers=args.workers,
         transformations=args.transformations,
-        progress=lambda it, total: tqdm(it, total=total, desc=f"{args.method} features"),
+        progress=progress,
     )
     sys.stdout.write(result.markdown() + "\n")
     sys.stdout.write(

@@ -354,3 +354,83 @@ def run_benchmark(
     out.mkdir(parents=True, exist_ok=True)
     (out / f"{method}.md").write_text(result.markdown() + "\n")
     return result
+
+
+CLASS_COLLECTION = "shrec07_watertight"
+
+
+@dataclass(frozen=True)
+class ClassResult:
+    """Leave-one-out class retrieval: mAP and nearest-neighbour accuracy by class.
+
+    Attributes
+    ----------
+    method : str
+    by_class : dict of str to tuple of float
+        Per class, (mAP, nearest-neighbour accuracy).
+    overall : tuple of float
+        Both figures over all shapes.
+    """
+
+    method: str
+    by_class: dict[str, tuple[float, float]]
+    overall: tuple[float, float]
+
+    def markdown(self) -> str:
+        """A table with one row per class and the overall figures last."""
+        lines = [f"| {self.method} class | mAP | NN |", "|---|---|---|"]
+        for name, (precision, accuracy) in self.by_class.items():
+            lines.append(f"| {name} | {100 * precision:.1f} | {100 * accuracy:.1f} |")
+        lines.append(
+            f"| **all** | **{100 * self.overall[0]:.1f}** | **{100 * self.overall[1]:.1f}** |"
+        )
+        return "\n".join(lines)
+
+
+def run_class_benchmark(
+    data: Path,
+    method: str,
+    out: Path,
+    seed: int = 0,
+    config: DescribeConfig | None = None,
+    workers: int = 1,
+    progress: Callable | None = None,
+) -> ClassResult:
+    """Leave-one-out retrieval over the classes of ``data/shrec07_watertight``.
+
+    Each shape queries all the others; its relevant shapes are those of its
+    class. The vocabulary is trained on samples of every shape (the benchmark
+    measures the descriptor, not generalization of the vocabulary). Writes
+    ``out/{method}-classes.md``.
+    """
+    from vhks.evaluation.metrics import average_precision
+
+    folder = data / CLASS_COLLECTION
+    shapes = [
+        Query(f"{CLASS_COLLECTION}/{p.parent.name}", p, "null", 0)
+        for p in sorted(folder.glob("*/*.ply"))
+    ]
+    if not shapes:
+        raise ConfigError(f"no shapes under {folder}")
+    paths = ensure_features(method, shapes, out / "cache", seed, config, workers, progress)
+    features = []
+    for path in paths:
+        with np.load(path) as stored:
+            features.append({k: stored[k] for k in stored.files})
+    distances = _distances(method, features, list(range(len(shapes))), seed)
+    labels = np.array([q.path.parent.name for q in shapes])
+    precision, accuracy = np.zeros(len(shapes)), np.zeros(len(shapes))
+    for i in range(len(shapes)):
+        order = np.argsort(distances[i], kind="stable")
+        order = order[order != i]
+        relevant = labels[order] == labels[i]
+        precision[i] = average_precision(relevant)
+        accuracy[i] = float(relevant[0])
+    by_class = {
+        name: (float(precision[labels == name].mean()), float(accuracy[labels == name].mean()))
+        for name in dict.fromkeys(labels)
+    }
+    result = ClassResult(method, by_class, (float(precision.mean()), float(accuracy.mean())))
+    out.mkdir(parents=True, exist_ok=True)
+    (out / f"{method}-classes.md").write_text(result.markdown() + "\n")
+    return result

@@ -45,20 +45,27 @@ def test_glb_scene_is_flattened_with_transforms():
     np.testing.assert_allclose(mesh.bounds, [[-0.5, -0.5, -0.5], [3.5, 0.5, 0.5]], atol=1e-6)
 
 
-def test_obj_material_library_is_not_read(tmp_path, monkeypatch):
+@pytest.fixture
+def opened(monkeypatch):
+    """Paths passed to ``open`` during the test."""
+    paths = []
+    real_open = open
+
+    def spy(file, *args, **kwargs):
+        paths.append(str(file))
+        return real_open(file, *args, **kwargs)
+
+    monkeypatch.setattr("builtins.open", spy)
+    return paths
+
+
+def test_obj_material_library_is_not_read(tmp_path, opened):
     secret = tmp_path / "materials.mtl"
     secret.write_text("newmtl leak\nKd 1 0 0\n")
     obj = (
         f"mtllib {secret}\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"
     )
-    opened = []
-    real_open = open
-
-    def spy(file, *args, **kwargs):
-        opened.append(str(file))
-        return real_open(file, *args, **kwargs)
-
-    monkeypatch.setattr("builtins.open", spy)
+    opened.clear()
     mesh = load_mesh_bytes(obj.encode(), "obj")
     assert len(mesh.faces) == 4
     assert str(secret) not in opened
@@ -139,19 +146,12 @@ def _glb_with_external_buffer(uri: str, byte_length: int) -> bytes:
     return struct.pack("<4sII", b"glTF", 2, 12 + len(chunk)) + chunk
 
 
-def test_glb_external_buffer_is_not_read(tmp_path, monkeypatch):
+def test_glb_external_buffer_is_not_read(tmp_path, opened):
     payload = np.array([0, 0, 0, 1, 0, 0, 0, 1, 0], dtype=np.float32).tobytes()
     payload += np.array([0, 1, 2], dtype=np.uint16).tobytes() + b"\0\0"
     secret = tmp_path / "secret.bin"
     secret.write_bytes(payload)
-    opened = []
-    real_open = open
-
-    def spy(file, *args, **kwargs):
-        opened.append(str(file))
-        return real_open(file, *args, **kwargs)
-
-    monkeypatch.setattr("builtins.open", spy)
+    opened.clear()
     with pytest.raises(MeshError):
         load_mesh_bytes(_glb_with_external_buffer(str(secret), len(payload)), "glb")
     assert str(secret) not in opened

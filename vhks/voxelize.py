@@ -280,12 +280,33 @@ def rasterize(
         True where the centre is inside.
     """
     triangles = np.asarray(mesh.vertices, dtype=np.float64)[np.asarray(mesh.faces)]
+    votes = []
+    for axis in range(3):
+        parity, valid_columns = _axis_parity(triangles, origin, shape, pitch, axis)
+        votes.append((parity, np.expand_dims(valid_columns, axis)))
+    return _vote(votes)
+
+
+def _vote(votes: list[tuple[np.ndarray, np.ndarray]]) -> np.ndarray:
+    """Combine the three axes' parities: valid axes vote, raw parity breaks ties.
+
+    Parameters
+    ----------
+    votes : list of (parity, valid)
+        Per axis, the inside parity (uint8, 0 or 1) and whether the column was
+        crossed an even number of times (bool, broadcastable to the parity).
+
+    Returns
+    -------
+    np.ndarray of bool
+        Inside.
+    """
+    shape = np.broadcast_shapes(*(p.shape for p, _ in votes))
     inside_votes = np.zeros(shape, dtype=np.uint8)
     valid_votes = np.zeros(shape, dtype=np.uint8)
     raw_inside = np.zeros(shape, dtype=np.uint8)
-    for axis in range(3):
-        parity, valid_columns = _axis_parity(triangles, origin, shape, pitch, axis)
-        valid = np.expand_dims(valid_columns, axis).astype(np.uint8)
+    for parity, valid in votes:
+        valid = valid.astype(np.uint8)
         raw_inside += parity
         inside_votes += parity * valid
         valid_votes += valid
@@ -569,9 +590,7 @@ def _inside_at(
     np.ndarray of bool, shape (P,)
         Same answers as ``rasterize(...)[tuple(points.T)]``.
     """
-    inside_votes = np.zeros(len(points), dtype=np.uint8)
-    valid_votes = np.zeros(len(points), dtype=np.uint8)
-    raw_inside = np.zeros(len(points), dtype=np.uint8)
+    votes = []
     for axis in range(3):
         u_axis, v_axis = (a for a in range(3) if a != axis)
         nv, nw = shape[v_axis], shape[axis]
@@ -580,14 +599,8 @@ def _inside_at(
         start = np.searchsorted(keys, column, side="left")
         before = np.searchsorted(keys, column + points[:, axis], side="right") - start
         total = np.searchsorted(keys, column + nw, side="right") - start
-        parity = (before & 1).astype(np.uint8)
-        valid = ((total & 1) == 0).astype(np.uint8)
-        raw_inside += parity
-        inside_votes += parity * valid
-        valid_votes += valid
-    inside_votes *= 2
-    tie = (inside_votes == valid_votes) & (raw_inside >= 2)
-    return (inside_votes > valid_votes) | tie
+        votes.append(((before & 1).astype(np.uint8), (total & 1) == 0))
+    return _vote(votes)
 
 
 def _chunk_slices(weights: np.ndarray, budget: int) -> list[slice]:

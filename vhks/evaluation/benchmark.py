@@ -231,6 +231,15 @@ def ensure_features(
     return paths
 
 
+def load_features(paths: list[Path]) -> list[dict]:
+    """Read cached features written by :func:`ensure_features`, in order."""
+    features = []
+    for path in paths:
+        with np.load(path) as stored:
+            features.append({k: stored[k] for k in stored.files})
+    return features
+
+
 def _distances(method: str, features: list[dict], nulls: list[int], seed: int) -> np.ndarray:
     """Query-to-null distances, shape (n_shapes, n_nulls)."""
     if method == "shapedna":
@@ -324,10 +333,7 @@ def run_benchmark(
     if not queries:
         raise ConfigError(f"no benchmark shapes under {data} (expected tosca_5k/ or sumner/)")
     paths = ensure_features(method, queries, out / "cache", seed, config, workers, progress)
-    features = []
-    for path in paths:
-        with np.load(path) as stored:
-            features.append({k: stored[k] for k in stored.files})
+    features = load_features(paths)
     nulls = [i for i, q in enumerate(queries) if q.transformation == "null"]
     distances = _distances(method, features, nulls, seed)
     null_labels = np.array([queries[i].label for i in nulls])
@@ -413,10 +419,7 @@ def run_class_benchmark(
     if not shapes:
         raise ConfigError(f"no shapes under {folder}")
     paths = ensure_features(method, shapes, out / "cache", seed, config, workers, progress)
-    features = []
-    for path in paths:
-        with np.load(path) as stored:
-            features.append({k: stored[k] for k in stored.files})
+    features = load_features(paths)
     distances = _distances(method, features, list(range(len(shapes))), seed)
     labels = np.array([q.path.parent.name for q in shapes])
     precision, accuracy = np.zeros(len(shapes)), np.zeros(len(shapes))

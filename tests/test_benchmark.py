@@ -89,6 +89,9 @@ def test_cli_benchmark(data, tmp_path, capsys):
     printed = capsys.readouterr().out
     assert "| holes |" in printed and "| isometry |" in printed
     assert main(["benchmark", "--data", str(tmp_path / "absent")]) == 2
+    missing = str(tmp_path / "missing.npz")
+    assert main(["benchmark", "--data", str(data), "--vocabulary", missing]) == 2
+    assert "cannot read the vocabulary" in capsys.readouterr().err
 
 
 def test_class_benchmark_separates_two_classes(data, tmp_path):

@@ -29,6 +29,9 @@ from vhks.errors import ConfigError
 
 logger = logging.getLogger(__name__)
 
+DEFAULT_VOCABULARY = "data/default_vocabulary.npz"
+"""Package-relative path of the shipped vocabulary."""
+
 
 class Vocabulary:
     """Words of local descriptors, learned by weighted k-means.
@@ -162,6 +165,19 @@ class Vocabulary:
             "inertia": self.inertia_,
         }
         np.savez(path, words=self.words_, settings=np.array(json.dumps(settings)))
+
+    @classmethod
+    def default(cls) -> Vocabulary:
+        """The vocabulary shipped with the package.
+
+        64 words for the default VHKS settings, trained on shapes the package
+        builds itself (``vhks vocabulary --out vhks/data/default_vocabulary.npz``
+        rebuilds it; see :func:`vhks.synthetic.synthetic_vocabulary`).
+        """
+        from importlib import resources
+
+        with resources.as_file(resources.files("vhks") / DEFAULT_VOCABULARY) as path:
+            return cls.load(path)
 
     @classmethod
     def load(cls, path: str | Path) -> Vocabulary:

@@ -33,6 +33,15 @@ def build_parser() -> argparse.ArgumentParser:
             "rank the queries against the nulls and print mAP by transformation and strength.",
         )
     )
+    _add_vocabulary(
+        commands.add_parser(
+            "vocabulary",
+            help="train a vocabulary on shapes the package builds itself",
+            description="Describe synthetic box figures and blobs with the default settings "
+            "and fit a vocabulary to samples of their descriptors (the shipped default is "
+            "built with the defaults of this command).",
+        )
+    )
     _add_describe(
         commands.add_parser(
             "describe",
@@ -115,12 +124,51 @@ def _add_benchmark(sub: argparse.ArgumentParser) -> None:
     )
     sub.add_argument("--target-voxels", type=int, default=DescribeConfig().target_voxels)
     sub.add_argument(
+        "--vocabulary",
+        default="trained",
+        help="'trained' (64 words from the database shapes), 'default' (shipped) or a "
+        "vocabulary .npz file",
+    )
+    sub.add_argument(
         "--suite",
         choices=("robust", "classes"),
         default="robust",
         help="robust: transformed queries against nulls (tosca_5k, sumner); "
         "classes: leave-one-out by class (shrec07_watertight)",
     )
+
+
+def _vocabulary_from_arg(value: str):
+    from vhks.bof import Vocabulary
+
+    if value == "trained":
+        return None
+    if value == "default":
+        return Vocabulary.default()
+    try:
+        return Vocabulary.load(value)
+    except (OSError, KeyError, ValueError) as exc:
+        raise VhksError(f"cannot read the vocabulary {value!r}: {exc}") from exc
+
+
+def _add_vocabulary(sub: argparse.ArgumentParser) -> None:
+    sub.add_argument("--out", required=True, help="vocabulary .npz file to write")
+    sub.add_argument("--shapes", type=int, default=24, help="synthetic training shapes")
+    sub.add_argument("--words", type=int, default=64, help="vocabulary size")
+    sub.add_argument("--seed", type=int, default=0)
+
+
+def run_vocabulary(args: argparse.Namespace) -> int:
+    """Run ``vhks vocabulary``: train words on synthetic shapes and save them."""
+    from vhks.synthetic import synthetic_vocabulary
+
+    vocabulary = synthetic_vocabulary(args.shapes, args.seed, args.words)
+    vocabulary.save(args.out)
+    sys.stdout.write(
+        f"{args.words} words from {args.shapes} synthetic shapes (sigma {vocabulary.sigma_:.4f}, "
+        f"inertia {vocabulary.inertia_:.4f}) written to {args.out}\n"
+    )
+    return 0
 
 
 def run_benchmark(args: argparse.Namespace) -> int:
@@ -142,6 +190,7 @@ def run_benchmark(args: argparse.Namespace) -> int:
         return tqdm(iterable, total=total, desc=f"{args.method} features")
 
     config = DescribeConfig(target_voxels=args.target_voxels)
+    vocabulary = _vocabulary_from_arg(args.vocabulary)
     if args.suite == "classes":
         classes = run_class_benchmark(
             data,
@@ -151,6 +200,7 @@ def run_benchmark(args: argparse.Namespace) -> int:
             config=config,
             workers=args.workers,
             progress=progress,
+            vocabulary=vocabulary,
         )
         sys.stdout.write(classes.markdown() + "\n")
         return 0
@@ -163,6 +213,7 @@ def run_benchmark(args: argparse.Namespace) -> int:
         workers=args.workers,
         transformations=args.transformations,
         progress=progress,
+        vocabulary=vocabulary,
     )
     sys.stdout.write(result.markdown() + "\n")
     sys.stdout.write(
@@ -223,7 +274,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         format="%(levelname)s %(name)s: %(message)s",
     )
     try:
-        return run_benchmark(args) if args.command == "benchmark" else run_describe(args)
+        runners = {"benchmark": run_benchmark, "vocabulary": run_vocabulary}
+        return runners.get(args.command, run_describe)(args)
     except VhksError as exc:
         sys.stderr.write(f"vhks: error: {exc}\n")
         return 2

@@ -240,22 +240,32 @@ def load_features(paths: list[Path]) -> list[dict]:
     return features
 
 
-def _distances(method: str, features: list[dict], nulls: list[int], seed: int) -> np.ndarray:
-    """Query-to-null distances, shape (n_shapes, n_nulls)."""
+def _distances(
+    method: str,
+    features: list[dict],
+    nulls: list[int],
+    seed: int,
+    vocabulary: Vocabulary | None = None,
+) -> np.ndarray:
+    """Query-to-null distances, shape (n_shapes, n_nulls).
+
+    Bags use ``vocabulary`` when given, else one trained on the nulls' samples.
+    """
     if method == "shapedna":
         vectors = np.array([f["vector"] for f in features])
         length = int(np.min(np.sum(np.isfinite(vectors), axis=1)))
         logs = np.log(vectors[:, :length])
         return np.array([np.abs(logs[nulls] - row).sum(axis=1) for row in logs])
-    training = np.concatenate(
-        [
-            sample_descriptors(
-                features[i]["descriptor"], features[i]["weights"], 2000, seed
-            ).descriptors
-            for i in nulls
-        ]
-    )
-    vocabulary = Vocabulary(64, seed=seed).fit(training)
+    if vocabulary is None:
+        training = np.concatenate(
+            [
+                sample_descriptors(
+                    features[i]["descriptor"], features[i]["weights"], 2000, seed
+                ).descriptors
+                for i in nulls
+            ]
+        )
+        vocabulary = Vocabulary(64, seed=seed).fit(training)
     bags = np.array([vocabulary.encode(f["descriptor"], f["weights"]) for f in features])
     return np.array([l1_distances(bag, bags[nulls]) for bag in bags])
 
@@ -303,6 +313,7 @@ def run_benchmark(
     workers: int = 1,
     transformations: Sequence[str] | None = None,
     progress: Callable | None = None,
+    vocabulary: Vocabulary | None = None,
 ) -> BenchmarkResult:
     """Describe, encode and rank the benchmark; write ``out/{method}.md``.
 
@@ -324,6 +335,8 @@ def run_benchmark(
         Synthetic transformations (all when omitted).
     progress : callable, optional
         Progress-bar wrapper (see :func:`ensure_features`).
+    vocabulary : Vocabulary, optional
+        Words for the bags; by default 64 words trained on the nulls.
 
     Returns
     -------
@@ -335,7 +348,7 @@ def run_benchmark(
     paths = ensure_features(method, queries, out / "cache", seed, config, workers, progress)
     features = load_features(paths)
     nulls = [i for i, q in enumerate(queries) if q.transformation == "null"]
-    distances = _distances(method, features, nulls, seed)
+    distances = _distances(method, features, nulls, seed, vocabulary)
     null_labels = np.array([queries[i].label for i in nulls])
     table = {}
     names = ["isometry", *(transformations or TRANSFORMATIONS)]
@@ -401,6 +414,7 @@ def run_class_benchmark(
     config: DescribeConfig | None = None,
     workers: int = 1,
     progress: Callable | None = None,
+    vocabulary: Vocabulary | None = None,
 ) -> ClassResult:
     """Leave-one-out retrieval over the classes of ``data/shrec07_watertight``.
 
@@ -420,7 +434,7 @@ def run_class_benchmark(
         raise ConfigError(f"no shapes under {folder}")
     paths = ensure_features(method, shapes, out / "cache", seed, config, workers, progress)
     features = load_features(paths)
-    distances = _distances(method, features, list(range(len(shapes))), seed)
+    distances = _distances(method, features, list(range(len(shapes))), seed, vocabulary)
     labels = np.array([q.path.parent.name for q in shapes])
     precision, accuracy = np.zeros(len(shapes)), np.zeros(len(shapes))
     for i in range(len(shapes)):

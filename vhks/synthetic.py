@@ -1,0 +1,140 @@
+"""Shapes the package builds itself: articulated box figures and bumpy blobs.
+
+They train the vocabulary that ships with the package (the third-party meshes of
+the benchmarks may not be redistributed), and they serve as test solids.
+
+A figure is a union of axis-aligned boxes that meet face to face: a torso, a
+head, four limbs and an optional tail, with random proportions. Where two boxes
+touch, their coincident faces are crossed twice at the same depth by every ray,
+which leaves the parity of :mod:`vhks.voxelize` unchanged — the union is exact
+with no Boolean operation. A blob is a ball with smooth random radial bumps.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import trimesh
+
+
+def _box(lo: np.ndarray, hi: np.ndarray) -> trimesh.Trimesh:
+    box = trimesh.creation.box(extents=hi - lo)
+    return box.apply_translation((lo + hi) / 2)
+
+
+def box_figure(rng: np.random.Generator) -> trimesh.Trimesh:
+    """A random four-limbed figure of face-adjacent boxes, randomly rotated.
+
+    Parameters
+    ----------
+    rng : np.random.Generator
+        Source of the proportions and the rotation.
+
+    Returns
+    -------
+    trimesh.Trimesh
+        Closed union of 6–7 boxes (internal faces coincide pairwise).
+    """
+    length, width, height = rng.uniform([2.0, 0.6, 0.6], [4.0, 1.4, 1.4])
+    torso_lo = np.array([-length / 2, -width / 2, 0.0])
+    torso_hi = np.array([length / 2, width / 2, height])
+    parts = [_box(torso_lo, torso_hi)]
+    leg = rng.uniform(0.8, 2.5)
+    thick = rng.uniform(0.15, 0.45) * min(width, height)
+    for x in (torso_lo[0], torso_hi[0] - thick):
+        for y in (torso_lo[1], torso_hi[1] - thick):
+            lo = np.array([x, y, -leg])
+            parts.append(_box(lo, lo + np.array([thick, thick, leg])))
+    head = rng.uniform(0.4, 1.0) * np.array([1.0, width, height])
+    head_lo = np.array([torso_hi[0], -head[1] / 2, height - head[2]])
+    parts.append(_box(head_lo, head_lo + head))
+    if rng.random() < 0.5:
+        tail = rng.uniform([0.5, 0.1, 0.1], [2.0, 0.3, 0.3])
+        tail_lo = np.array([torso_lo[0] - tail[0], -tail[1] / 2, height - tail[2]])
+        parts.append(_box(tail_lo, tail_lo + tail))
+    figure = trimesh.util.concatenate(parts)
+    figure.apply_transform(trimesh.transformations.random_rotation_matrix(rng.random(3)))
+    return figure
+
+
+def blob(rng: np.random.Generator, subdivisions: int = 4) -> trimesh.Trimesh:
+    """A ball with smooth random radial bumps (closed, star-shaped).
+
+    Parameters
+    ----------
+    rng : np.random.Generator
+        Source of the bumps.
+    subdivisions : int
+        Icosphere subdivisions.
+
+    Returns
+    -------
+    trimesh.Trimesh
+    """
+    ball = trimesh.creation.icosphere(subdivisions=subdivisions, radius=1.0)
+    directions = rng.normal(size=(4, 3))
+    directions /= np.linalg.norm(directions, axis=1, keepdims=True)
+    amplitude = rng.uniform(0.05, 0.35, 4)
+    sharpness = rng.uniform(1.0, 4.0, 4)
+    cosines = ball.vertices @ directions.T
+    radius = 1 + (amplitude * np.exp(sharpness * (cosines - 1))).sum(axis=1)
+    return trimesh.Trimesh(ball.vertices * radius[:, None], ball.faces, process=False)
+
+
+def training_shapes(count: int = 24, seed: int = 0) -> list[trimesh.Trimesh]:
+    """Alternating box figures and blobs for training a vocabulary.
+
+    Parameters
+    ----------
+    count : int
+        Number of shapes.
+    seed : int
+        Seed of the whole set.
+
+    Returns
+    -------
+    list of trimesh.Trimesh
+    """
+    rng = np.random.default_rng(seed)
+    return [box_figure(rng) if i % 2 == 0 else blob(rng) for i in range(count)]
+
+
+def synthetic_vocabulary(
+    count: int = 24,
+    seed: int = 0,
+    n_words: int = 64,
+    samples_per_shape: int = 2000,
+    config=None,
+):
+    """Train a vocabulary on :func:`training_shapes`: the recipe of the shipped default.
+
+    Parameters
+    ----------
+    count : int
+        Number of training shapes.
+    seed : int
+        Seed of the shapes, the samples and the k-means.
+    n_words : int
+        Vocabulary size.
+    samples_per_shape : int
+        Descriptors sampled from each shape (volume-proportional).
+    config : DescribeConfig, optional
+        Descriptor settings; the defaults when omitted (the vocabulary only fits
+        descriptors computed with the same settings).
+
+    Returns
+    -------
+    Vocabulary
+        Fitted.
+    """
+    from vhks.bof import Vocabulary, sample_descriptors
+    from vhks.describe import DescribeConfig, describe
+
+    config = config or DescribeConfig()
+    samples = []
+    for i, shape in enumerate(training_shapes(count, seed)):
+        description = describe(shape, config)
+        sample = sample_descriptors(
+            description.descriptor, description.weights, samples_per_shape, seed + i
+        )
+        samples.append(sample.descriptors)
+    return Vocabulary(n_words=n_words, seed=seed).fit(np.concatenate(samples))

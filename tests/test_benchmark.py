@@ -53,6 +53,13 @@ def test_run_writes_a_table_and_reuses_the_cache(data, tmp_path, monkeypatch):
     values = np.array([v for row in result.table.values() for v in row if not np.isnan(v)])
     assert np.all((values >= 0.5) & (values <= 1.0))  # 2 nulls: a miss still scores 1/2
     assert (tmp_path / "vhks.md").read_text().startswith("| vhks | ≤ 1 |")
+    from PIL import Image
+
+    pictures = [Image.open(tmp_path / f"vhks-{n}.png") for n in ("distances", "map")]
+    assert pictures[0].size == (600, 800) and pictures[1].size == (1200, 220)
+    for picture in pictures:
+        pixels = np.asarray(picture.convert("L"), dtype=float)
+        assert pixels.std() > 10  # not blank
     assert result.distances.shape == (len(result.queries), 2)
 
     def fail(*args, **kwargs):

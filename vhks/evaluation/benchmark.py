@@ -315,7 +315,11 @@ def run_benchmark(
     progress: Callable | None = None,
     vocabulary: Vocabulary | None = None,
 ) -> BenchmarkResult:
-    """Describe, encode and rank the benchmark; write ``out/{method}.md``.
+    """Describe, encode and rank the benchmark; write the table and the pictures.
+
+    Writes ``out/{method}.md`` (the table), ``out/{method}-distances.png`` (the
+    distance matrix, like the paper's Figure 2) and ``out/{method}-map.png``
+    (mAP against strength per transformation).
 
     Parameters
     ----------
@@ -372,6 +376,10 @@ def run_benchmark(
     result = BenchmarkResult(method, table, distances, queries, seconds)
     out.mkdir(parents=True, exist_ok=True)
     (out / f"{method}.md").write_text(result.markdown() + "\n")
+    from vhks.evaluation.plots import distance_matrix_png, map_curves_png
+
+    distance_matrix_png(result, out / f"{method}-distances.png")
+    map_curves_png([result], out / f"{method}-map.png")
     return result
 
 

@@ -26,33 +26,6 @@ import scipy.sparse as sp
 from vhks.voxelize import Solid
 
 
-def voxel_adjacency(occupancy: np.ndarray) -> np.ndarray:
-    """Pairs of face-adjacent occupied voxels of a boolean grid.
-
-    Parameters
-    ----------
-    occupancy : np.ndarray of bool, shape (nx, ny, nz)
-        The voxels.
-
-    Returns
-    -------
-    np.ndarray of int64, shape (E, 2)
-        Each 6-neighbour pair once, as indices into ``np.argwhere(occupancy)``
-        (C order), lower index first.
-    """
-    index = np.full(occupancy.shape, -1, dtype=np.int64)
-    index[occupancy] = np.arange(np.count_nonzero(occupancy))
-    pairs = []
-    for axis in range(occupancy.ndim):
-        lower = [slice(None)] * occupancy.ndim
-        upper = [slice(None)] * occupancy.ndim
-        lower[axis] = slice(0, -1)
-        upper[axis] = slice(1, None)
-        both = occupancy[tuple(lower)] & occupancy[tuple(upper)]
-        pairs.append(np.stack([index[tuple(lower)][both], index[tuple(upper)][both]], axis=1))
-    return np.concatenate(pairs)
-
-
 def stiffness_matrix(solid: Solid) -> sp.csr_array:
     """Finite-volume stiffness S, S_ij = −c_ij h, rows summing to zero.
 

@@ -349,8 +349,9 @@ def run_benchmark(
     queries = collect_queries(data, transformations)
     if not queries:
         raise ConfigError(f"no benchmark shapes under {data} (expected tosca_5k/ or sumner/)")
-    paths = ensure_features(method, queries, out / "cache", seed, config, workers, progress)
-    features = load_features(paths)
+    features = load_features(
+        ensure_features(method, queries, out / "cache", seed, config, workers, progress)
+    )
     nulls = [i for i, q in enumerate(queries) if q.transformation == "null"]
     distances = _distances(method, features, nulls, seed, vocabulary)
     null_labels = np.array([queries[i].label for i in nulls])
@@ -440,8 +441,9 @@ def run_class_benchmark(
     ]
     if not shapes:
         raise ConfigError(f"no shapes under {folder}")
-    paths = ensure_features(method, shapes, out / "cache", seed, config, workers, progress)
-    features = load_features(paths)
+    features = load_features(
+        ensure_features(method, shapes, out / "cache", seed, config, workers, progress)
+    )
     distances = _distances(method, features, list(range(len(shapes))), seed, vocabulary)
     labels = np.array([q.path.parent.name for q in shapes])
     precision, accuracy = np.zeros(len(shapes)), np.zeros(len(shapes))

@@ -22,6 +22,14 @@ def _pyplot():
     return plt
 
 
+def _save(plt, figure, path: str | Path) -> Path:
+    figure.tight_layout()
+    path = Path(path)
+    figure.savefig(path)
+    plt.close(figure)
+    return path
+
+
 def distance_matrix_png(result, path: str | Path, dpi: int = 100) -> Path:
     """Query-to-null distances as an image, queries grouped by transformation.
 
@@ -62,11 +70,7 @@ def distance_matrix_png(result, path: str | Path, dpi: int = 100) -> Path:
     axes.set_yticks(starts, [groups[i] for i in starts], fontsize=7)
     axes.set_title(f"{result.method}: L1 distance, queries × nulls", fontsize=9)
     figure.colorbar(image, ax=axes, fraction=0.05)
-    figure.tight_layout()
-    path = Path(path)
-    figure.savefig(path)
-    plt.close(figure)
-    return path
+    return _save(plt, figure, path)
 
 
 def map_curves_png(results: Sequence, path: str | Path, dpi: int = 100) -> Path:
@@ -116,8 +120,4 @@ def map_curves_png(results: Sequence, path: str | Path, dpi: int = 100) -> Path:
     grid[0, 0].legend(fontsize=7)
     figure.supxlabel("strength ≤ n", fontsize=9)
     figure.supylabel("mAP %", fontsize=9)
-    figure.tight_layout()
-    path = Path(path)
-    figure.savefig(path)
-    plt.close(figure)
-    return path
+    return _save(plt, figure, path)

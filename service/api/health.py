@@ -1,0 +1,55 @@
+"""Liveness, readiness and Prometheus metrics."""
+
+from __future__ import annotations
+
+from fastapi import APIRouter, Response
+from fastapi.responses import JSONResponse
+from sqlalchemy import func, select, text
+
+from service.context import ServicesDep
+from service.db.models import Collection, Job
+
+router = APIRouter(tags=["health"])
+
+
+@router.get("/healthz")
+def healthz() -> dict:
+    """200 while the process serves requests."""
+    return {"status": "ok"}
+
+
+@router.get("/readyz")
+def readyz(services: ServicesDep) -> JSONResponse:
+    """200 once the indexes are loaded, the database answers and the dispatcher runs."""
+    checks = {
+        "indexes": services.indexes.loaded,
+        "dispatcher": services.queue.alive,
+        "database": _database_ok(services),
+    }
+    ready = all(checks.values())
+    body = {"status": "ready" if ready else "not_ready", "checks": checks}
+    return JSONResponse(body, status_code=200 if ready else 503)
+
+
+def _database_ok(services) -> bool:
+    try:
+        with services.engine.connect() as connection:
+            connection.execute(text("SELECT 1"))
+    except Exception:
+        return False
+    return True
+
+
+@router.get("/metrics", response_class=Response)
+def metrics(services: ServicesDep) -> Response:
+    """Prometheus text exposition: requests, latencies, jobs, index sizes."""
+    metrics = services.metrics
+    with services.sessions() as session:
+        jobs = dict(session.execute(select(Job.state, func.count()).group_by(Job.state)).all())
+        names = dict(session.execute(select(Collection.id, Collection.name)).all())
+    for state in ("queued", "running", "succeeded", "failed"):
+        metrics.jobs.labels(state=state).set(jobs.get(state, 0))
+    for collection_id, size in services.indexes.sizes().items():
+        if collection_id in names:
+            metrics.indexed.labels(collection=names[collection_id]).set(size)
+    return Response(metrics.render(), media_type="text/plain; version=0.0.4; charset=utf-8")

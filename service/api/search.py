@@ -1,0 +1,250 @@
+"""Search: rank a collection's shapes by L1 distance to a query mesh, shape or bag."""
+
+from __future__ import annotations
+
+import json
+import math
+import re
+import time
+from typing import Annotated
+
+import numpy as np
+from fastapi import APIRouter, Query, Request
+from fastapi.concurrency import run_in_threadpool
+from pydantic import ValidationError
+from sqlalchemy import func, select
+from starlette.datastructures import UploadFile
+
+from service.context import Services, ServicesDep
+from service.db.models import Collection, Shape
+from service.errors import ApiError, not_found
+from service.ingest import find_collection, mesh_format
+from service.jobs import QueryError
+from service.schemas import MAX_K, ErrorBody, SearchHit, SearchRequest, SearchResponse
+
+router = APIRouter(prefix="/v1/collections/{name}", tags=["search"])
+DEFAULT_K = 10
+FILTER_KEY = re.compile(r"^[A-Za-z0-9_.-]{1,64}$")
+QUERY_FAILURE_STATUS = {"timeout": 504, "worker_died": 503, "internal_error": 503}
+
+OPENAPI_BODY = {
+    "requestBody": {
+        "content": {
+            "application/json": {"schema": SearchRequest.model_json_schema()},
+            "multipart/form-data": {
+                "schema": {
+                    "type": "object",
+                    "properties": {
+                        "file": {"type": "string", "format": "binary"},
+                        "format": {"type": "string"},
+                        "k": {"type": "integer"},
+                        "filter": {"type": "string", "description": "JSON object"},
+                    },
+                    "required": ["file"],
+                }
+            },
+        }
+    }
+}
+
+
+@router.post(
+    "/search",
+    response_model=SearchResponse,
+    openapi_extra=OPENAPI_BODY,
+    responses={code: {"model": ErrorBody} for code in (400, 404, 409, 413, 415, 422, 503, 504)},
+)
+async def search(
+    name: str,
+    request: Request,
+    services: ServicesDep,
+    k: Annotated[int | None, Query(ge=1, le=MAX_K)] = None,
+) -> SearchResponse:
+    """Shapes nearest to a query, by L1 distance between bags, ties broken by id.
+
+    The query is a mesh file (multipart ``file``; described in the worker pool,
+    not stored), or JSON ``{"shape_id": ...}`` or ``{"vector": [...]}``. ``k``
+    (default 10) is a query parameter or a body field; ``filter`` keeps the
+    shapes whose metadata equals every given key.
+    """
+    started = time.perf_counter()
+    content_type = request.headers.get("content-type", "")
+    if content_type.startswith("multipart/form-data"):
+        form = await request.form()
+        body, upload = _form_request(form)
+        data = await upload.read()
+        query = (data, upload.filename, form.get("format"))
+    else:
+        body, query = _json_request(await request.body()), None
+    k = k or body.k or DEFAULT_K
+    reply = await run_in_threadpool(_search, services, name, body, query, k)
+    reply.timings["total_ms"] = (time.perf_counter() - started) * 1e3
+    return reply
+
+
+def _form_request(form) -> tuple[SearchRequest, UploadFile]:
+    upload = form.get("file")
+    if not isinstance(upload, UploadFile):
+        raise ApiError(400, "bad_request", "a multipart search needs a 'file' field")
+    fields = {}
+    if form.get("k"):
+        fields["k"] = form.get("k")
+    if form.get("filter"):
+        try:
+            fields["filter"] = json.loads(form.get("filter"))
+        except json.JSONDecodeError:
+            raise ApiError(400, "bad_request", "filter must be a JSON object") from None
+    return _validated(fields), upload
+
+
+def _json_request(raw: bytes) -> SearchRequest:
+    try:
+        fields = json.loads(raw or b"{}")
+    except (json.JSONDecodeError, UnicodeDecodeError):
+        raise ApiError(400, "bad_request", "the body is not valid JSON") from None
+    if not isinstance(fields, dict):
+        raise ApiError(400, "bad_request", "the body must be a JSON object")
+    body = _validated(fields)
+    if (body.shape_id is None) == (body.vector is None):
+        raise ApiError(
+            422, "validation_error", "give exactly one of 'shape_id', 'vector' or a 'file' upload"
+        )
+    return body
+
+
+def _validated(fields: dict) -> SearchRequest:
+    try:
+        return SearchRequest.model_validate(fields)
+    except ValidationError as exc:
+        problems = [
+            {"location": list(e["loc"]), "message": e["msg"], "type": e["type"]}
+            for e in exc.errors(include_url=False, include_context=False)
+        ]
+        summary = "; ".join(
+            f"{'.'.join(map(str, p['location']))}: {p['message']}" for p in problems
+        )
+        raise ApiError(422, "validation_error", summary, problems) from None
+
+
+def _search(
+    services: Services,
+    name: str,
+    body: SearchRequest,
+    query: tuple[bytes, str | None, str | None] | None,
+    k: int,
+) -> SearchResponse:
+    timings: dict[str, float] = {}
+    with services.sessions() as session:
+        collection = find_collection(session, name)
+        if collection.state != "ready":
+            raise ApiError(
+                409, "collection_not_ready", f"collection {name!r} is {collection.state}"
+            )
+        allowed = _filtered_ids(session, collection, body.filter)
+    clock = time.perf_counter()
+    bag = _query_bag(services, collection, body, query)
+    timings["describe_ms" if query is not None else "lookup_ms"] = (
+        time.perf_counter() - clock
+    ) * 1e3
+    clock = time.perf_counter()
+    index = services.indexes.get(collection.id)
+    if index is None or (allowed is not None and len(allowed) == 0):
+        ids, distances = np.empty(0, np.int64), np.empty(0, np.float32)
+    else:
+        if bag.shape[0] != index.dim:
+            raise ApiError(
+                422,
+                "validation_error",
+                f"the vector has {bag.shape[0]} values; this collection's bags have {index.dim}",
+            )
+        ids, distances = index.search(bag, k, allowed)
+    timings["search_ms"] = (time.perf_counter() - clock) * 1e3
+    return SearchResponse(results=_hits(services, collection, ids, distances), timings=timings)
+
+
+def _query_bag(
+    services: Services,
+    collection: Collection,
+    body: SearchRequest,
+    query: tuple[bytes, str | None, str | None] | None,
+) -> np.ndarray:
+    if query is not None:
+        data, filename, explicit = query
+        file_type = mesh_format(filename, explicit)
+        limit = services.settings.max_upload_bytes
+        if len(data) > limit:
+            raise ApiError(413, "payload_too_large", f"the file is over the cap of {limit} bytes")
+        if not data:
+            raise ApiError(422, "invalid_mesh", "the mesh file is empty")
+        try:
+            return services.queue.query_bag(
+                data, file_type, collection.config, collection.vocabulary
+            )
+        except QueryError as exc:
+            status = QUERY_FAILURE_STATUS.get(exc.code, 422)
+            raise ApiError(status, exc.code, str(exc)) from None
+    if body.shape_id is not None:
+        return _stored_bag(services, collection, body.shape_id)
+    vector = np.asarray(body.vector, dtype=np.float64)
+    if not all(math.isfinite(v) for v in body.vector):
+        raise ApiError(422, "validation_error", "the vector holds non-finite values")
+    return vector.astype(np.float32)
+
+
+def _stored_bag(services: Services, collection: Collection, shape_id: int) -> np.ndarray:
+    with services.sessions() as session:
+        shape = session.get(Shape, shape_id)
+        if shape is None or shape.collection_id != collection.id:
+            raise not_found("shape", shape_id)
+        if shape.state != "indexed":
+            raise ApiError(409, "shape_not_indexed", f"shape {shape_id} is {shape.state}")
+    index = services.indexes.get(collection.id)
+    vector = index.vector(shape_id) if index is not None else None
+    if vector is None:
+        raise ApiError(409, "shape_not_indexed", f"shape {shape_id} is not in the index")
+    return vector
+
+
+def _filtered_ids(session, collection: Collection, conditions: dict | None) -> np.ndarray | None:
+    if not conditions:
+        return None
+    query = select(Shape.id).where(Shape.collection_id == collection.id, Shape.state == "indexed")
+    for key, value in conditions.items():
+        if not FILTER_KEY.match(key):
+            raise ApiError(422, "validation_error", f"filter key {key!r} is not a plain name")
+        extracted = func.json_extract(Shape.metadata_, f'$."{key}"')
+        if value is None:
+            query = query.where(extracted.is_(None))
+        elif isinstance(value, bool):
+            query = query.where(func.json_type(Shape.metadata_, f'$."{key}"') == str(value).lower())
+        else:
+            query = query.where(extracted == value)
+    return np.fromiter(session.scalars(query), dtype=np.int64)
+
+
+def _hits(
+    services: Services, collection: Collection, ids: np.ndarray, distances: np.ndarray
+) -> list[SearchHit]:
+    if len(ids) == 0:
+        return []
+    with services.sessions() as session:
+        shapes = {
+            s.id: s
+            for s in session.scalars(select(Shape).where(Shape.id.in_([int(i) for i in ids])))
+        }
+    hits = []
+    for shape_id, distance in zip(ids.tolist(), distances.tolist(), strict=True):
+        shape = shapes.get(shape_id)
+        if shape is None:  # deleted while its bag was being added
+            services.indexes.remove(collection.id, [shape_id])
+            continue
+        hits.append(
+            SearchHit(
+                id=shape_id,
+                external_id=shape.external_id,
+                name=shape.name,
+                distance=float(distance),
+                metadata=shape.metadata_ or {},
+            )
+        )
+    return hits

@@ -1,0 +1,279 @@
+"""Shapes: upload one mesh or an archive, list, show, download, delete."""
+
+from __future__ import annotations
+
+import base64
+import binascii
+from pathlib import PurePosixPath
+from typing import Annotated, Literal
+
+from fastapi import APIRouter, File, Form, Query, Response, UploadFile
+from fastapi.responses import JSONResponse
+from sqlalchemy import select, update
+
+from service.archives import ArchiveError, ArchiveLimits, read_archive
+from service.context import Services, ServicesDep, WriteAccess
+from service.db.models import Job, Shape, utcnow
+from service.db.session import transaction
+from service.errors import ApiError, error_response, not_found
+from service.ingest import (
+    Accepted,
+    accept_mesh,
+    find_collection,
+    latest_job,
+    mesh_format,
+    parse_metadata,
+    validate_mesh,
+)
+from service.schemas import (
+    ArchiveAccepted,
+    ArchiveItem,
+    ArchiveRejected,
+    ErrorBody,
+    ErrorDetail,
+    JobOut,
+    ShapeAccepted,
+    ShapeOut,
+    ShapePage,
+)
+
+router = APIRouter(prefix="/v1/collections/{name}", tags=["shapes"])
+ERRORS = {code: {"model": ErrorBody} for code in (400, 401, 404, 409, 413, 415, 422)}
+MEDIA_TYPES = {
+    "stl": "model/stl",
+    "obj": "model/obj",
+    "ply": "application/ply",
+    "off": "application/octet-stream",
+    "glb": "model/gltf-binary",
+}
+JOB_FAILURE_STATUS = {"worker_died": 503, "internal_error": 503}
+
+
+def _accepted_body(accepted: Accepted, collection: str) -> dict:
+    job = JobOut.build(accepted.job, collection) if accepted.job is not None else None
+    body = ShapeAccepted(shape=ShapeOut.build(accepted.shape, collection), job=job)
+    return body.model_dump(mode="json")
+
+
+def _refresh(services: Services, shape_id: int) -> Accepted | None:
+    with services.sessions() as session:
+        shape = session.get(Shape, shape_id)
+        if shape is None:
+            return None
+        return Accepted(shape, latest_job(session, shape_id), "existing")
+
+
+@router.post(
+    "/shapes",
+    status_code=202,
+    response_model=ShapeAccepted,
+    responses={200: {"model": ShapeAccepted}, 201: {"model": ShapeAccepted}} | ERRORS,
+)
+def upload_shape(
+    name: str,
+    services: ServicesDep,
+    file: Annotated[UploadFile, File(description="mesh file: off, obj, ply, stl or glb")],
+    metadata: Annotated[str | None, Form(description="JSON object")] = None,
+    external_id: Annotated[str | None, Form(max_length=255)] = None,
+    format: Annotated[str | None, Form(description="when the file name has no extension")] = None,
+    wait: Annotated[bool, Query(description="block until the shape is indexed")] = False,
+    _auth: None = WriteAccess,
+) -> JSONResponse:
+    """Upload a mesh; it is validated before the reply and indexed by a job.
+
+    202 with the shape and its job (``Location``: the job); 200 with the
+    existing shape when the collection already holds identical bytes; with
+    ``wait=true``, 201 once indexed (or the job's error).
+    """
+    with services.sessions() as session:
+        find_collection(session, name)
+    file_type = mesh_format(file.filename, format)
+    data = file.file.read(services.settings.max_upload_bytes + 1)
+    validate_mesh(data, file_type, services.settings.max_upload_bytes)
+    shape_name = PurePosixPath(file.filename or f"upload.{file_type}").name
+    accepted = accept_mesh(
+        services, name, data, shape_name, file_type, external_id, parse_metadata(metadata)
+    )
+    if wait and accepted.outcome != "existing" and accepted.job is not None:
+        services.queue.wait(accepted.job.id, _wait_limit(services))
+        accepted = _refresh(services, accepted.shape.id) or accepted
+        return _waited(accepted, name)
+    status = 200 if accepted.outcome == "existing" else 202
+    headers = {"Location": f"/v1/jobs/{accepted.job.id}"} if accepted.job is not None else None
+    return JSONResponse(_accepted_body(accepted, name), status_code=status, headers=headers)
+
+
+def _wait_limit(services: Services) -> float:
+    return services.settings.job_timeout_s * 2 + 30
+
+
+def _waited(accepted: Accepted, collection: str) -> JSONResponse:
+    body = _accepted_body(accepted, collection)
+    job = accepted.job
+    if job is not None and job.state == "failed":
+        error = job.error or {"code": "job_failed", "message": "the job failed"}
+        status = JOB_FAILURE_STATUS.get(error.get("code"), 422)
+        return error_response(status, error.get("code", "job_failed"), error["message"], body)
+    status = 201 if accepted.shape.state == "indexed" else 202
+    headers = {"Location": f"/v1/jobs/{job.id}"} if job is not None else None
+    return JSONResponse(body, status_code=status, headers=headers)
+
+
+@router.post(
+    "/archives",
+    status_code=202,
+    response_model=ArchiveAccepted,
+    responses={400: {"model": ErrorBody}, 413: {"model": ErrorBody}, 415: {"model": ErrorBody}},
+)
+def upload_archive(
+    name: str,
+    services: ServicesDep,
+    file: Annotated[UploadFile, File(description="zip or tar(.gz) of meshes + manifest.csv")],
+    _auth: None = WriteAccess,
+) -> JSONResponse:
+    """Upload many meshes at once: one job per valid mesh, the others listed as rejected.
+
+    An optional ``manifest.csv`` at the top level maps ``file`` to
+    ``external_id`` and metadata columns.
+    """
+    settings = services.settings
+    with services.sessions() as session:
+        find_collection(session, name)
+    data = file.file.read(settings.max_archive_bytes + 1)
+    if len(data) > settings.max_archive_bytes:
+        raise ApiError(
+            413, "payload_too_large", f"the archive is over the cap of {settings.max_archive_bytes}"
+        )
+    limits = ArchiveLimits(settings.max_archive_entries, settings.max_archive_uncompressed_bytes)
+    try:
+        content = read_archive(data, limits)
+    except ArchiveError as exc:
+        raise ApiError(exc.status, exc.code, exc.message) from None
+    items, rejected = [], []
+    for path, payload in sorted(content.files.items()):
+        row = content.manifest.get(path) or content.manifest.get(PurePosixPath(path).name) or {}
+        try:
+            file_type = mesh_format(path, None)
+            validate_mesh(payload, file_type, settings.max_upload_bytes)
+            metadata = {k: v for k, v in row.items() if k != "external_id"}
+            accepted = accept_mesh(
+                services,
+                name,
+                payload,
+                PurePosixPath(path).name,
+                file_type,
+                row.get("external_id"),
+                metadata,
+            )
+        except ApiError as exc:
+            detail = ErrorDetail(code=exc.code, message=exc.message, details=exc.details)
+            rejected.append(ArchiveRejected(file=path, error=detail))
+            continue
+        body = _accepted_body(accepted, name)
+        items.append(
+            ArchiveItem(
+                file=path,
+                shape=body["shape"],
+                job=body["job"],
+                duplicate=accepted.outcome == "existing",
+            )
+        )
+    if not items and rejected:
+        raise ApiError(
+            422,
+            "no_valid_mesh",
+            "the archive holds no mesh that could be accepted",
+            [r.model_dump() for r in rejected],
+        )
+    if not items:
+        raise ApiError(422, "empty_archive", "the archive holds no files")
+    reply = ArchiveAccepted(items=items, rejected=rejected)
+    return JSONResponse(reply.model_dump(mode="json"), status_code=202)
+
+
+def _decode_cursor(cursor: str | None) -> int:
+    if not cursor:
+        return 0
+    try:
+        return int(base64.urlsafe_b64decode(cursor.encode() + b"==").decode())
+    except (ValueError, binascii.Error, UnicodeDecodeError):
+        raise ApiError(400, "invalid_cursor", "the cursor is not one this API returned") from None
+
+
+def _encode_cursor(last_id: int) -> str:
+    return base64.urlsafe_b64encode(str(last_id).encode()).decode().rstrip("=")
+
+
+@router.get("/shapes", response_model=ShapePage, responses=ERRORS)
+def list_shapes(
+    name: str,
+    services: ServicesDep,
+    limit: Annotated[int, Query(ge=1, le=1000)] = 100,
+    cursor: str | None = None,
+    state: Literal["pending", "indexed", "failed"] | None = None,
+) -> ShapePage:
+    """Shapes in upload order, a page at a time (pass ``next_cursor`` back as ``cursor``)."""
+    after = _decode_cursor(cursor)
+    with services.sessions() as session:
+        collection = find_collection(session, name)
+        query = select(Shape).where(Shape.collection_id == collection.id, Shape.id > after)
+        if state is not None:
+            query = query.where(Shape.state == state)
+        shapes = session.scalars(query.order_by(Shape.id).limit(limit + 1)).all()
+    more = len(shapes) > limit
+    shapes = shapes[:limit]
+    return ShapePage(
+        items=[ShapeOut.build(s, name) for s in shapes],
+        next_cursor=_encode_cursor(shapes[-1].id) if more else None,
+    )
+
+
+def _find_shape(services: Services, name: str, shape_id: int) -> Shape:
+    with services.sessions() as session:
+        collection = find_collection(session, name)
+        shape = session.get(Shape, shape_id)
+        if shape is None or shape.collection_id != collection.id:
+            raise not_found("shape", shape_id)
+        return shape
+
+
+@router.get("/shapes/{shape_id}", response_model=ShapeOut, responses=ERRORS)
+def get_shape(name: str, shape_id: int, services: ServicesDep) -> ShapeOut:
+    """A shape's metadata, state, voxel count, pitch, geometry and timings."""
+    return ShapeOut.build(_find_shape(services, name, shape_id), name)
+
+
+@router.get("/shapes/{shape_id}/mesh", responses=ERRORS)
+def get_shape_mesh(name: str, shape_id: int, services: ServicesDep) -> Response:
+    """The uploaded file, byte for byte."""
+    shape = _find_shape(services, name, shape_id)
+    return Response(
+        services.blobs.read(shape.sha256),
+        media_type=MEDIA_TYPES.get(shape.format, "application/octet-stream"),
+        headers={"Content-Disposition": f'attachment; filename="{shape.name}"'},
+    )
+
+
+@router.delete("/shapes/{shape_id}", status_code=204, responses=ERRORS)
+def delete_shape(
+    name: str, shape_id: int, services: ServicesDep, _auth: None = WriteAccess
+) -> Response:
+    """Delete a shape; it leaves the search index at once."""
+    shape = _find_shape(services, name, shape_id)
+    with transaction(services.sessions) as session:
+        session.execute(
+            update(Job)
+            .where(Job.shape_id == shape.id, Job.state.in_(("queued", "running")))
+            .values(
+                state="failed",
+                finished_at=utcnow(),
+                error={"code": "deleted", "message": "the shape was deleted"},
+            )
+        )
+        session.delete(session.get(Shape, shape.id))
+        session.flush()
+        shared = session.scalars(select(Shape.id).where(Shape.sha256 == shape.sha256)).first()
+    services.indexes.remove(shape.collection_id, [shape.id])
+    if shared is None:
+        services.blobs.delete(shape.sha256)
+    return Response(status_code=204)

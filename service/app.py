@@ -1,0 +1,108 @@
+"""The ASGI app: :func:`create_app` wires settings, database, indexes and the job queue."""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import AsyncIterator
+from contextlib import asynccontextmanager
+
+import faiss
+from fastapi import FastAPI
+from fastapi.middleware.cors import CORSMiddleware
+from sqlalchemy import select
+
+from service.api import collections, health, jobs, search, shapes
+from service.blobs import BlobStore
+from service.context import Services
+from service.db import migrate
+from service.db.models import Collection
+from service.db.session import make_engine, make_session_factory, transaction
+from service.errors import install_handlers
+from service.executor import ProcessExecutor
+from service.index import IndexRegistry
+from service.jobs import JobQueue
+from service.metrics import Metrics
+from service.middleware import BodyLimit, RequestMetrics
+from service.settings import Settings
+from service.vocabularies import install_default_vocabulary
+from vhks import __version__
+
+logger = logging.getLogger(__name__)
+
+
+def _bootstrap(services: Services) -> None:
+    """Give collections created by a migration (``default``) their vocabulary."""
+    with transaction(services.sessions) as session:
+        for collection in session.scalars(
+            select(Collection).where(Collection.vocabulary.is_(None))
+        ):
+            if collection.config.get("vocabulary") == "default":
+                install_default_vocabulary(collection)
+
+
+def _start(settings: Settings, metrics: Metrics) -> Services:
+    settings.data_dir.mkdir(parents=True, exist_ok=True)
+    migrate.upgrade(settings.sqlalchemy_url)
+    engine = make_engine(settings.sqlalchemy_url)
+    sessions = make_session_factory(engine)
+    blobs = BlobStore(settings.blob_dir)
+    indexes = IndexRegistry()
+    executor = ProcessExecutor(settings.workers, settings.job_memory_mb)
+    queue = JobQueue(sessions, executor, blobs, indexes, settings, metrics)
+    services = Services(settings, engine, sessions, blobs, indexes, queue, metrics)
+    _bootstrap(services)
+    with sessions() as session:
+        indexes.load(session)
+    queue.start()
+    return services
+
+
+def create_app(settings: Settings | None = None) -> FastAPI:
+    """Build the service.
+
+    Parameters
+    ----------
+    settings : Settings, optional
+        Defaults to the ``VHKS_*`` environment.
+
+    Returns
+    -------
+    FastAPI
+        The app; its lifespan migrates the database, loads the indexes and
+        starts the worker pool.
+    """
+    settings = settings or Settings()
+    metrics = Metrics()
+    faiss.omp_set_num_threads(1)  # one search per request thread; parallelism comes from requests
+
+    @asynccontextmanager
+    async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+        services = _start(settings, metrics)
+        app.state.services = services
+        logger.info("vhks service ready: data in %s", settings.data_dir)
+        try:
+            yield
+        finally:
+            services.queue.stop()
+            services.engine.dispose()
+
+    app = FastAPI(
+        title="vhks",
+        version=__version__,
+        summary="Shape search by volumetric heat kernel signatures",
+        lifespan=lifespan,
+    )
+    install_handlers(app)
+    for router in (health.router, collections.router, shapes.router, search.router, jobs.router):
+        app.include_router(router)
+    if settings.cors_origins:
+        app.add_middleware(
+            CORSMiddleware,
+            allow_origins=settings.cors_origins,
+            allow_methods=["*"],
+            allow_headers=["*"],
+            expose_headers=["Location"],
+        )
+    app.add_middleware(BodyLimit, settings=settings)
+    app.add_middleware(RequestMetrics, metrics=metrics)
+    return app

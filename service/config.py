@@ -1,0 +1,76 @@
+"""A collection's descriptor settings and how they map onto :class:`vhks.DescribeConfig`."""
+
+from __future__ import annotations
+
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+from vhks import DescribeConfig
+from vhks.errors import ConfigError
+from vhks.signatures import DEFAULT_TIMES
+
+VocabularyKind = Literal["default", "synthetic"]
+
+
+class CollectionConfig(BaseModel):
+    """Descriptor settings fixed when a collection is created.
+
+    ``vocabulary`` is ``"default"`` (the words shipped with vhks, which fit the
+    default descriptor settings only) or ``"synthetic"`` (words trained at
+    creation on shapes vhks builds itself, with this collection's settings).
+    Omitted, it is ``"default"`` when the settings allow it, else ``"synthetic"``.
+    """
+
+    model_config = ConfigDict(extra="forbid")
+
+    signature: Literal["vhks", "si-vhks"] = "vhks"
+    times: list[float] | None = Field(
+        None, min_length=1, max_length=128, description="time scales in ℓ² (volume-normalized)"
+    )
+    normalization: Literal["none", "trace"] = "none"
+    target_voxels: int = Field(10_000, ge=500, le=200_000, description="cells per solid")
+    k_max: int = Field(150, ge=10, le=500, description="largest eigenpair count")
+    truncation_tol: float = Field(0.01, gt=0, lt=1)
+    sample_size: int = Field(
+        2048, ge=64, le=65_536, description="descriptors kept per shape for re-encoding"
+    )
+    vocabulary: VocabularyKind | None = None
+
+    @model_validator(mode="after")
+    def _resolve(self) -> CollectionConfig:
+        try:
+            describe_config = self.describe_config()
+        except ConfigError as exc:
+            raise ValueError(str(exc)) from exc
+        self.times = list(describe_config.time_scales)
+        fits_default = self.fits_default_vocabulary()
+        if self.vocabulary is None:
+            self.vocabulary = "default" if fits_default else "synthetic"
+        elif self.vocabulary == "default" and not fits_default:
+            raise ValueError(
+                "the default vocabulary fits signature 'vhks' with the default times and "
+                "normalization 'none' only; use vocabulary 'synthetic' for these settings"
+            )
+        return self
+
+    def fits_default_vocabulary(self) -> bool:
+        """Whether the shipped vocabulary was trained on descriptors like these."""
+        times = tuple(self.times) if self.times is not None else DEFAULT_TIMES
+        return (
+            self.signature == "vhks"
+            and self.normalization == "none"
+            and len(times) == len(DEFAULT_TIMES)
+            and all(abs(a - b) <= 1e-9 * b for a, b in zip(times, DEFAULT_TIMES, strict=True))
+        )
+
+    def describe_config(self) -> DescribeConfig:
+        """The :class:`vhks.DescribeConfig` these settings stand for."""
+        return DescribeConfig(
+            target_voxels=self.target_voxels,
+            times=tuple(self.times) if self.times is not None else None,
+            k_max=self.k_max,
+            truncation_tol=self.truncation_tol,
+            signature=self.signature,
+            normalization=self.normalization,
+        )

@@ -1,0 +1,63 @@
+"""What request handlers share: settings, database, blobs, indexes, jobs, metrics."""
+
+from __future__ import annotations
+
+import hmac
+import threading
+from dataclasses import dataclass, field
+from typing import Annotated
+
+from fastapi import Depends, Header, Request
+from sqlalchemy import Engine
+from sqlalchemy.orm import Session, sessionmaker
+
+from service.blobs import BlobStore
+from service.errors import ApiError
+from service.index import IndexRegistry
+from service.jobs import JobQueue
+from service.metrics import Metrics
+from service.settings import Settings
+
+
+@dataclass
+class Services:
+    """The long-lived objects of one app instance."""
+
+    settings: Settings
+    engine: Engine
+    sessions: sessionmaker[Session]
+    blobs: BlobStore
+    indexes: IndexRegistry
+    queue: JobQueue
+    metrics: Metrics
+    uploads: threading.Lock = field(default_factory=threading.Lock)
+    """Serializes the check-then-insert of uploads (idempotency by content)."""
+
+
+def get_services(request: Request) -> Services:
+    """The app's :class:`Services` (set by the lifespan)."""
+    return request.app.state.services
+
+
+ServicesDep = Annotated[Services, Depends(get_services)]
+
+
+def require_api_key(
+    services: ServicesDep,
+    authorization: Annotated[str | None, Header()] = None,
+    x_api_key: Annotated[str | None, Header()] = None,
+) -> None:
+    """Reject a write without the configured key (when one is configured)."""
+    expected = services.settings.api_key
+    if expected is None:
+        return
+    given = x_api_key
+    if authorization and authorization.lower().startswith("bearer "):
+        given = authorization[7:].strip()
+    if given is None or not hmac.compare_digest(given, expected.get_secret_value()):
+        raise ApiError(
+            401, "unauthorized", "this endpoint needs 'Authorization: Bearer <VHKS_API_KEY>'"
+        )
+
+
+WriteAccess = Depends(require_api_key)

@@ -1,0 +1,1 @@
+"""Database layer: SQLAlchemy models (:mod:`.models`) and engine/session (:mod:`.session`)."""

@@ -1,0 +1,198 @@
+"""In-memory search indexes: one faiss ``IndexIDMap2(IndexFlat(d, METRIC_L1))`` per collection.
+
+Rebuilt from the ``features`` table at start, updated when a job succeeds or a
+shape is deleted. Searches take a shared lock and updates an exclusive one, so
+concurrent searches run together and never see a half-applied update.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
+
+import faiss
+import numpy as np
+from sqlalchemy import select
+from sqlalchemy.orm import Session
+
+from service.db.models import Feature
+
+logger = logging.getLogger(__name__)
+
+TIE_MARGIN = 16
+"""Extra neighbours fetched so that ties at the k-th distance are broken by id."""
+
+
+class ReadWriteLock:
+    """Many readers or one writer."""
+
+    def __init__(self) -> None:
+        self._condition = threading.Condition()
+        self._readers = 0
+        self._writing = False
+
+    @contextmanager
+    def reading(self) -> Iterator[None]:
+        """Hold the lock shared."""
+        with self._condition:
+            self._condition.wait_for(lambda: not self._writing)
+            self._readers += 1
+        try:
+            yield
+        finally:
+            with self._condition:
+                self._readers -= 1
+                self._condition.notify_all()
+
+    @contextmanager
+    def writing(self) -> Iterator[None]:
+        """Hold the lock exclusively."""
+        with self._condition:
+            self._condition.wait_for(lambda: not self._writing and self._readers == 0)
+            self._writing = True
+        try:
+            yield
+        finally:
+            with self._condition:
+                self._writing = False
+                self._condition.notify_all()
+
+
+class BagIndex:
+    """Exact L1 search over the bags of one collection.
+
+    Parameters
+    ----------
+    dim : int
+        Bag length V.
+    """
+
+    def __init__(self, dim: int) -> None:
+        self.dim = dim
+        self._index = faiss.IndexIDMap2(faiss.IndexFlat(dim, faiss.METRIC_L1))
+        self._lock = ReadWriteLock()
+
+    def __len__(self) -> int:
+        return int(self._index.ntotal)
+
+    def add(self, ids: Sequence[int] | np.ndarray, bags: np.ndarray) -> None:
+        """Insert or replace bags, shape (n, V), under their shape ids."""
+        ids = np.asarray(ids, dtype=np.int64)
+        bags = np.ascontiguousarray(bags, dtype=np.float32).reshape(len(ids), self.dim)
+        with self._lock.writing():
+            self._index.remove_ids(ids)
+            self._index.add_with_ids(bags, ids)
+
+    def remove(self, ids: Sequence[int] | np.ndarray) -> None:
+        """Drop bags by shape id (unknown ids are ignored)."""
+        with self._lock.writing():
+            self._index.remove_ids(np.asarray(ids, dtype=np.int64))
+
+    def vector(self, shape_id: int) -> np.ndarray | None:
+        """The stored bag of a shape, shape (V,), or None."""
+        with self._lock.reading():
+            try:
+                return self._index.reconstruct(int(shape_id))
+            except RuntimeError:
+                return None
+
+    def search(
+        self, bag: np.ndarray, k: int, allowed: np.ndarray | None = None
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """The k nearest bags by L1 distance, ties broken by id.
+
+        Parameters
+        ----------
+        bag : np.ndarray, shape (V,)
+            Query bag.
+        k : int
+            Number of results.
+        allowed : np.ndarray of int64, optional
+            Restrict the search to these shape ids.
+
+        Returns
+        -------
+        ids : np.ndarray of int64, shape (m,)
+        distances : np.ndarray of float32, shape (m,)
+            m = min(k, number of candidates).
+        """
+        query = np.ascontiguousarray(bag, dtype=np.float32).reshape(1, self.dim)
+        params = None
+        if allowed is not None:
+            params = faiss.SearchParameters()
+            params.sel = faiss.IDSelectorBatch(np.asarray(allowed, dtype=np.int64))
+        with self._lock.reading():
+            wanted = min(k + TIE_MARGIN, len(self))
+            if wanted == 0:
+                return np.empty(0, np.int64), np.empty(0, np.float32)
+            distances, ids = self._index.search(query, wanted, params=params)
+        keep = ids[0] >= 0
+        ids, distances = ids[0][keep], distances[0][keep]
+        order = np.lexsort((ids, distances))[:k]
+        return ids[order], distances[order]
+
+
+class IndexRegistry:
+    """The bag index of every collection, by collection id."""
+
+    def __init__(self) -> None:
+        self._indexes: dict[int, BagIndex] = {}
+        self._lock = threading.Lock()
+        self.loaded = False
+
+    def load(self, session: Session, batch: int = 10_000) -> int:
+        """Rebuild every index from the database; returns the number of bags."""
+        with self._lock:
+            self._indexes.clear()
+        total = 0
+        rows = session.execute(
+            select(Feature.collection_id, Feature.shape_id, Feature.dim, Feature.bag)
+        ).yield_per(batch)
+        pending: dict[int, tuple[list[int], list[bytes], int]] = {}
+        for collection_id, shape_id, dim, bag in rows:
+            ids, bags, _ = pending.setdefault(collection_id, ([], [], dim))
+            ids.append(shape_id)
+            bags.append(bag)
+            if len(ids) >= batch:
+                total += self._flush(collection_id, pending.pop(collection_id))
+        for collection_id, chunk in pending.items():
+            total += self._flush(collection_id, chunk)
+        self.loaded = True
+        logger.info("loaded %d bags into %d indexes", total, len(self._indexes))
+        return total
+
+    def _flush(self, collection_id: int, chunk: tuple[list[int], list[bytes], int]) -> int:
+        ids, bags, dim = chunk
+        matrix = np.frombuffer(b"".join(bags), dtype=np.float32).reshape(len(ids), dim)
+        self.get(collection_id, dim).add(ids, matrix)
+        return len(ids)
+
+    def get(self, collection_id: int, dim: int | None = None) -> BagIndex | None:
+        """The index of a collection; created when ``dim`` is given and it is missing."""
+        with self._lock:
+            index = self._indexes.get(collection_id)
+            if index is None and dim is not None:
+                index = self._indexes[collection_id] = BagIndex(dim)
+            return index
+
+    def add(self, collection_id: int, shape_id: int, bag: np.ndarray) -> None:
+        """Insert one shape's bag."""
+        self.get(collection_id, int(bag.shape[0])).add([shape_id], bag[None, :])
+
+    def remove(self, collection_id: int, shape_ids: Sequence[int]) -> None:
+        """Drop shapes from a collection's index."""
+        index = self.get(collection_id)
+        if index is not None:
+            index.remove(shape_ids)
+
+    def drop(self, collection_id: int) -> None:
+        """Forget a collection's index."""
+        with self._lock:
+            self._indexes.pop(collection_id, None)
+
+    def sizes(self) -> dict[int, int]:
+        """Bags per collection id."""
+        with self._lock:
+            return {cid: len(index) for cid, index in self._indexes.items()}

@@ -1,0 +1,197 @@
+"""Request and response models of the HTTP API (pydantic)."""
+
+from __future__ import annotations
+
+from datetime import UTC, datetime
+from typing import Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field
+
+from service.config import CollectionConfig
+from service.db.models import Collection, Job, Shape
+
+MAX_K = 1000
+NAME_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9_.-]{0,63}$"
+MetadataValue = str | int | float | bool | None
+
+
+def iso(moment: datetime | None) -> str | None:
+    """ISO 8601 in UTC (SQLite hands back naive UTC datetimes)."""
+    if moment is None:
+        return None
+    if moment.tzinfo is None:
+        moment = moment.replace(tzinfo=UTC)
+    return moment.astimezone(UTC).isoformat().replace("+00:00", "Z")
+
+
+class ErrorDetail(BaseModel):
+    code: str
+    message: str
+    details: Any = None
+
+
+class ErrorBody(BaseModel):
+    """The envelope of every error reply."""
+
+    error: ErrorDetail
+
+
+class CollectionCreate(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+
+    name: str = Field(pattern=NAME_PATTERN, description="letters, digits, '_', '.', '-'")
+    config: CollectionConfig = Field(default_factory=CollectionConfig)
+
+
+class CollectionOut(BaseModel):
+    name: str
+    state: Literal["ready", "preparing", "failed"]
+    config: dict
+    counts: dict[str, int]
+    vocabulary: dict | None
+    created_at: str | None
+
+    @classmethod
+    def build(cls, collection: Collection, counts: dict[str, int]) -> CollectionOut:
+        states = {"pending": 0, "indexed": 0, "failed": 0} | counts
+        states["total"] = sum(counts.values())
+        return cls(
+            name=collection.name,
+            state=collection.state,
+            config=collection.config,
+            counts=states,
+            vocabulary=collection.vocabulary_info,
+            created_at=iso(collection.created_at),
+        )
+
+
+class CollectionList(BaseModel):
+    items: list[CollectionOut]
+
+
+class JobOut(BaseModel):
+    id: int
+    kind: str
+    state: Literal["queued", "running", "succeeded", "failed"]
+    attempts: int
+    error: dict | None
+    shape_id: int | None
+    collection: str
+    seconds: float | None
+    created_at: str | None
+    started_at: str | None
+    finished_at: str | None
+
+    @classmethod
+    def build(cls, job: Job, collection: str) -> JobOut:
+        return cls(
+            id=job.id,
+            kind=job.kind,
+            state=job.state,
+            attempts=job.attempts,
+            error=job.error,
+            shape_id=job.shape_id,
+            collection=collection,
+            seconds=job.seconds,
+            created_at=iso(job.created_at),
+            started_at=iso(job.started_at),
+            finished_at=iso(job.finished_at),
+        )
+
+
+class ShapeOut(BaseModel):
+    id: int
+    collection: str
+    name: str
+    external_id: str | None
+    format: str
+    size_bytes: int
+    sha256: str
+    metadata: dict
+    state: Literal["pending", "indexed", "failed"]
+    error: str | None
+    voxels: int | None
+    pitch: float | None
+    geometry: dict | None
+    description: dict | None
+    timings: dict | None
+    created_at: str | None
+    indexed_at: str | None
+
+    @classmethod
+    def build(cls, shape: Shape, collection: str) -> ShapeOut:
+        description = shape.description or {}
+        return cls(
+            id=shape.id,
+            collection=collection,
+            name=shape.name,
+            external_id=shape.external_id,
+            format=shape.format,
+            size_bytes=shape.size_bytes,
+            sha256=shape.sha256,
+            metadata=shape.metadata_ or {},
+            state=shape.state,
+            error=shape.error,
+            voxels=description.get("voxels"),
+            pitch=description.get("pitch"),
+            geometry=shape.geometry,
+            description=shape.description,
+            timings=description.get("timings"),
+            created_at=iso(shape.created_at),
+            indexed_at=iso(shape.indexed_at),
+        )
+
+
+class ShapeAccepted(BaseModel):
+    """Reply to an upload: the shape and the job that indexes it."""
+
+    shape: ShapeOut
+    job: JobOut | None
+
+
+class ShapePage(BaseModel):
+    items: list[ShapeOut]
+    next_cursor: str | None
+
+
+class ArchiveItem(BaseModel):
+    file: str
+    shape: ShapeOut
+    job: JobOut | None
+    duplicate: bool
+
+
+class ArchiveRejected(BaseModel):
+    file: str
+    error: ErrorDetail
+
+
+class ArchiveAccepted(BaseModel):
+    items: list[ArchiveItem]
+    rejected: list[ArchiveRejected]
+
+
+class SearchRequest(BaseModel):
+    """JSON search: by a stored shape or by a bag."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    shape_id: int | None = None
+    vector: list[float] | None = Field(None, max_length=65_536)
+    k: int | None = Field(None, ge=1, le=MAX_K)
+    filter: dict[str, MetadataValue] | None = Field(
+        None, description="metadata equality filter: every key must match"
+    )
+
+
+class SearchHit(BaseModel):
+    id: int
+    external_id: str | None
+    name: str
+    distance: float
+    metadata: dict
+
+
+class SearchResponse(BaseModel):
+    results: list[SearchHit]
+    timings: dict[str, float]

@@ -1,0 +1,64 @@
+"""Service settings, read from ``VHKS_*`` environment variables (pydantic-settings)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated
+
+from pydantic import Field, SecretStr, field_validator
+from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
+
+MiB = 2**20
+
+
+class Settings(BaseSettings):
+    """Settings of one service instance.
+
+    Every field is read from the environment variable ``VHKS_<FIELD>`` (e.g.
+    ``VHKS_DATA_DIR``, ``VHKS_WORKERS``) or from a ``.env`` file.
+    """
+
+    model_config = SettingsConfigDict(env_prefix="VHKS_", env_file=".env", extra="ignore")
+
+    data_dir: Path = Field(Path("var"), description="folder of the database and stored meshes")
+    database_url: str | None = Field(
+        None, description="SQLAlchemy URL; default sqlite:///<data_dir>/vhks.db"
+    )
+    workers: int = Field(2, ge=1, le=64, description="worker processes that describe meshes")
+    job_timeout_s: float = Field(300.0, gt=0, description="wall-clock limit of one job")
+    job_memory_mb: int = Field(
+        4096, ge=0, description="address-space cap of a worker process in MiB (0: none)"
+    )
+    job_max_attempts: int = Field(3, ge=1, le=10, description="tries of a job whose worker died")
+    search_timeout_s: float = Field(60.0, gt=0, description="limit of describing a query mesh")
+    max_upload_bytes: int = Field(64 * MiB, ge=1, description="largest mesh upload")
+    max_archive_bytes: int = Field(512 * MiB, ge=1, description="largest archive upload")
+    max_archive_entries: int = Field(2000, ge=1, description="most files in one archive")
+    max_archive_uncompressed_bytes: int = Field(
+        2048 * MiB, ge=1, description="largest total size of an archive's files"
+    )
+    cors_origins: Annotated[list[str], NoDecode] = Field(
+        default_factory=list, description="origins allowed by CORS, comma-separated"
+    )
+    api_key: SecretStr | None = Field(
+        None, description="when set, write endpoints need 'Authorization: Bearer <key>'"
+    )
+
+    @field_validator("cors_origins", mode="before")
+    @classmethod
+    def _split_origins(cls, value: object) -> object:
+        if isinstance(value, str):
+            return [origin.strip() for origin in value.split(",") if origin.strip()]
+        return value
+
+    @property
+    def sqlalchemy_url(self) -> str:
+        """The database URL in use."""
+        if self.database_url:
+            return self.database_url
+        return f"sqlite:///{(self.data_dir / 'vhks.db').as_posix()}"
+
+    @property
+    def blob_dir(self) -> Path:
+        """Folder of the stored mesh files."""
+        return self.data_dir / "blobs"

@@ -3,18 +3,18 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: install test lint bench clean
+.PHONY: install test lint bench serve migrate clean
 
 install: $(STAMP)
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --upgrade pip
-	$(BIN)/pip install -e '.[test]'
+	$(BIN)/pip install -e '.[service,test]'
 	touch $(STAMP)
 
 lint: install
-	$(BIN)/ruff check vhks tests benchmarks
+	$(BIN)/ruff check vhks service alembic tests benchmarks
 
 test: install lint
 	$(BIN)/pytest -q
@@ -22,6 +22,13 @@ test: install lint
 bench: install
 	$(BIN)/python benchmarks/bench_core.py
 	$(BIN)/python benchmarks/bench_isometry.py
+
+migrate: install
+	$(BIN)/alembic upgrade head
+
+# the service on 127.0.0.1:8000, SQLite at ./var/vhks.db, meshes under ./var/blobs
+serve: migrate
+	$(BIN)/vhks serve
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .ruff_cache

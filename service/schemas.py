@@ -142,6 +142,16 @@ class ShapeOut(BaseModel):
         )
 
 
+class FeaturesOut(BaseModel):
+    """A shape's bag of features: what search by vector compares."""
+
+    shape_id: int
+    dim: int
+    bag: list[float]
+    sample_size: int
+    descriptor_dim: int
+
+
 class ShapeAccepted(BaseModel):
     """Reply to an upload: the shape and the job that indexes it."""
 

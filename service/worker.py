@@ -12,7 +12,6 @@ import logging
 import os
 import signal
 import time
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -25,12 +24,12 @@ from vhks.errors import VhksError
 logger = logging.getLogger(__name__)
 
 
-@dataclass(frozen=True)
 class JobError(Exception):
-    """A job's final error, with a machine-readable code."""
+    """A job's final error, with a machine-readable code (picklable across processes)."""
 
-    code: str
-    message: str
+    def __init__(self, code: str, message: str) -> None:
+        super().__init__(code, message)
+        self.code, self.message = code, message
 
     def __str__(self) -> str:
         return self.message

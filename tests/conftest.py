@@ -42,3 +42,14 @@ def rotate_90(mesh: trimesh.Trimesh, axes: tuple[int, int]) -> trimesh.Trimesh:
     rotated = vertices.copy()
     rotated[:, a], rotated[:, b] = -vertices[:, b], vertices[:, a]
     return trimesh.Trimesh(rotated, np.array(mesh.faces), process=False)
+
+
+@pytest.fixture(scope="session")
+def server(tmp_path_factory):
+    """A real service on 127.0.0.1 with a fresh data dir, shared by the API tests."""
+    from live_server import LiveServer
+
+    live = LiveServer(tmp_path_factory.mktemp("service"), {"VHKS_MAX_UPLOAD_BYTES": str(2**20)})
+    live.start()
+    yield live
+    live.stop()

@@ -1,4 +1,4 @@
-"""Command line: ``vhks describe MESH ...`` and ``vhks benchmark ...``."""
+"""Command line: ``vhks describe | benchmark | vocabulary | serve``."""
 
 from __future__ import annotations
 
@@ -40,6 +40,15 @@ def build_parser() -> argparse.ArgumentParser:
             description="Describe synthetic box figures and blobs with the default settings "
             "and fit a vocabulary to samples of their descriptors (the shipped default is "
             "built with the defaults of this command).",
+        )
+    )
+    _add_serve(
+        commands.add_parser(
+            "serve",
+            help="run the shape-search HTTP service",
+            description="Apply the database migrations and serve the HTTP API with uvicorn. "
+            "Settings come from VHKS_* environment variables; the options override them. "
+            "Needs the 'service' extra (pip install 'vhks[service]').",
         )
     )
     _add_describe(
@@ -158,6 +167,30 @@ def _add_vocabulary(sub: argparse.ArgumentParser) -> None:
     sub.add_argument("--seed", type=int, default=0)
 
 
+def _add_serve(sub: argparse.ArgumentParser) -> None:
+    sub.add_argument("--host", default="127.0.0.1", help="interface to listen on")
+    sub.add_argument("--port", type=int, default=8000, help="TCP port")
+    sub.add_argument("--workers", type=int, help="worker processes (default VHKS_WORKERS or 2)")
+    sub.add_argument("--data-dir", help="database and stored meshes (default VHKS_DATA_DIR or var)")
+    sub.add_argument("--log-level", default="info", help="uvicorn log level")
+
+
+def run_serve(args: argparse.Namespace) -> int:
+    """Run ``vhks serve``: the HTTP service in this process, its workers beside it."""
+    try:
+        import uvicorn
+
+        from service.app import create_app
+        from service.settings import Settings
+    except ImportError as exc:
+        hint = "pip install 'vhks[service]'"
+        raise VhksError(f"the service needs its extra: {hint} ({exc})") from exc
+    overrides = {"workers": args.workers, "data_dir": args.data_dir}
+    settings = Settings(**{k: v for k, v in overrides.items() if v is not None})
+    uvicorn.run(create_app(settings), host=args.host, port=args.port, log_level=args.log_level)
+    return 0
+
+
 def run_vocabulary(args: argparse.Namespace) -> int:
     """Run ``vhks vocabulary``: train words on synthetic shapes and save them."""
     from vhks.synthetic import synthetic_vocabulary
@@ -274,7 +307,11 @@ def main(argv: Sequence[str] | None = None) -> int:
         format="%(levelname)s %(name)s: %(message)s",
     )
     try:
-        runners = {"benchmark": run_benchmark, "vocabulary": run_vocabulary}
+        runners = {
+            "benchmark": run_benchmark,
+            "vocabulary": run_vocabulary,
+            "serve": run_serve,
+        }
         return runners.get(args.command, run_describe)(args)
     except VhksError as exc:
         sys.stderr.write(f"vhks: error: {exc}\n")

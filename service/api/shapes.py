@@ -7,13 +7,14 @@ import binascii
 from pathlib import PurePosixPath
 from typing import Annotated, Literal
 
+import numpy as np
 from fastapi import APIRouter, File, Form, Query, Response, UploadFile
 from fastapi.responses import JSONResponse
 from sqlalchemy import select, update
 
 from service.archives import ArchiveError, ArchiveLimits, read_archive
 from service.context import Services, ServicesDep, WriteAccess
-from service.db.models import Job, Shape, utcnow
+from service.db.models import Feature, Job, Shape, utcnow
 from service.db.session import transaction
 from service.errors import ApiError, error_response, not_found
 from service.ingest import (
@@ -31,6 +32,7 @@ from service.schemas import (
     ArchiveRejected,
     ErrorBody,
     ErrorDetail,
+    FeaturesOut,
     JobOut,
     ShapeAccepted,
     ShapeOut,
@@ -251,6 +253,23 @@ def get_shape_mesh(name: str, shape_id: int, services: ServicesDep) -> Response:
         services.blobs.read(shape.sha256),
         media_type=MEDIA_TYPES.get(shape.format, "application/octet-stream"),
         headers={"Content-Disposition": f'attachment; filename="{shape.name}"'},
+    )
+
+
+@router.get("/shapes/{shape_id}/features", response_model=FeaturesOut, responses=ERRORS)
+def get_shape_features(name: str, shape_id: int, services: ServicesDep) -> FeaturesOut:
+    """A shape's bag (float32 values summing to 1), for search by vector elsewhere."""
+    shape = _find_shape(services, name, shape_id)
+    with services.sessions() as session:
+        feature = session.get(Feature, shape.id)
+    if feature is None:
+        raise ApiError(409, "shape_not_indexed", f"shape {shape_id} is {shape.state}")
+    return FeaturesOut(
+        shape_id=shape.id,
+        dim=feature.dim,
+        bag=np.frombuffer(feature.bag, dtype=np.float32).tolist(),
+        sample_size=feature.sample_size,
+        descriptor_dim=feature.descriptor_dim,
     )
 
 

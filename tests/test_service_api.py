@@ -1,0 +1,364 @@
+"""The HTTP API against a real server: uploads, jobs, search, pagination, errors."""
+
+from __future__ import annotations
+
+import io
+import json
+import tarfile
+import time
+import zipfile
+
+import numpy as np
+import pytest
+
+from live_server import mesh_bytes, sample_shapes
+
+pytest.importorskip("fastapi")
+
+SMALL = {"target_voxels": 2000, "k_max": 60}
+
+
+def _error(response, status: int, code: str | None = None) -> dict:
+    assert response.status_code == status, response.text
+    body = response.json()
+    assert set(body) == {"error"}
+    assert {"code", "message", "details"} <= set(body["error"])
+    assert body["error"]["message"]
+    if code is not None:
+        assert body["error"]["code"] == code
+    return body["error"]
+
+
+def _wait_job(client, job_id: int, timeout: float = 120) -> dict:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        job = client.get(f"/v1/jobs/{job_id}").json()
+        if job["state"] in ("succeeded", "failed"):
+            return job
+        time.sleep(0.1)
+    raise AssertionError(f"job {job_id} did not finish: {job}")
+
+
+@pytest.fixture(scope="module")
+def client(server):
+    with server.client() as http:
+        yield http
+
+
+@pytest.fixture(scope="module")
+def shapes() -> dict[str, bytes]:
+    return {name: mesh_bytes(mesh) for name, mesh in sample_shapes().items()}
+
+
+@pytest.fixture(scope="module")
+def collection(client, shapes):
+    """A collection of small solids holding box, ball, blob, torus and capsule."""
+    response = client.post("/v1/collections", json={"name": "api", "config": SMALL})
+    assert response.status_code == 201, response.text
+    ids = {}
+    for name in ("box", "ball", "blob", "torus", "capsule"):
+        reply = client.post(
+            "/v1/collections/api/shapes?wait=true",
+            files={"file": (f"{name}.stl", shapes[name])},
+            data={"metadata": json.dumps({"kind": name, "round": name != "box"})},
+        )
+        assert reply.status_code == 201, reply.text
+        ids[name] = reply.json()["shape"]["id"]
+    return ids
+
+
+def test_health_ready_metrics_and_openapi(client) -> None:
+    assert client.get("/healthz").json() == {"status": "ok"}
+    ready = client.get("/readyz")
+    assert ready.status_code == 200 and ready.json()["status"] == "ready"
+    metrics = client.get("/metrics")
+    assert metrics.status_code == 200
+    assert "vhks_http_requests_total" in metrics.text and "vhks_jobs" in metrics.text
+    spec = client.get("/openapi.json").json()
+    assert "/v1/collections/{name}/search" in spec["paths"]
+    assert client.get("/docs").status_code == 200
+
+
+def test_default_collection_exists_on_a_fresh_start(client) -> None:
+    default = client.get("/v1/collections/default").json()
+    assert default["state"] == "ready"
+    assert default["config"]["target_voxels"] == 10_000
+    assert default["vocabulary"]["words"] == 64
+    names = [c["name"] for c in client.get("/v1/collections").json()["items"]]
+    assert "default" in names
+
+
+def test_upload_wait_indexes_and_search_by_file_finds_itself(client, collection, shapes) -> None:
+    shape = client.get(f"/v1/collections/api/shapes/{collection['blob']}").json()
+    assert shape["state"] == "indexed"
+    assert 1500 <= shape["voxels"] <= 2600 and shape["pitch"] > 0
+    assert shape["metadata"] == {"kind": "blob", "round": True}
+    assert shape["timings"]["spectrum"] > 0
+    for name in ("box", "blob", "torus"):
+        reply = client.post("/v1/collections/api/search", files={"file": ("q.stl", shapes[name])})
+        assert reply.status_code == 200, reply.text
+        results = reply.json()["results"]
+        assert results[0]["id"] == collection[name]
+        assert results[0]["distance"] == pytest.approx(0, abs=1e-6)
+        distances = [r["distance"] for r in results]
+        assert distances == sorted(distances) and len(results) == 5
+        assert reply.json()["timings"]["describe_ms"] > 0
+
+
+def test_upload_without_wait_gives_202_a_job_and_its_location(client, shapes) -> None:
+    reply = client.post("/v1/collections/api/shapes", files={"file": ("slab.stl", shapes["slab"])})
+    assert reply.status_code == 202
+    body = reply.json()
+    assert body["shape"]["state"] == "pending" and body["job"]["state"] in ("queued", "running")
+    assert reply.headers["location"] == f"/v1/jobs/{body['job']['id']}"
+    job = _wait_job(client, body["job"]["id"])
+    assert job["state"] == "succeeded" and job["attempts"] == 1
+    assert job["shape_id"] == body["shape"]["id"] and job["error"] is None
+
+
+def test_identical_bytes_return_the_existing_shape(client, collection, shapes) -> None:
+    before = client.get("/v1/collections/api").json()["counts"]["total"]
+    reply = client.post("/v1/collections/api/shapes", files={"file": ("again.stl", shapes["box"])})
+    assert reply.status_code == 200
+    assert reply.json()["shape"]["id"] == collection["box"]
+    assert client.get("/v1/collections/api").json()["counts"]["total"] == before
+
+
+def test_search_by_shape_id_and_by_vector_agree(client, collection) -> None:
+    by_id = client.post("/v1/collections/api/search", json={"shape_id": collection["torus"]})
+    assert by_id.status_code == 200
+    features = client.get(f"/v1/collections/api/shapes/{collection['torus']}/features").json()
+    assert features["dim"] == 64 and sum(features["bag"]) == pytest.approx(1, abs=1e-4)
+    by_vector = client.post("/v1/collections/api/search", json={"vector": features["bag"]})
+    assert [r["id"] for r in by_vector.json()["results"]] == [
+        r["id"] for r in by_id.json()["results"]
+    ]
+    assert by_id.json()["results"][0]["id"] == collection["torus"]
+
+
+def test_search_k_from_query_or_body_and_metadata_filter(client, collection) -> None:
+    query = {"shape_id": collection["ball"]}
+    assert len(client.post("/v1/collections/api/search?k=2", json=query).json()["results"]) == 2
+    body = query | {"k": 3}
+    assert len(client.post("/v1/collections/api/search", json=body).json()["results"]) == 3
+    flat = client.post("/v1/collections/api/search", json=query | {"filter": {"round": False}})
+    assert [r["id"] for r in flat.json()["results"]] == [collection["box"]]
+    kind = client.post("/v1/collections/api/search", json=query | {"filter": {"kind": "torus"}})
+    assert [r["id"] for r in kind.json()["results"]] == [collection["torus"]]
+    none = client.post("/v1/collections/api/search", json=query | {"filter": {"kind": "cone"}})
+    assert none.json()["results"] == []
+
+
+def test_search_ties_are_broken_by_id(client, collection) -> None:
+    uniform = [1 / 64] * 64
+    results = client.post("/v1/collections/api/search?k=100", json={"vector": uniform}).json()
+    keys = [(r["distance"], r["id"]) for r in results["results"]]
+    assert keys == sorted(keys)
+
+
+def test_pagination_is_stable_and_complete(client, shapes) -> None:
+    assert (
+        client.post("/v1/collections", json={"name": "pages", "config": SMALL}).status_code == 201
+    )
+    uploaded, jobs = [], []
+    for name in ("box", "slab", "ball", "cylinder", "capsule"):
+        reply = client.post(
+            "/v1/collections/pages/shapes", files={"file": (name + ".stl", shapes[name])}
+        )
+        uploaded.append(reply.json()["shape"]["id"])
+        jobs.append(reply.json()["job"]["id"])
+    seen, cursor = [], None
+    while True:
+        params = {"limit": 2} | ({"cursor": cursor} if cursor else {})
+        page = client.get("/v1/collections/pages/shapes", params=params).json()
+        assert len(page["items"]) <= 2
+        seen += [item["id"] for item in page["items"]]
+        cursor = page["next_cursor"]
+        if cursor is None:
+            break
+    assert seen == sorted(uploaded)
+    _error(
+        client.get("/v1/collections/pages/shapes", params={"cursor": "%%%"}), 400, "invalid_cursor"
+    )
+    _error(client.get("/v1/collections/pages/shapes", params={"limit": 0}), 422)
+    for job_id in jobs:
+        assert _wait_job(client, job_id)["state"] == "succeeded"
+    indexed = client.get("/v1/collections/pages/shapes", params={"state": "indexed"}).json()
+    assert len(indexed["items"]) == 5
+
+
+def test_delete_shape_leaves_the_index_at_once(client, shapes) -> None:
+    assert (
+        client.post("/v1/collections", json={"name": "deletes", "config": SMALL}).status_code == 201
+    )
+    ids = []
+    for name in ("box", "ball"):
+        reply = client.post(
+            "/v1/collections/deletes/shapes?wait=true",
+            files={"file": (name + ".stl", shapes[name])},
+        )
+        ids.append(reply.json()["shape"]["id"])
+    assert client.delete(f"/v1/collections/deletes/shapes/{ids[0]}").status_code == 204
+    results = client.post("/v1/collections/deletes/search", json={"shape_id": ids[1]}).json()
+    assert [r["id"] for r in results["results"]] == [ids[1]]
+    _error(client.get(f"/v1/collections/deletes/shapes/{ids[0]}"), 404, "shape_not_found")
+    _error(client.delete(f"/v1/collections/deletes/shapes/{ids[0]}"), 404, "shape_not_found")
+    assert client.get("/v1/collections/deletes").json()["counts"]["total"] == 1
+
+
+def test_original_bytes_come_back(client, collection, shapes) -> None:
+    reply = client.get(f"/v1/collections/api/shapes/{collection['ball']}/mesh")
+    assert reply.status_code == 200 and reply.content == shapes["ball"]
+
+
+def _zip(entries: dict[str, bytes]) -> bytes:
+    buffer = io.BytesIO()
+    with zipfile.ZipFile(buffer, "w") as archive:
+        for name, data in entries.items():
+            archive.writestr(name, data)
+    return buffer.getvalue()
+
+
+def test_archive_upload_with_manifest(client, shapes) -> None:
+    assert client.post("/v1/collections", json={"name": "bulk", "config": SMALL}).status_code == 201
+    manifest = "file,external_id,category\nmeshes/box.stl,B-1,boxes\ncylinder.stl,C-1,round\n"
+    archive = _zip(
+        {
+            "meshes/box.stl": shapes["box"],
+            "cylinder.stl": shapes["cylinder"],
+            "torus.stl": shapes["torus"],
+            "broken.stl": b"not a mesh",
+            "manifest.csv": manifest.encode(),
+        }
+    )
+    reply = client.post("/v1/collections/bulk/archives", files={"file": ("set.zip", archive)})
+    assert reply.status_code == 202, reply.text
+    body = reply.json()
+    assert sorted(item["file"] for item in body["items"]) == [
+        "cylinder.stl",
+        "meshes/box.stl",
+        "torus.stl",
+    ]
+    assert [r["file"] for r in body["rejected"]] == ["broken.stl"]
+    assert body["rejected"][0]["error"]["code"] == "invalid_mesh"
+    for item in body["items"]:
+        assert _wait_job(client, item["job"]["id"])["state"] == "succeeded"
+    box = next(i["shape"] for i in body["items"] if i["file"] == "meshes/box.stl")
+    assert box["external_id"] == "B-1" and box["metadata"] == {"category": "boxes"}
+    again = client.post("/v1/collections/bulk/archives", files={"file": ("set.zip", archive)})
+    assert all(item["duplicate"] for item in again.json()["items"])
+    assert client.get("/v1/collections/bulk").json()["counts"]["total"] == 3
+
+
+def test_tar_gz_archive_and_unsafe_archives(client, shapes) -> None:
+    assert client.post("/v1/collections", json={"name": "tars", "config": SMALL}).status_code == 201
+    buffer = io.BytesIO()
+    with tarfile.open(fileobj=buffer, mode="w:gz") as archive:
+        info = tarfile.TarInfo("ball.stl")
+        info.size = len(shapes["ball"])
+        archive.addfile(info, io.BytesIO(shapes["ball"]))
+    reply = client.post(
+        "/v1/collections/tars/archives", files={"file": ("a.tar.gz", buffer.getvalue())}
+    )
+    assert reply.status_code == 202 and len(reply.json()["items"]) == 1
+    traversal = _zip({"../evil.stl": shapes["box"]})
+    _error(
+        client.post("/v1/collections/tars/archives", files={"file": ("t.zip", traversal)}),
+        400,
+        "unsafe_archive",
+    )
+    buffer = io.BytesIO()
+    with tarfile.open(fileobj=buffer, mode="w") as archive:
+        link = tarfile.TarInfo("link.stl")
+        link.type, link.linkname = tarfile.SYMTYPE, "/etc/passwd"
+        archive.addfile(link)
+    _error(
+        client.post("/v1/collections/tars/archives", files={"file": ("l.tar", buffer.getvalue())}),
+        400,
+        "unsafe_archive",
+    )
+    _error(
+        client.post("/v1/collections/tars/archives", files={"file": ("x.zip", b"nonsense")}), 415
+    )
+    assert client.get("/v1/collections/tars").json()["counts"]["total"] == 1
+
+
+def test_collections_lifecycle_and_errors(client) -> None:
+    created = client.post("/v1/collections", json={"name": "life", "config": SMALL})
+    assert created.status_code == 201 and created.json()["state"] == "ready"
+    _error(client.post("/v1/collections", json={"name": "life"}), 409, "collection_exists")
+    _error(client.post("/v1/collections", json={"name": "bad name!"}), 422, "validation_error")
+    _error(client.post("/v1/collections", json={"name": "x", "config": {"pitch": 1}}), 422)
+    wrong = {"name": "y", "config": {"signature": "si-vhks", "vocabulary": "default"}}
+    _error(client.post("/v1/collections", json=wrong), 422)
+    assert client.delete("/v1/collections/life").status_code == 204
+    _error(client.get("/v1/collections/life"), 404, "collection_not_found")
+    _error(client.delete("/v1/collections/life"), 404, "collection_not_found")
+
+
+def test_upload_errors_have_their_status_and_envelope(client, shapes) -> None:
+    url = "/v1/collections/api/shapes"
+    _error(client.post(url, files={"file": ("x.stl", b"garbage bytes")}), 422, "invalid_mesh")
+    _error(client.post(url, files={"file": ("x.stl", b"")}), 422, "invalid_mesh")
+    _error(client.post(url, files={"file": ("x.txt", shapes["box"])}), 415, "unsupported_format")
+    _error(client.post(url, files={"file": ("noext", shapes["box"])}), 415, "unsupported_format")
+    _error(client.post(url, files={"file": ("big.stl", b"0" * (3 * 2**20 // 2))}), 413)
+    _error(client.post(url, files={"file": ("huge.stl", b"0" * (3 * 2**20))}), 413)
+    _error(client.post(url, data={"metadata": "{}"}), 422, "validation_error")
+    bad_metadata = {"metadata": "[1, 2]"}
+    _error(client.post(url, files={"file": ("b.stl", shapes["box"])}, data=bad_metadata), 400)
+    _error(
+        client.post("/v1/collections/nope/shapes", files={"file": ("b.stl", shapes["box"])}), 404
+    )
+
+
+def test_upload_with_format_field_when_the_name_has_no_extension(client, shapes) -> None:
+    reply = client.post(
+        "/v1/collections/api/shapes",
+        files={"file": ("noext", shapes["cylinder"])},
+        data={"format": "stl"},
+    )
+    assert reply.status_code == 202
+
+
+def test_external_id_clash_is_a_conflict(client, shapes) -> None:
+    url = "/v1/collections/api/shapes"
+    first = client.post(
+        url, files={"file": ("s.stl", shapes["stretched-blob"])}, data={"external_id": "E-7"}
+    )
+    assert first.status_code == 202
+    clash = client.post(
+        url,
+        files={"file": ("s.obj", mesh_bytes(sample_shapes()["slab"], "obj"))},
+        data={"external_id": "E-7"},
+    )
+    _error(clash, 409, "external_id_exists")
+
+
+def test_search_and_lookup_errors(client, collection) -> None:
+    url = "/v1/collections/api/search"
+    _error(client.post(url, json={"shape_id": 999_999}), 404, "shape_not_found")
+    _error(client.post(url, json={"vector": [0.5, 0.5]}), 422, "validation_error")
+    _error(client.post(url, json={}), 422)
+    _error(client.post(url, json={"shape_id": collection["box"], "vector": [1.0] * 64}), 422)
+    _error(client.post(url + "?k=0", json={"shape_id": collection["box"]}), 422)
+    _error(client.post(url + "?k=100000", json={"shape_id": collection["box"]}), 422)
+    _error(client.post(url + "?k=ten", json={"shape_id": collection["box"]}), 422)
+    _error(client.post(url, json={"shape_id": collection["box"], "k": -1}), 422)
+    _error(
+        client.post(url, content=b"{not json", headers={"content-type": "application/json"}), 400
+    )
+    _error(client.post(url, files={"file": ("q.stl", b"junk")}), 422, "invalid_mesh")
+    _error(client.post(url, files={"file": ("q.doc", b"junk")}), 415)
+    _error(client.post("/v1/collections/nope/search", json={"shape_id": 1}), 404)
+    _error(client.get("/v1/jobs/999999"), 404, "job_not_found")
+    _error(client.get("/v1/collections/api/shapes/999999"), 404, "shape_not_found")
+    _error(client.get("/v1/collections/api/shapes/abc"), 422)
+    _error(client.get("/v1/nothing-here"), 404)
+
+
+def test_bags_are_float32_distributions(client, collection) -> None:
+    for shape_id in collection.values():
+        bag = np.array(client.get(f"/v1/collections/api/shapes/{shape_id}/features").json()["bag"])
+        assert bag.shape == (64,) and np.all(bag >= 0)
+        assert bag.sum() == pytest.approx(1, abs=1e-4)

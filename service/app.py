@@ -13,6 +13,7 @@ from sqlalchemy import select
 
 from service.api import collections, health, jobs, search, shapes
 from service.blobs import BlobStore
+from service.catalog import Catalog
 from service.context import Services
 from service.db import migrate
 from service.db.models import Collection
@@ -38,6 +39,7 @@ def _bootstrap(services: Services) -> None:
         ):
             if collection.config.get("vocabulary") == "default":
                 install_default_vocabulary(collection)
+    services.catalog.invalidate()
 
 
 def _start(settings: Settings, metrics: Metrics) -> Services:
@@ -47,9 +49,10 @@ def _start(settings: Settings, metrics: Metrics) -> Services:
     sessions = make_session_factory(engine)
     blobs = BlobStore(settings.blob_dir)
     indexes = IndexRegistry()
+    catalog = Catalog(sessions)
     executor = ProcessExecutor(settings.workers, settings.job_memory_mb)
-    queue = JobQueue(sessions, executor, blobs, indexes, settings, metrics)
-    services = Services(settings, engine, sessions, blobs, indexes, queue, metrics)
+    queue = JobQueue(sessions, executor, blobs, indexes, catalog, settings, metrics)
+    services = Services(settings, engine, sessions, blobs, indexes, catalog, queue, metrics)
     _bootstrap(services)
     with sessions() as session:
         indexes.load(session)

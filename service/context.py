@@ -12,6 +12,7 @@ from sqlalchemy import Engine
 from sqlalchemy.orm import Session, sessionmaker
 
 from service.blobs import BlobStore
+from service.catalog import Catalog
 from service.errors import ApiError
 from service.index import IndexRegistry
 from service.jobs import JobQueue
@@ -28,6 +29,7 @@ class Services:
     sessions: sessionmaker[Session]
     blobs: BlobStore
     indexes: IndexRegistry
+    catalog: Catalog
     queue: JobQueue
     metrics: Metrics
     uploads: threading.Lock = field(default_factory=threading.Lock)

@@ -11,15 +11,26 @@ import logging
 import threading
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
+from dataclasses import dataclass
 
 import faiss
 import numpy as np
 from sqlalchemy import select
 from sqlalchemy.orm import Session
 
-from service.db.models import Feature
+from service.db.models import Feature, Shape
 
 logger = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class ShapeCard:
+    """What a search result shows of a shape (fixed at upload)."""
+
+    name: str
+    external_id: str | None
+    metadata: dict
+
 
 TIE_MARGIN = 16
 """Extra neighbours fetched so that ties at the k-th distance are broken by id."""
@@ -72,23 +83,35 @@ class BagIndex:
     def __init__(self, dim: int) -> None:
         self.dim = dim
         self._index = faiss.IndexIDMap2(faiss.IndexFlat(dim, faiss.METRIC_L1))
+        self._cards: dict[int, ShapeCard] = {}
         self._lock = ReadWriteLock()
 
     def __len__(self) -> int:
         return int(self._index.ntotal)
 
-    def add(self, ids: Sequence[int] | np.ndarray, bags: np.ndarray) -> None:
-        """Insert or replace bags, shape (n, V), under their shape ids."""
+    def add(
+        self, ids: Sequence[int] | np.ndarray, bags: np.ndarray, cards: Sequence[ShapeCard]
+    ) -> None:
+        """Insert or replace bags, shape (n, V), and their cards under their shape ids."""
         ids = np.asarray(ids, dtype=np.int64)
         bags = np.ascontiguousarray(bags, dtype=np.float32).reshape(len(ids), self.dim)
         with self._lock.writing():
             self._index.remove_ids(ids)
             self._index.add_with_ids(bags, ids)
+            self._cards.update(zip(ids.tolist(), cards, strict=True))
 
     def remove(self, ids: Sequence[int] | np.ndarray) -> None:
         """Drop bags by shape id (unknown ids are ignored)."""
+        ids = np.asarray(ids, dtype=np.int64)
         with self._lock.writing():
-            self._index.remove_ids(np.asarray(ids, dtype=np.int64))
+            self._index.remove_ids(ids)
+            for shape_id in ids.tolist():
+                self._cards.pop(shape_id, None)
+
+    def cards(self, ids: Sequence[int]) -> list[ShapeCard | None]:
+        """The cards of shapes by id (None for shapes not in the index)."""
+        with self._lock.reading():
+            return [self._cards.get(int(i)) for i in ids]
 
     def vector(self, shape_id: int) -> np.ndarray | None:
         """The stored bag of a shape, shape (V,), or None."""
@@ -148,13 +171,22 @@ class IndexRegistry:
             self._indexes.clear()
         total = 0
         rows = session.execute(
-            select(Feature.collection_id, Feature.shape_id, Feature.dim, Feature.bag)
+            select(
+                Feature.collection_id,
+                Feature.shape_id,
+                Feature.dim,
+                Feature.bag,
+                Shape.name,
+                Shape.external_id,
+                Shape.metadata_,
+            ).join(Shape, Shape.id == Feature.shape_id)
         ).yield_per(batch)
-        pending: dict[int, tuple[list[int], list[bytes], int]] = {}
-        for collection_id, shape_id, dim, bag in rows:
-            ids, bags, _ = pending.setdefault(collection_id, ([], [], dim))
+        pending: dict[int, tuple[list[int], list[bytes], list[ShapeCard], int]] = {}
+        for collection_id, shape_id, dim, bag, name, external_id, metadata in rows:
+            ids, bags, cards, _ = pending.setdefault(collection_id, ([], [], [], dim))
             ids.append(shape_id)
             bags.append(bag)
+            cards.append(ShapeCard(name, external_id, metadata or {}))
             if len(ids) >= batch:
                 total += self._flush(collection_id, pending.pop(collection_id))
         for collection_id, chunk in pending.items():
@@ -163,10 +195,10 @@ class IndexRegistry:
         logger.info("loaded %d bags into %d indexes", total, len(self._indexes))
         return total
 
-    def _flush(self, collection_id: int, chunk: tuple[list[int], list[bytes], int]) -> int:
-        ids, bags, dim = chunk
+    def _flush(self, collection_id: int, chunk: tuple) -> int:
+        ids, bags, cards, dim = chunk
         matrix = np.frombuffer(b"".join(bags), dtype=np.float32).reshape(len(ids), dim)
-        self.get(collection_id, dim).add(ids, matrix)
+        self.get(collection_id, dim).add(ids, matrix, cards)
         return len(ids)
 
     def get(self, collection_id: int, dim: int | None = None) -> BagIndex | None:
@@ -177,9 +209,9 @@ class IndexRegistry:
                 index = self._indexes[collection_id] = BagIndex(dim)
             return index
 
-    def add(self, collection_id: int, shape_id: int, bag: np.ndarray) -> None:
-        """Insert one shape's bag."""
-        self.get(collection_id, int(bag.shape[0])).add([shape_id], bag[None, :])
+    def add(self, collection_id: int, shape_id: int, bag: np.ndarray, card: ShapeCard) -> None:
+        """Insert one shape's bag and card."""
+        self.get(collection_id, int(bag.shape[0])).add([shape_id], bag[None, :], [card])
 
     def remove(self, collection_id: int, shape_ids: Sequence[int]) -> None:
         """Drop shapes from a collection's index."""

@@ -23,10 +23,11 @@ from sqlalchemy.orm import Session, sessionmaker
 
 from service import worker
 from service.blobs import BlobStore
+from service.catalog import Catalog
 from service.db.models import Collection, Feature, Job, Shape, utcnow
 from service.db.session import transaction
 from service.executor import Executor
-from service.index import IndexRegistry
+from service.index import IndexRegistry, ShapeCard
 from service.metrics import Metrics
 from service.settings import Settings
 from service.worker import JobError
@@ -76,6 +77,8 @@ class JobQueue:
         Stored mesh files.
     indexes : IndexRegistry
         Search indexes, updated when a job succeeds.
+    catalog : Catalog
+        Cached collections, invalidated when a vocabulary job ends.
     settings : Settings
         Timeouts and retry count.
     metrics : Metrics
@@ -88,6 +91,7 @@ class JobQueue:
         executor: Executor,
         blobs: BlobStore,
         indexes: IndexRegistry,
+        catalog: Catalog,
         settings: Settings,
         metrics: Metrics,
     ) -> None:
@@ -95,6 +99,7 @@ class JobQueue:
         self._executor = executor
         self._blobs = blobs
         self._indexes = indexes
+        self._catalog = catalog
         self._settings = settings
         self._metrics = metrics
         self._running: dict[int, _Running] = {}
@@ -304,6 +309,7 @@ class JobQueue:
                 collection = session.get(Collection, entry.collection_id)
                 if collection is not None:
                     collection.state = "failed"
+                self._catalog.invalidate()
             elif entry.shape_id is not None:
                 shape = session.get(Shape, entry.shape_id)
                 if shape is not None:
@@ -328,9 +334,10 @@ class JobQueue:
                 shape.geometry, shape.description = result["geometry"], result["description"]
                 self._finish_job(job, "succeeded", None)
                 job.seconds = float(result["description"]["seconds"])
+                card = ShapeCard(shape.name, shape.external_id, shape.metadata_ or {})
                 state = "succeeded"
         if state == "succeeded":
-            self._indexes.add(entry.collection_id, entry.shape_id, bag)
+            self._indexes.add(entry.collection_id, entry.shape_id, bag, card)
             self._metrics.job_seconds.observe(job.seconds)
         self._notify(entry.job_id, state, entry.kind)
 
@@ -344,6 +351,7 @@ class JobQueue:
             collection.vocabulary_info = vocabulary_info(blob, "synthetic")
             collection.state = "ready"
             self._finish_job(job, "succeeded", None)
+        self._catalog.invalidate()
         self._notify(entry.job_id, "succeeded", entry.kind)
         self._wake.set()  # the collection's uploads can run now
 

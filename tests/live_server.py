@@ -1,114 +1,16 @@
-"""A real service in a subprocess (``vhks serve`` on 127.0.0.1, a free port, its own data dir)."""
+"""Meshes for the service tests: small closed shapes built in code, as file bytes."""
 
 from __future__ import annotations
 
 import io
-import os
-import signal
-import socket
-import subprocess
-import sys
-import time
-from pathlib import Path
 
-import httpx
 import trimesh
+
+from service.testing import LiveServer, free_port
 
 from conftest import make_blob
 
-STARTUP_S = 60
-
-
-def free_port() -> int:
-    """A TCP port nobody listens on now."""
-    with socket.socket() as probe:
-        probe.bind(("127.0.0.1", 0))
-        return probe.getsockname()[1]
-
-
-class LiveServer:
-    """``vhks serve`` as a child process; restartable on the same data dir.
-
-    Parameters
-    ----------
-    data_dir : Path
-        Database and blobs.
-    env : dict, optional
-        Extra ``VHKS_*`` settings.
-    """
-
-    def __init__(self, data_dir: Path, env: dict[str, str] | None = None) -> None:
-        self.data_dir = data_dir
-        self.env = env or {}
-        self.port = free_port()
-        self.process: subprocess.Popen | None = None
-        self.log = data_dir / "server.log"
-
-    @property
-    def url(self) -> str:
-        return f"http://127.0.0.1:{self.port}"
-
-    def start(self) -> LiveServer:
-        """Start and wait until ``/readyz`` answers 200."""
-        env = os.environ | {"VHKS_WORKERS": "2"} | self.env
-        command = [sys.executable, "-m", "vhks", "serve", "--host", "127.0.0.1"]
-        command += ["--port", str(self.port), "--data-dir", str(self.data_dir)]
-        command += ["--log-level", "warning"]
-        self.data_dir.mkdir(parents=True, exist_ok=True)
-        with open(self.log, "ab") as log:
-            self.process = subprocess.Popen(
-                command, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True
-            )
-        deadline = time.monotonic() + STARTUP_S
-        while time.monotonic() < deadline:
-            if self.process.poll() is not None:
-                raise RuntimeError(f"server exited: {self.log.read_text()[-2000:]}")
-            try:
-                if httpx.get(f"{self.url}/readyz", timeout=1).status_code == 200:
-                    return self
-            except httpx.HTTPError:
-                pass
-            time.sleep(0.1)
-        raise RuntimeError(f"server not ready in {STARTUP_S} s: {self.log.read_text()[-2000:]}")
-
-    def kill(self) -> None:
-        """kill -9 the server and its worker processes (its whole process group)."""
-        if self.process is not None and self.process.poll() is None:
-            os.killpg(self.process.pid, signal.SIGKILL)
-            self.process.wait(timeout=10)
-
-    def stop(self) -> None:
-        """Stop gracefully (SIGTERM), killing after 15 s."""
-        if self.process is None or self.process.poll() is not None:
-            return
-        self.process.send_signal(signal.SIGTERM)
-        try:
-            self.process.wait(timeout=15)
-        except subprocess.TimeoutExpired:
-            self.kill()
-        try:  # leftover workers of the group
-            os.killpg(self.process.pid, signal.SIGKILL)
-        except ProcessLookupError:
-            pass
-
-    def worker_pids(self) -> list[int]:
-        """Pids of the server's spawned worker processes."""
-        pids = []
-        for entry in Path("/proc").iterdir():
-            if not entry.name.isdigit():
-                continue
-            try:
-                stat = (entry / "stat").read_text().rsplit(")", 1)[1].split()
-                cmdline = (entry / "cmdline").read_bytes()
-            except OSError:
-                continue
-            if int(stat[1]) == self.process.pid and b"spawn_main" in cmdline:
-                pids.append(int(entry.name))
-        return pids
-
-    def client(self, **kwargs) -> httpx.Client:
-        """An HTTP client for this server."""
-        return httpx.Client(base_url=self.url, timeout=120, **kwargs)
+__all__ = ["LiveServer", "free_port", "mesh_bytes", "sample_shapes"]
 
 
 def mesh_bytes(mesh: trimesh.Trimesh, file_type: str = "stl") -> bytes:

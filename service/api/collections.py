@@ -55,6 +55,7 @@ def create_collection(
         else:
             session.add(Job(kind="vocabulary", collection_id=collection.id, state="queued"))
         out = _out(session, collection)
+    services.catalog.invalidate()
     services.queue.wake()
     return out
 
@@ -87,6 +88,7 @@ def delete_collection(name: str, services: ServicesDep, _auth: None = WriteAcces
         session.delete(collection)
         session.flush()
         shared = set(session.scalars(select(Shape.sha256).where(Shape.sha256.in_(digests))))
+    services.catalog.invalidate()
     services.indexes.drop(collection_id)
     for digest in digests - shared:
         services.blobs.delete(digest)

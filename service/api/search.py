@@ -15,10 +15,12 @@ from pydantic import ValidationError
 from sqlalchemy import func, select
 from starlette.datastructures import UploadFile
 
+from service.catalog import CollectionInfo
 from service.context import Services, ServicesDep
-from service.db.models import Collection, Shape
+from service.db.models import Shape
 from service.errors import ApiError, not_found
-from service.ingest import find_collection, mesh_format
+from service.index import BagIndex
+from service.ingest import mesh_format
 from service.jobs import QueryError
 from service.schemas import MAX_K, ErrorBody, SearchHit, SearchRequest, SearchResponse
 
@@ -134,23 +136,21 @@ def _search(
     k: int,
 ) -> SearchResponse:
     timings: dict[str, float] = {}
-    with services.sessions() as session:
-        collection = find_collection(session, name)
-        if collection.state != "ready":
-            raise ApiError(
-                409, "collection_not_ready", f"collection {name!r} is {collection.state}"
-            )
-        allowed = _filtered_ids(session, collection, body.filter)
+    collection = services.catalog.get(name)
+    if collection.state != "ready":
+        raise ApiError(409, "collection_not_ready", f"collection {name!r} is {collection.state}")
+    allowed = None
+    if body.filter:
+        with services.sessions() as session:
+            allowed = _filtered_ids(session, collection, body.filter)
     clock = time.perf_counter()
     bag = _query_bag(services, collection, body, query)
-    timings["describe_ms" if query is not None else "lookup_ms"] = (
-        time.perf_counter() - clock
-    ) * 1e3
+    stage = "describe_ms" if query is not None else "lookup_ms"
+    timings[stage] = (time.perf_counter() - clock) * 1e3
     clock = time.perf_counter()
     index = services.indexes.get(collection.id)
-    if index is None or (allowed is not None and len(allowed) == 0):
-        ids, distances = np.empty(0, np.int64), np.empty(0, np.float32)
-    else:
+    hits: list[SearchHit] = []
+    if index is not None and (allowed is None or len(allowed) > 0):
         if bag.shape[0] != index.dim:
             raise ApiError(
                 422,
@@ -158,13 +158,14 @@ def _search(
                 f"the vector has {bag.shape[0]} values; this collection's bags have {index.dim}",
             )
         ids, distances = index.search(bag, k, allowed)
+        hits = _hits(index, ids, distances)
     timings["search_ms"] = (time.perf_counter() - clock) * 1e3
-    return SearchResponse(results=_hits(services, collection, ids, distances), timings=timings)
+    return SearchResponse(results=hits, timings=timings)
 
 
 def _query_bag(
     services: Services,
-    collection: Collection,
+    collection: CollectionInfo,
     body: SearchRequest,
     query: tuple[bytes, str | None, str | None] | None,
 ) -> np.ndarray:
@@ -191,21 +192,21 @@ def _query_bag(
     return vector.astype(np.float32)
 
 
-def _stored_bag(services: Services, collection: Collection, shape_id: int) -> np.ndarray:
+def _stored_bag(services: Services, collection: CollectionInfo, shape_id: int) -> np.ndarray:
+    index = services.indexes.get(collection.id)
+    vector = index.vector(shape_id) if index is not None else None
+    if vector is not None:
+        return vector
     with services.sessions() as session:
         shape = session.get(Shape, shape_id)
         if shape is None or shape.collection_id != collection.id:
             raise not_found("shape", shape_id)
-        if shape.state != "indexed":
-            raise ApiError(409, "shape_not_indexed", f"shape {shape_id} is {shape.state}")
-    index = services.indexes.get(collection.id)
-    vector = index.vector(shape_id) if index is not None else None
-    if vector is None:
-        raise ApiError(409, "shape_not_indexed", f"shape {shape_id} is not in the index")
-    return vector
+    raise ApiError(409, "shape_not_indexed", f"shape {shape_id} is {shape.state}")
 
 
-def _filtered_ids(session, collection: Collection, conditions: dict | None) -> np.ndarray | None:
+def _filtered_ids(
+    session, collection: CollectionInfo, conditions: dict | None
+) -> np.ndarray | None:
     if not conditions:
         return None
     query = select(Shape.id).where(Shape.collection_id == collection.id, Shape.state == "indexed")
@@ -222,29 +223,19 @@ def _filtered_ids(session, collection: Collection, conditions: dict | None) -> n
     return np.fromiter(session.scalars(query), dtype=np.int64)
 
 
-def _hits(
-    services: Services, collection: Collection, ids: np.ndarray, distances: np.ndarray
-) -> list[SearchHit]:
-    if len(ids) == 0:
-        return []
-    with services.sessions() as session:
-        shapes = {
-            s.id: s
-            for s in session.scalars(select(Shape).where(Shape.id.in_([int(i) for i in ids])))
-        }
+def _hits(index: BagIndex, ids: np.ndarray, distances: np.ndarray) -> list[SearchHit]:
     hits = []
-    for shape_id, distance in zip(ids.tolist(), distances.tolist(), strict=True):
-        shape = shapes.get(shape_id)
-        if shape is None:  # deleted while its bag was being added
-            services.indexes.remove(collection.id, [shape_id])
+    cards = index.cards(ids.tolist())
+    for shape_id, distance, card in zip(ids.tolist(), distances.tolist(), cards, strict=True):
+        if card is None:  # removed between the search and now
             continue
         hits.append(
             SearchHit(
                 id=shape_id,
-                external_id=shape.external_id,
-                name=shape.name,
+                external_id=card.external_id,
+                name=card.name,
                 distance=float(distance),
-                metadata=shape.metadata_ or {},
+                metadata=card.metadata,
             )
         )
     return hits

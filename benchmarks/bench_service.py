@@ -1,0 +1,227 @@
+"""Benchmark of the service: ingestion throughput and search latency over real HTTP.
+
+Run ``make bench`` or ``python benchmarks/bench_service.py [--data DIR] [--out FILE]``.
+
+* Ingestion: every TOSCA-5k mesh of the data folder uploaded to a fresh server
+  with 2 worker processes; shapes per minute from the first upload to the last
+  job's success (uploads, validation, description, encoding, storage, indexing).
+* Search: 1k, 10k and 100k stored bags (inserted directly into the database,
+  random 64-word distributions), then ``POST .../search`` by vector and by shape
+  id from one client (latency p50/p99) and from 16 concurrent clients, each its
+  own process (latency and requests per second). Client-side wall-clock times
+  on localhost: the clients share the machine's cores with the server.
+
+Prints markdown tables; asserts nothing. Without the meshes (``--data`` or
+``VHKS_DATA``, default ``../shared/data/meshes``) the ingestion part is skipped.
+"""
+
+from __future__ import annotations
+
+import argparse
+import multiprocessing
+import os
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import httpx
+import numpy as np
+from sqlalchemy import insert
+
+from service.db.migrate import upgrade
+from service.db.models import Feature, Shape
+from service.db.session import make_engine
+from service.testing import LiveServer
+
+WORDS = 64
+CLIENT_START_S = 2.0
+"""Seconds given to the client processes to start before they all begin."""
+
+
+def percentiles(seconds: list[float]) -> tuple[float, float]:
+    """p50 and p99 in milliseconds."""
+    values = np.asarray(seconds) * 1e3
+    return float(np.percentile(values, 50)), float(np.percentile(values, 99))
+
+
+def ingestion(data: Path, workers: int) -> str:
+    """Upload every TOSCA-5k mesh and time until all are indexed."""
+    meshes = sorted((data / "tosca_5k").glob("*/*.ply"))
+    if not meshes:
+        return "Ingestion: no TOSCA-5k meshes found; skipped.\n"
+    with tempfile.TemporaryDirectory() as folder:
+        server = LiveServer(Path(folder), {"VHKS_WORKERS": str(workers)}).start()
+        try:
+            with server.client() as client:
+                started = time.perf_counter()
+                jobs = []
+                for path in meshes:
+                    reply = client.post(
+                        "/v1/collections/default/shapes",
+                        files={"file": (path.name, path.read_bytes())},
+                    )
+                    reply.raise_for_status()
+                    jobs.append(reply.json()["job"]["id"])
+                uploaded = time.perf_counter() - started
+                states = _wait_jobs(client, jobs)
+                elapsed = time.perf_counter() - started
+                seconds = [job["seconds"] for job in states if job["seconds"] is not None]
+        finally:
+            server.stop()
+    succeeded = sum(job["state"] == "succeeded" for job in states)
+    return (
+        f"Ingestion ({workers} workers, {len(meshes)} TOSCA-5k meshes): "
+        f"{succeeded} indexed in {elapsed:.1f} s = **{60 * succeeded / elapsed:.1f} shapes/min** "
+        f"(uploads {uploaded:.1f} s; describe per shape in a worker: median "
+        f"{np.median(seconds):.2f} s, range {min(seconds):.2f}–{max(seconds):.2f} s)\n"
+    )
+
+
+def _wait_jobs(client: httpx.Client, jobs: list[int]) -> list[dict]:
+    while True:
+        states = [client.get(f"/v1/jobs/{job}").json() for job in jobs]
+        if all(job["state"] in ("succeeded", "failed") for job in states):
+            return states
+        time.sleep(0.5)
+
+
+def fill_database(folder: Path, count: int, seed: int = 0) -> None:
+    """Migrate a fresh database and insert ``count`` shapes with random bags into ``default``."""
+    url = f"sqlite:///{folder / 'vhks.db'}"
+    upgrade(url)
+    rng = np.random.default_rng(seed)
+    bags = rng.dirichlet(np.full(WORDS, 0.3), size=count).astype(np.float32)
+    engine = make_engine(url)
+    with engine.begin() as connection:
+        for start in range(0, count, 10_000):
+            stop = min(start + 10_000, count)
+            shapes = [
+                {
+                    "id": i + 1,
+                    "collection_id": 1,
+                    "sha256": f"{i:064x}",
+                    "name": f"shape{i}.ply",
+                    "format": "ply",
+                    "size_bytes": 0,
+                    "metadata": {},
+                    "state": "indexed",
+                }
+                for i in range(start, stop)
+            ]
+            connection.execute(insert(Shape.__table__), shapes)
+            features = [
+                {
+                    "shape_id": i + 1,
+                    "collection_id": 1,
+                    "bag": bags[i].tobytes(),
+                    "dim": WORDS,
+                    "sample_descriptors": b"",
+                    "sample_weights": b"",
+                    "sample_size": 0,
+                    "descriptor_dim": 6,
+                }
+                for i in range(start, stop)
+            ]
+            connection.execute(insert(Feature.__table__), features)
+    engine.dispose()
+
+
+def _queries(kind: str, count: int, size: int, rng: np.random.Generator) -> list[dict]:
+    if kind == "vector":
+        return [
+            {"vector": bag.tolist(), "k": 10}
+            for bag in rng.dirichlet(np.full(WORDS, 0.3), size=count)
+        ]
+    return [{"shape_id": int(i), "k": 10} for i in rng.integers(1, size + 1, size=count)]
+
+
+def _timed(client: httpx.Client, bodies: list[dict], out: list[float]) -> None:
+    for body in bodies:
+        started = time.perf_counter()
+        reply = client.post("/v1/collections/default/search", json=body)
+        out.append(time.perf_counter() - started)
+        reply.raise_for_status()
+
+
+def search_latency(size: int, requests: int, clients: int) -> list[str]:
+    """Rows of the latency table for one database size."""
+    rows = []
+    rng = np.random.default_rng(size)
+    with tempfile.TemporaryDirectory() as folder:
+        fill_database(Path(folder), size)
+        server = LiveServer(Path(folder)).start()
+        try:
+            for kind in ("vector", "id"):
+                with server.client() as client:
+                    _timed(client, _queries(kind, 20, size, rng), [])  # warm-up
+                    single: list[float] = []
+                    _timed(client, _queries(kind, requests, size, rng), single)
+                p50, p99 = percentiles(single)
+                rows.append(
+                    f"| {size:,} | {kind} | 1 | {p50:.2f} | {p99:.2f} | {1 / np.mean(single):.0f} |"
+                )
+                per_client = [
+                    _queries(kind, requests // clients, size, rng) for _ in range(clients)
+                ]
+                with multiprocessing.get_context("fork").Pool(clients) as pool:
+                    start_at = time.perf_counter() + CLIENT_START_S  # all clients at once
+                    parts = pool.starmap(
+                        _client_run, [(server.url, b, start_at) for b in per_client]
+                    )
+                elapsed = max(end for end, _ in parts) - start_at
+                many = [seconds for _, part in parts for seconds in part]
+                p50, p99 = percentiles(many)
+                rows.append(
+                    f"| {size:,} | {kind} | {clients} | {p50:.2f} | {p99:.2f} | "
+                    f"{len(many) / elapsed:.0f} |"
+                )
+        finally:
+            server.stop()
+    return rows
+
+
+def _client_run(url: str, bodies: list[dict], start_at: float) -> tuple[float, list[float]]:
+    """One concurrent client, in its own process so that clients share no GIL.
+
+    Starts at ``start_at`` (``time.perf_counter`` is one clock for all processes
+    on Linux); returns its end time and its latencies.
+    """
+    out: list[float] = []
+    with httpx.Client(base_url=url, timeout=60) as client:
+        _timed(client, bodies[:5], [])  # connection set up
+        time.sleep(max(0.0, start_at - time.perf_counter()))
+        _timed(client, bodies, out)
+    return time.perf_counter(), out
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--data", default=os.environ.get("VHKS_DATA", "../shared/data/meshes"))
+    parser.add_argument("--out", help="also write the report to this markdown file")
+    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--sizes", default="1000,10000,100000")
+    parser.add_argument("--requests", type=int, default=800, help="searches per measurement")
+    parser.add_argument("--clients", type=int, default=16)
+    parser.add_argument("--skip-ingestion", action="store_true")
+    args = parser.parse_args(argv)
+    lines = ["# Service benchmark", ""]
+    if not args.skip_ingestion:
+        lines.append(ingestion(Path(args.data), args.workers))
+    lines += [
+        "Search latency (client-side, localhost, k = 10, ms):",
+        "",
+        "| stored bags | query | clients | p50 ms | p99 ms | requests/s |",
+        "|---:|---|---:|---:|---:|---:|",
+    ]
+    for size in (int(s) for s in args.sizes.split(",")):
+        lines += search_latency(size, args.requests, args.clients)
+    report = "\n".join(lines) + "\n"
+    sys.stdout.write(report)
+    if args.out:
+        Path(args.out).write_text(report)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,181 @@
+"""Crash safety, dead workers, timeouts, API keys, CORS and migrations, against real servers."""
+
+from __future__ import annotations
+
+import os
+import signal
+import time
+
+import pytest
+
+from live_server import LiveServer, mesh_bytes, sample_shapes
+
+pytest.importorskip("fastapi")
+
+SMALL = {"target_voxels": 2000, "k_max": 60}
+
+
+def _finished(client, job_ids: list[int], timeout: float = 180) -> list[dict]:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        jobs = [client.get(f"/v1/jobs/{job_id}").json() for job_id in job_ids]
+        if all(job["state"] in ("succeeded", "failed") for job in jobs):
+            return jobs
+        time.sleep(0.2)
+    raise AssertionError(f"jobs did not finish: {jobs}")
+
+
+def _wait_for(predicate, timeout: float = 60) -> None:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if predicate():
+            return
+        time.sleep(0.05)
+    raise AssertionError("condition not reached")
+
+
+def test_kill_9_loses_no_accepted_upload_and_duplicates_nothing(tmp_path) -> None:
+    server = LiveServer(tmp_path / "data").start()
+    shapes = {name: mesh_bytes(mesh) for name, mesh in sample_shapes().items()}
+    try:
+        with server.client() as client:
+            client.post("/v1/collections", json={"name": "crash", "config": {"k_max": 60}})
+            accepted = {}
+            for name, data in shapes.items():
+                reply = client.post(
+                    "/v1/collections/crash/shapes", files={"file": (f"{name}.stl", data)}
+                )
+                assert reply.status_code == 202
+                accepted[name] = reply.json()
+            _wait_for(lambda: client.get("/v1/jobs", params={"state": "running"}).json()["items"])
+        server.kill()  # jobs queued and running, workers killed with the server
+        server.start()
+        with server.client() as client:
+            jobs = _finished(client, [a["job"]["id"] for a in accepted.values()])
+            assert [job["state"] for job in jobs] == ["succeeded"] * len(shapes)
+            collection = client.get("/v1/collections/crash").json()
+            assert collection["counts"] == {
+                "pending": 0,
+                "indexed": len(shapes),
+                "failed": 0,
+                "total": len(shapes),
+            }
+            for name, reply in accepted.items():
+                shape_id = reply["shape"]["id"]
+                found = client.post("/v1/collections/crash/search", json={"shape_id": shape_id})
+                results = found.json()["results"]
+                assert results[0]["id"] == shape_id and results[0]["distance"] == 0
+                assert len({r["id"] for r in results}) == len(results) == len(shapes)
+                again = client.post(
+                    "/v1/collections/crash/shapes", files={"file": (f"{name}.stl", shapes[name])}
+                )
+                assert again.status_code == 200 and again.json()["shape"]["id"] == shape_id
+    finally:
+        server.stop()
+
+
+def test_a_dead_worker_retries_its_job_and_the_pool_goes_on(tmp_path) -> None:
+    server = LiveServer(tmp_path / "data", {"VHKS_WORKERS": "1"}).start()
+    try:
+        with server.client() as client:
+            client.post("/v1/collections", json={"name": "big", "config": {"target_voxels": 40000}})
+            reply = client.post(
+                "/v1/collections/big/shapes",
+                files={"file": ("blob.stl", mesh_bytes(sample_shapes()["blob"]))},
+            )
+            job_id = reply.json()["job"]["id"]
+            _wait_for(lambda: client.get(f"/v1/jobs/{job_id}").json()["state"] == "running")
+            time.sleep(0.5)
+            for pid in server.worker_pids():
+                os.kill(pid, signal.SIGKILL)
+            job = _finished(client, [job_id])[0]
+            assert job["state"] == "succeeded" and job["attempts"] == 2
+            small = client.post(
+                "/v1/collections/default/shapes?wait=true",
+                files={"file": ("box.stl", mesh_bytes(sample_shapes()["box"]))},
+            )
+            assert small.status_code == 201
+    finally:
+        server.stop()
+
+
+def test_a_job_past_its_timeout_fails_and_later_jobs_run(tmp_path) -> None:
+    server = LiveServer(tmp_path / "data", {"VHKS_JOB_TIMEOUT_S": "0.5"}).start()
+    try:
+        with server.client() as client:
+            client.post(
+                "/v1/collections", json={"name": "slow", "config": {"target_voxels": 60000}}
+            )
+            client.post("/v1/collections", json={"name": "quick", "config": SMALL})
+            slow = client.post(
+                "/v1/collections/slow/shapes?wait=true",
+                files={"file": ("blob.stl", mesh_bytes(sample_shapes()["blob"]))},
+            )
+            assert slow.status_code == 422 and slow.json()["error"]["code"] == "timeout"
+            shape = slow.json()["error"]["details"]["shape"]
+            assert shape["state"] == "failed"
+            quick = client.post(
+                "/v1/collections/quick/shapes?wait=true",
+                files={"file": ("box.stl", mesh_bytes(sample_shapes()["box"]))},
+            )
+            assert quick.status_code == 201, quick.text
+    finally:
+        server.stop()
+
+
+def test_api_key_guards_writes_and_cors_answers_allowed_origins(tmp_path) -> None:
+    env = {"VHKS_API_KEY": "s3cret", "VHKS_CORS_ORIGINS": "http://app.example"}
+    server = LiveServer(tmp_path / "data", env).start()
+    box = mesh_bytes(sample_shapes()["box"])
+    try:
+        with server.client() as client:
+            denied = client.post("/v1/collections", json={"name": "x"})
+            assert denied.status_code == 401 and denied.json()["error"]["code"] == "unauthorized"
+            wrong = client.post(
+                "/v1/collections/default/shapes",
+                files={"file": ("b.stl", box)},
+                headers={"Authorization": "Bearer nope"},
+            )
+            assert wrong.status_code == 401
+            allowed = client.post(
+                "/v1/collections", json={"name": "x"}, headers={"Authorization": "Bearer s3cret"}
+            )
+            assert allowed.status_code == 201
+            assert client.get("/v1/collections/x").status_code == 200  # reads stay open
+            preflight = client.options(
+                "/v1/collections",
+                headers={
+                    "Origin": "http://app.example",
+                    "Access-Control-Request-Method": "POST",
+                },
+            )
+            assert preflight.headers["access-control-allow-origin"] == "http://app.example"
+            other = client.get("/v1/collections", headers={"Origin": "http://evil.example"})
+            assert "access-control-allow-origin" not in other.headers
+    finally:
+        server.stop()
+
+
+def test_alembic_head_equals_the_models(tmp_path) -> None:
+    from alembic.autogenerate import compare_metadata
+    from alembic.migration import MigrationContext
+    from sqlalchemy import inspect
+
+    from service.db.migrate import upgrade
+    from service.db.models import Base
+    from service.db.session import make_engine
+
+    url = f"sqlite:///{tmp_path / 'fresh.db'}"
+    upgrade(url)
+    engine = make_engine(url)
+    with engine.connect() as connection:
+        context = MigrationContext.configure(connection)
+        assert compare_metadata(context, Base.metadata) == []
+        assert set(inspect(connection).get_table_names()) >= {
+            "collections",
+            "shapes",
+            "features",
+            "jobs",
+        }
+        assert connection.exec_driver_sql("PRAGMA journal_mode").scalar() == "wal"
+    engine.dispose()

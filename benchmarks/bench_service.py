@@ -214,7 +214,7 @@ def main(argv: list[str] | None = None) -> int:
         "| stored bags | query | clients | p50 ms | p99 ms | requests/s |",
         "|---:|---|---:|---:|---:|---:|",
     ]
-    for size in (int(s) for s in args.sizes.split(",")):
+    for size in (int(s) for s in args.sizes.split(",") if s):
         lines += search_latency(size, args.requests, args.clients)
     report = "\n".join(lines) + "\n"
     sys.stdout.write(report)

@@ -15,6 +15,7 @@ from concurrent.futures.process import BrokenProcessPool
 from typing import Any, Protocol
 
 from service import worker
+from vhks.threads import single_threaded_children
 
 logger = logging.getLogger(__name__)
 
@@ -56,6 +57,7 @@ class ProcessExecutor:
         self._pool = self._new_pool()
 
     def _new_pool(self) -> ProcessPoolExecutor:
+        single_threaded_children()
         return ProcessPoolExecutor(
             self.capacity,
             multiprocessing.get_context("spawn"),

@@ -20,6 +20,7 @@ from service.config import CollectionConfig
 from vhks import DescribeConfig, describe, load_mesh
 from vhks.bof import Vocabulary, sample_descriptors
 from vhks.errors import VhksError
+from vhks.threads import limit_threads
 
 logger = logging.getLogger(__name__)
 
@@ -47,9 +48,7 @@ def initialize(memory_mb: int) -> None:
     memory_mb : int
         Cap on the process's virtual memory in MiB; 0 leaves it unlimited.
     """
-    from threadpoolctl import threadpool_limits
-
-    threadpool_limits(1)  # several workers on few cores
+    limit_threads(1)  # several workers on few cores (see vhks.threads)
     if memory_mb > 0:
         import resource
 

@@ -34,6 +34,7 @@ from vhks.errors import ConfigError
 from vhks.evaluation.metrics import mean_average_precision
 from vhks.evaluation.transformations import STRENGTHS, TRANSFORMATIONS, transform
 from vhks.mesh import load_mesh
+from vhks.threads import limit_threads, single_threaded_children
 
 logger = logging.getLogger(__name__)
 
@@ -168,13 +169,6 @@ def _task(args: tuple) -> tuple[str, float]:
     return str(path), float(features["seconds"])
 
 
-def _limit_threads() -> None:
-    # several workers on few cores: one BLAS thread each avoids oversubscription
-    from threadpoolctl import threadpool_limits
-
-    threadpool_limits(1)
-
-
 def ensure_features(
     method: str,
     queries: list[Query],
@@ -222,7 +216,8 @@ def ensure_features(
         wrap = progress or (lambda it, total: it)
         if workers > 1:
             context = multiprocessing.get_context("spawn")  # no forked BLAS state
-            with ProcessPoolExecutor(workers, context, initializer=_limit_threads) as pool:
+            single_threaded_children()
+            with ProcessPoolExecutor(workers, context, initializer=limit_threads) as pool:
                 for _ in wrap(pool.map(_task, missing), total=len(missing)):
                     pass
         else:

@@ -287,6 +287,11 @@ class JobQueue:
     def _on_worker_died(self, entry: _Running) -> None:
         if entry.attempts >= self._settings.job_max_attempts:
             message = f"the worker process died on each of {entry.attempts} attempts"
+            if self._settings.job_memory_mb:
+                message += (
+                    f"; native code may have run out of the {self._settings.job_memory_mb} MiB "
+                    "memory cap (VHKS_JOB_MEMORY_MB)"
+                )
             self._record_failure(entry, "worker_died", message)
         else:
             logger.warning("worker died during job %d; retrying", entry.job_id)

@@ -48,6 +48,7 @@ def initialize(memory_mb: int) -> None:
     memory_mb : int
         Cap on the process's virtual memory in MiB; 0 leaves it unlimited.
     """
+    _warm_up_native_libraries()
     limit_threads(1)  # several workers on few cores (see vhks.threads)
     if memory_mb > 0:
         import resource
@@ -55,6 +56,26 @@ def initialize(memory_mb: int) -> None:
         limit = memory_mb * 2**20
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
     signal.signal(signal.SIGALRM, _on_alarm)
+
+
+def _warm_up_native_libraries() -> None:
+    """Run the solver's native code once before the memory cap is set.
+
+    OpenBLAS sets up its work buffers on first use and aborts the process when
+    that allocation fails; doing it under no cap lets a job over the cap fail
+    with ``MemoryError`` (a clear job error) instead of killing the worker.
+    """
+    import trimesh
+
+    from vhks.laplacian import neumann_laplacian
+    from vhks.spectrum import eigenpairs
+    from vhks.voxelize import voxelize
+
+    solid = voxelize(trimesh.creation.box((1.0, 2.0, 3.0)), target_voxels=300)
+    laplacian = neumann_laplacian(solid)
+    for solver in ("cholmod", "dense"):
+        eigenpairs(laplacian, solid.mass, 8, solver)
+    np.ones((256, 256)) @ np.ones((256, 256))
 
 
 def _on_alarm(_signum, _frame) -> None:
@@ -185,3 +206,4 @@ def train_vocabulary(config: dict, timeout_s: float) -> bytes:
 
 def _describe_config(config: dict) -> DescribeConfig:
     return CollectionConfig.model_validate(config).describe_config()
+

@@ -362,3 +362,28 @@ def test_bags_are_float32_distributions(client, collection) -> None:
         bag = np.array(client.get(f"/v1/collections/api/shapes/{shape_id}/features").json()["bag"])
         assert bag.shape == (64,) and np.all(bag >= 0)
         assert bag.sum() == pytest.approx(1, abs=1e-4)
+
+
+def test_collection_with_its_own_times_trains_a_synthetic_vocabulary(client, shapes) -> None:
+    config = {"times": [32.0, 64.0, 128.0], "target_voxels": 1000, "k_max": 40}
+    created = client.post("/v1/collections", json={"name": "own-times", "config": config})
+    assert created.status_code == 201, created.text
+    assert created.json()["state"] == "preparing"
+    assert created.json()["config"]["vocabulary"] == "synthetic"
+    early = client.post(
+        "/v1/collections/own-times/shapes", files={"file": ("ball.stl", shapes["ball"])}
+    )
+    assert early.status_code == 202  # accepted now, indexed once the words exist
+    deadline = time.monotonic() + 180
+    while client.get("/v1/collections/own-times").json()["state"] == "preparing":
+        assert time.monotonic() < deadline
+        time.sleep(0.2)
+    collection = client.get("/v1/collections/own-times").json()
+    assert collection["state"] == "ready"
+    assert collection["vocabulary"]["source"] == "synthetic"
+    assert collection["vocabulary"]["descriptor_dim"] == 3
+    assert _wait_job(client, early.json()["job"]["id"])["state"] == "succeeded"
+    found = client.post(
+        "/v1/collections/own-times/search", files={"file": ("q.stl", shapes["ball"])}
+    )
+    assert found.json()["results"][0]["id"] == early.json()["shape"]["id"]

@@ -123,6 +123,29 @@ def test_a_job_past_its_timeout_fails_and_later_jobs_run(tmp_path) -> None:
         server.stop()
 
 
+def test_a_job_over_the_memory_cap_fails_and_later_jobs_run(tmp_path) -> None:
+    # a worker holds ~570 MiB of address space once its libraries are loaded
+    server = LiveServer(tmp_path / "data", {"VHKS_JOB_MEMORY_MB": "700"}).start()
+    try:
+        with server.client() as client:
+            big = {"target_voxels": 50_000, "k_max": 500, "truncation_tol": 1e-6}
+            client.post("/v1/collections", json={"name": "huge", "config": big})
+            client.post("/v1/collections", json={"name": "quick", "config": SMALL})
+            heavy = client.post(
+                "/v1/collections/huge/shapes?wait=true",
+                files={"file": ("blob.stl", mesh_bytes(sample_shapes()["blob"]))},
+            )
+            assert heavy.status_code == 422, heavy.text
+            assert heavy.json()["error"]["code"] == "memory_exceeded"
+            quick = client.post(
+                "/v1/collections/quick/shapes?wait=true",
+                files={"file": ("box.stl", mesh_bytes(sample_shapes()["box"]))},
+            )
+            assert quick.status_code == 201, quick.text
+    finally:
+        server.stop()
+
+
 def test_api_key_guards_writes_and_cors_answers_allowed_origins(tmp_path) -> None:
     env = {"VHKS_API_KEY": "s3cret", "VHKS_CORS_ORIGINS": "http://app.example"}
     server = LiveServer(tmp_path / "data", env).start()

@@ -48,7 +48,8 @@ MEDIA_TYPES = {
     "off": "application/octet-stream",
     "glb": "model/gltf-binary",
 }
-JOB_FAILURE_STATUS = {"worker_died": 503, "internal_error": 503}
+JOB_FAILURE_STATUS = {"internal_error": 503}
+"""HTTP status of a waited-for upload whose job failed, by error code (default 422)."""
 
 
 def _accepted_body(accepted: Accepted, collection: str) -> dict:

@@ -3,7 +3,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: install test lint bench serve migrate clean
+.PHONY: install test lint bench serve migrate static clean
 
 install: $(STAMP)
 
@@ -22,6 +22,7 @@ test: install lint
 bench: install
 	$(BIN)/python benchmarks/bench_core.py
 	$(BIN)/python benchmarks/bench_isometry.py
+	$(BIN)/python benchmarks/bench_service.py
 
 migrate: install
 	$(BIN)/alembic upgrade head
@@ -29,6 +30,10 @@ migrate: install
 # the service on 127.0.0.1:8000, SQLite at ./var/vhks.db, meshes under ./var/blobs
 serve: migrate
 	$(BIN)/vhks serve
+
+# the search page's script: web/src + three.js bundled into service/static/app.js
+static:
+	cd web && npm ci --no-audit --no-fund && npm run build
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .ruff_cache

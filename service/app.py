@@ -9,9 +9,10 @@ from contextlib import asynccontextmanager
 import faiss
 from fastapi import FastAPI
 from fastapi.middleware.cors import CORSMiddleware
+from fastapi.staticfiles import StaticFiles
 from sqlalchemy import select
 
-from service.api import collections, health, jobs, search, shapes
+from service.api import collections, health, jobs, page, search, shapes
 from service.blobs import BlobStore
 from service.catalog import Catalog
 from service.context import Services
@@ -96,6 +97,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         lifespan=lifespan,
     )
     install_handlers(app)
+    app.include_router(page.router)
+    app.mount("/static", StaticFiles(packages=[("service", "static")]), name="static")
     for router in (health.router, collections.router, shapes.router, search.router, jobs.router):
         app.include_router(router)
     if settings.cors_origins:

@@ -24,7 +24,7 @@ from sqlalchemy.orm import Session, sessionmaker
 from service import worker
 from service.blobs import BlobStore
 from service.catalog import Catalog
-from service.db.models import Collection, Feature, Job, Shape, utcnow
+from service.db.models import Collection, Feature, Job, Picture, Shape, utcnow
 from service.db.session import transaction
 from service.executor import Executor
 from service.index import IndexRegistry, ShapeCard
@@ -335,6 +335,13 @@ class JobQueue:
                 state = "failed"
             else:
                 session.merge(_feature(shape, result))
+                session.merge(
+                    Picture(
+                        shape_id=shape.id,
+                        thumbnail=result["thumbnail"],
+                        view_mesh=result["view_mesh"],
+                    )
+                )
                 shape.state, shape.error, shape.indexed_at = "indexed", None, utcnow()
                 shape.geometry, shape.description = result["geometry"], result["description"]
                 self._finish_job(job, "succeeded", None)

@@ -15,14 +15,19 @@ import time
 from pathlib import Path
 
 import numpy as np
+import trimesh
 
 from service.config import CollectionConfig
 from vhks import DescribeConfig, describe, load_mesh
 from vhks.bof import Vocabulary, sample_descriptors
 from vhks.errors import VhksError
+from vhks.render import descriptor_colors, thumbnail_png
 from vhks.threads import limit_threads
 
 logger = logging.getLogger(__name__)
+
+THUMBNAIL_SIZE = 192
+"""Edge of the thumbnail PNG in pixels."""
 
 
 class JobError(Exception):
@@ -128,9 +133,12 @@ def _ingest(path: str, file_type: str, config: dict, vocabulary: bytes, sample_s
     words = _vocabulary(vocabulary)
     bag = words.encode(description.descriptor, description.weights)
     sample = sample_descriptors(description.descriptor, description.weights, sample_size)
+    thumbnail, view_mesh = _pictures(mesh, description)
     summary = description.summary()
     summary["seconds"] = time.perf_counter() - started
     return {
+        "thumbnail": thumbnail,
+        "view_mesh": view_mesh,
         "bag": bag.astype(np.float32).tobytes(),
         "dim": int(bag.shape[0]),
         "sample_descriptors": sample.descriptors.astype(np.float32).tobytes(),
@@ -141,6 +149,18 @@ def _ingest(path: str, file_type: str, config: dict, vocabulary: bytes, sample_s
         "description": summary,
         "pid": os.getpid(),
     }
+
+
+def _pictures(mesh, description) -> tuple[bytes, bytes]:
+    """A PNG thumbnail and the boundary coloured by its first three VHKS values (PLY)."""
+    colors = descriptor_colors(mesh, description)
+    coloured = trimesh.Trimesh(
+        mesh.vertices,
+        mesh.faces,
+        vertex_colors=np.round(colors * 255).astype(np.uint8),
+        process=False,
+    )
+    return thumbnail_png(mesh, THUMBNAIL_SIZE), coloured.export(file_type="ply")
 
 
 def ingest(
@@ -206,4 +226,3 @@ def train_vocabulary(config: dict, timeout_s: float) -> bytes:
 
 def _describe_config(config: dict) -> DescribeConfig:
     return CollectionConfig.model_validate(config).describe_config()
-

@@ -5,7 +5,8 @@ The pipeline, one module per step::
     bytes ──mesh.load_mesh──▶ Trimesh ──voxelize──▶ Solid
           ──laplacian──▶ L ──spectrum──▶ Spectrum ──signatures──▶ descriptors
 
-:func:`describe` runs it with one frozen :class:`DescribeConfig`.
+:func:`describe` runs it with one frozen :class:`DescribeConfig`;
+:mod:`vhks.render` draws meshes offscreen (PNG thumbnails, descriptor colours).
 """
 
 from vhks.describe import DescribeConfig, Description, describe

@@ -1,4 +1,4 @@
-"""Command line: ``vhks describe | benchmark | vocabulary | serve``."""
+"""Command line: ``vhks describe | benchmark | vocabulary | serve | render``."""
 
 from __future__ import annotations
 
@@ -12,6 +12,8 @@ from collections.abc import Sequence
 from vhks import __version__
 from vhks.describe import NORMALIZATIONS, SIGNATURES, DescribeConfig, Description, describe
 from vhks.errors import VhksError
+from vhks.mesh import load_mesh
+from vhks.render import DEFAULT_VIEW, descriptor_colors, render, save_png
 from vhks.spectrum import SOLVERS
 
 logger = logging.getLogger("vhks")
@@ -59,7 +61,69 @@ def build_parser() -> argparse.ArgumentParser:
             "eigenpairs and the per-voxel VHKS; print a summary.",
         )
     )
+    _add_render(
+        commands.add_parser(
+            "render",
+            help="draw a mesh offscreen to a PNG picture",
+            description="Render a mesh with an orthographic camera fitted to it, shaded by "
+            "its normals and coloured by its first three VHKS values (as RGB) or plain.",
+        )
+    )
     return parser
+
+
+def _add_render(sub: argparse.ArgumentParser) -> None:
+    sub.add_argument("mesh", help="mesh file (off, obj, ply, stl, glb)")
+    sub.add_argument("--out", required=True, help="PNG file to write")
+    sub.add_argument("--format", help="mesh format when the file name has no usable extension")
+    sub.add_argument("--size", type=int, default=512, help="image edge in pixels (default 512)")
+    sub.add_argument(
+        "--color",
+        choices=("descriptor", "normals"),
+        default="descriptor",
+        help="descriptor: log VHKS at the first three times as RGB (describes the mesh); "
+        "normals: plain grey, shaded only (default descriptor)",
+    )
+    sub.add_argument(
+        "--view",
+        type=float,
+        nargs=2,
+        metavar=("ELEV", "AZIM"),
+        default=DEFAULT_VIEW,
+        help=f"camera elevation and azimuth in degrees, z up (default {DEFAULT_VIEW[0]:g} "
+        f"{DEFAULT_VIEW[1]:g})",
+    )
+    sub.add_argument(
+        "--target-voxels",
+        type=int,
+        default=DescribeConfig().target_voxels,
+        help="cells of the solid described for --color descriptor "
+        f"(default {DescribeConfig().target_voxels})",
+    )
+    sub.add_argument(
+        "--supersampling",
+        type=int,
+        default=2,
+        help="antialiasing samples per pixel edge (default 2)",
+    )
+
+
+def run_render(args: argparse.Namespace) -> int:
+    """Run ``vhks render``: draw a mesh to a PNG file."""
+    mesh = load_mesh(args.mesh, args.format)
+    colors = None
+    if args.color == "descriptor":
+        description = describe(mesh, DescribeConfig(target_voxels=args.target_voxels))
+        colors = descriptor_colors(mesh, description)
+    image = render(
+        mesh, args.size, colors=colors, view=tuple(args.view), supersampling=args.supersampling
+    )
+    save_png(image, args.out)
+    sys.stdout.write(
+        f"{args.size}x{args.size} PNG of {len(mesh.faces)} faces ({args.color} colours) "
+        f"written to {args.out}\n"
+    )
+    return 0
 
 
 def _add_describe(sub: argparse.ArgumentParser) -> None:
@@ -311,6 +375,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             "benchmark": run_benchmark,
             "vocabulary": run_vocabulary,
             "serve": run_serve,
+            "render": run_render,
         }
         return runners.get(args.command, run_describe)(args)
     except VhksError as exc:

@@ -14,7 +14,7 @@ from sqlalchemy import select, update
 
 from service.archives import ArchiveError, ArchiveLimits, read_archive
 from service.context import Services, ServicesDep, WriteAccess
-from service.db.models import Feature, Job, Shape, utcnow
+from service.db.models import Feature, Job, Picture, Shape, utcnow
 from service.db.session import transaction
 from service.errors import ApiError, error_response, not_found
 from service.ingest import (
@@ -48,6 +48,8 @@ MEDIA_TYPES = {
     "off": "application/octet-stream",
     "glb": "model/gltf-binary",
 }
+IMMUTABLE = {"Cache-Control": "public, max-age=86400"}
+"""A shape's pictures never change (a shape is immutable)."""
 JOB_FAILURE_STATUS = {"internal_error": 503}
 """HTTP status of a waited-for upload whose job failed, by error code (default 422)."""
 
@@ -272,6 +274,37 @@ def get_shape_features(name: str, shape_id: int, services: ServicesDep) -> Featu
         sample_size=feature.sample_size,
         descriptor_dim=feature.descriptor_dim,
     )
+
+
+def _picture(services: Services, name: str, shape_id: int) -> Picture:
+    shape = _find_shape(services, name, shape_id)
+    with services.sessions() as session:
+        picture = session.get(Picture, shape.id)
+    if picture is None:
+        raise ApiError(409, "shape_not_indexed", f"shape {shape_id} is {shape.state}")
+    return picture
+
+
+@router.get(
+    "/shapes/{shape_id}/thumbnail",
+    responses={200: {"content": {"image/png": {}}}} | ERRORS,
+    response_class=Response,
+)
+def get_shape_thumbnail(name: str, shape_id: int, services: ServicesDep) -> Response:
+    """A PNG picture of the shape, shaded by its normals (rendered once, at ingest)."""
+    picture = _picture(services, name, shape_id)
+    return Response(picture.thumbnail, media_type="image/png", headers=IMMUTABLE)
+
+
+@router.get(
+    "/shapes/{shape_id}/view",
+    responses={200: {"content": {"application/octet-stream": {}}}} | ERRORS,
+    response_class=Response,
+)
+def get_shape_view(name: str, shape_id: int, services: ServicesDep) -> Response:
+    """The boundary as a binary PLY with vertex colours = its first three VHKS values as RGB."""
+    picture = _picture(services, name, shape_id)
+    return Response(picture.view_mesh, media_type="application/octet-stream", headers=IMMUTABLE)
 
 
 @router.delete("/shapes/{shape_id}", status_code=204, responses=ERRORS)

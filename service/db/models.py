@@ -102,6 +102,18 @@ class Feature(Base):
     descriptor_dim: Mapped[int] = mapped_column(Integer)
 
 
+class Picture(Base):
+    """Pictures of a shape rendered at ingest: a thumbnail and a coloured 3D view."""
+
+    __tablename__ = "pictures"
+
+    shape_id: Mapped[int] = mapped_column(
+        ForeignKey("shapes.id", ondelete="CASCADE"), primary_key=True
+    )
+    thumbnail: Mapped[bytes] = mapped_column(LargeBinary)
+    view_mesh: Mapped[bytes] = mapped_column(LargeBinary)
+
+
 class Job(Base):
     """Durable unit of work: recorded before the reply, run by a worker process."""
 

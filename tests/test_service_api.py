@@ -387,3 +387,32 @@ def test_collection_with_its_own_times_trains_a_synthetic_vocabulary(client, sha
         "/v1/collections/own-times/search", files={"file": ("q.stl", shapes["ball"])}
     )
     assert found.json()["results"][0]["id"] == early.json()["shape"]["id"]
+
+
+def _png(client, path: str) -> np.ndarray:
+    from matplotlib.image import imread
+
+    reply = client.get(path)
+    assert reply.status_code == 200 and reply.headers["content-type"] == "image/png"
+    return imread(io.BytesIO(reply.content))
+
+
+def test_thumbnails_are_pictures_of_each_shape(client, collection) -> None:
+    base = "/v1/collections/api/shapes"
+    box = _png(client, f"{base}/{collection['box']}/thumbnail")
+    torus = _png(client, f"{base}/{collection['torus']}/thumbnail")
+    assert box.shape == torus.shape == (192, 192, 4)
+    covered = box[..., 3] > 0.5
+    assert 0.1 < covered.mean() < 0.9 and box[covered, :3].std() > 0.02
+    assert np.abs(box - torus).mean() > 0.05
+    _error(client.get(f"{base}/999999/thumbnail"), 404, "shape_not_found")
+
+
+def test_the_3d_view_is_the_boundary_coloured_by_its_signature(client, collection) -> None:
+    import trimesh
+
+    reply = client.get(f"/v1/collections/api/shapes/{collection['blob']}/view")
+    assert reply.status_code == 200
+    view = trimesh.load(io.BytesIO(reply.content), file_type="ply", process=False)
+    colors = np.asarray(view.visual.vertex_colors)[:, :3].astype(float)
+    assert len(view.faces) > 100 and colors.std(axis=0).min() > 5  # not one flat colour

@@ -35,6 +35,8 @@ from service.db.session import make_engine
 from service.testing import LiveServer
 
 WORDS = 64
+WARM_UP = 300
+"""Searches run before each measurement (the first few hundred are slower)."""
 CLIENT_START_S = 2.0
 """Seconds given to the client processes to start before they all begin."""
 
@@ -154,7 +156,7 @@ def search_latency(size: int, requests: int, clients: int) -> list[str]:
         try:
             for kind in ("vector", "id"):
                 with server.client() as client:
-                    _timed(client, _queries(kind, 20, size, rng), [])  # warm-up
+                    _timed(client, _queries(kind, WARM_UP, size, rng), [])  # caches, allocator
                     single: list[float] = []
                     _timed(client, _queries(kind, requests, size, rng), single)
                 p50, p99 = percentiles(single)

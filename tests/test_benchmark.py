@@ -107,3 +107,40 @@ def test_class_benchmark_separates_two_classes(data, tmp_path):
     # a bar and a blob differ far more than rotated copies of each
     assert result.overall == (1.0, 1.0)
     assert (tmp_path / "vhks-classes.md").exists()
+
+
+def test_shapedna_reuses_the_vhks_spectra(data, tmp_path, monkeypatch):
+    run_benchmark(data, "vhks", tmp_path, config=FAST, transformations=["scale"])
+
+    def fail(*args, **kwargs):
+        raise AssertionError("ShapeDNA recomputed a spectrum VHKS had cached")
+
+    monkeypatch.setattr(benchmark, "compute_features", fail)
+    result = run_benchmark(data, "shapedna", tmp_path, config=FAST, transformations=["scale"])
+    assert result.table["scale"][4] > 0.5 - 1e-9
+    assert not (tmp_path / "cache" / "shapedna").exists()
+
+
+def test_all_methods_in_one_run(data, tmp_path, capsys):
+    status = main(
+        [
+            "benchmark",
+            "--data",
+            str(data),
+            "--out",
+            str(tmp_path),
+            "--method",
+            "all",
+            "--transformations",
+            "scale",
+            "--target-voxels",
+            "1200",
+        ]
+    )
+    assert status == 0
+    table = (tmp_path / "all.md").read_text()
+    header = table.splitlines()[0]
+    assert all(method in header for method in ("vhks", "si-vhks", "hks", "shapedna"))
+    assert "| scale |" in table and "| seconds per shape |" in table
+    assert (tmp_path / "all-map.png").stat().st_size > 0
+    assert table.strip() in capsys.readouterr().out

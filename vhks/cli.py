@@ -184,7 +184,13 @@ def _add_benchmark(sub: argparse.ArgumentParser) -> None:
         default=os.environ.get("VHKS_DATA", "../shared/data/meshes"),
         help="data folder with tosca_5k/ and sumner/ (default $VHKS_DATA or ../shared/data/meshes)",
     )
-    sub.add_argument("--method", choices=METHODS, default="vhks")
+    sub.add_argument(
+        "--method",
+        choices=(*METHODS, "all"),
+        default="vhks",
+        help="descriptor to evaluate; 'all' runs every method on the same queries in one "
+        "run and writes a side-by-side table (all.md, all-map.png)",
+    )
     sub.add_argument("--out", default="benchmark-results", help="tables and descriptor cache")
     sub.add_argument("--workers", type=int, default=1, help="processes computing descriptors")
     sub.add_argument("--seed", type=int, default=0, help="seed of transformations and words")
@@ -274,8 +280,8 @@ def run_benchmark(args: argparse.Namespace) -> int:
 
     from tqdm import tqdm
 
+    from vhks.evaluation.benchmark import METHODS, run_all, run_class_benchmark, side_by_side
     from vhks.evaluation.benchmark import run_benchmark as run
-    from vhks.evaluation.benchmark import run_class_benchmark
 
     data = Path(args.data)
     if not data.is_dir():
@@ -284,34 +290,25 @@ def run_benchmark(args: argparse.Namespace) -> int:
         raise VhksError(f"--workers must be at least 1, got {args.workers}")
 
     def progress(iterable, total):
-        return tqdm(iterable, total=total, desc=f"{args.method} features")
+        return tqdm(iterable, total=total, desc="features")
 
     config = DescribeConfig(target_voxels=args.target_voxels)
     vocabulary = _vocabulary_from_arg(args.vocabulary)
+    options = {"seed": args.seed, "config": config, "workers": args.workers}
+    options |= {"progress": progress, "vocabulary": vocabulary}
+    methods = METHODS if args.method == "all" else (args.method,)
     if args.suite == "classes":
-        classes = run_class_benchmark(
-            data,
-            args.method,
-            Path(args.out),
-            seed=args.seed,
-            config=config,
-            workers=args.workers,
-            progress=progress,
-            vocabulary=vocabulary,
-        )
-        sys.stdout.write(classes.markdown() + "\n")
+        for method in methods:
+            classes = run_class_benchmark(data, method, Path(args.out), **options)
+            sys.stdout.write(classes.markdown() + "\n\n")
         return 0
-    result = run(
-        data,
-        args.method,
-        Path(args.out),
-        seed=args.seed,
-        config=config,
-        workers=args.workers,
-        transformations=args.transformations,
-        progress=progress,
-        vocabulary=vocabulary,
-    )
+    options["transformations"] = args.transformations
+    if args.method == "all":
+        results = run_all(data, Path(args.out), methods, **options)
+        sys.stdout.write(side_by_side(results) + "\n")
+        sys.stdout.write(f"\ntables written to {Path(args.out)} (all.md and one per method)\n")
+        return 0
+    result = run(data, args.method, Path(args.out), **options)
     sys.stdout.write(result.markdown() + "\n")
     sys.stdout.write(
         f"\n{len(result.queries)} shapes, {result.seconds:.2f} s per shape; "

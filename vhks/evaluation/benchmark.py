@@ -132,8 +132,9 @@ def compute_features(method: str, query: Query, seed: int, config: DescribeConfi
     Returns
     -------
     dict
-        ``descriptor`` (N × D) and ``weights`` (N) for bag methods, or
-        ``vector`` (L) for ShapeDNA; plus ``seconds``.
+        ``descriptor`` (N × D) and ``weights`` (N); for ``vhks`` also
+        ``shapedna`` (L normalized eigenvalues of the same spectrum, NaN-padded);
+        plus ``seconds``.
     """
     import time
 
@@ -144,14 +145,13 @@ def compute_features(method: str, query: Query, seed: int, config: DescribeConfi
     if method == "hks":
         surface = surface_hks(mesh)
         out = {"descriptor": surface.descriptor, "weights": surface.weights}
-    elif method == "shapedna":
-        description = describe(mesh, config)
-        dna = description.shapedna[:SHAPEDNA_LENGTH]
-        out = {"vector": np.pad(dna, (0, SHAPEDNA_LENGTH - len(dna)), constant_values=np.nan)}
     else:
-        signature_config = config if method == "vhks" else _si_config(config)
+        signature_config = _si_config(config) if method == "si-vhks" else config
         description = describe(mesh, signature_config)
         out = {"descriptor": description.descriptor, "weights": description.weights}
+        if method == "vhks":  # ShapeDNA comes from the same spectrum
+            dna = description.shapedna[:SHAPEDNA_LENGTH]
+            out["shapedna"] = np.pad(dna, (0, SHAPEDNA_LENGTH - len(dna)), constant_values=np.nan)
     out["seconds"] = time.perf_counter() - start
     return out
 
@@ -205,11 +205,14 @@ def ensure_features(
     if method not in METHODS:
         raise ConfigError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
     config = config or DescribeConfig()
-    folder = cache / method
+    computed = cached_method(method)
+    folder = cache / computed
     folder.mkdir(parents=True, exist_ok=True)
-    paths = [folder / f"{q.key(method, seed)}.npz" for q in queries]
+    paths = [folder / f"{q.key(computed, seed)}.npz" for q in queries]
     missing = [
-        (method, q, seed, config, p) for q, p in zip(queries, paths, strict=True) if not p.exists()
+        (computed, q, seed, config, p)
+        for q, p in zip(queries, paths, strict=True)
+        if not _complete(p, computed)
     ]
     if missing:
         logger.info("computing %d of %d %s features", len(missing), len(queries), method)
@@ -224,6 +227,20 @@ def ensure_features(
             for item in wrap(missing, total=len(missing)):
                 _task(item)
     return paths
+
+
+def cached_method(method: str) -> str:
+    """The method whose cached features serve ``method`` (ShapeDNA reuses VHKS's spectra)."""
+    return "vhks" if method == "shapedna" else method
+
+
+def _complete(path: Path, method: str) -> bool:
+    if not path.exists():
+        return False
+    if method != "vhks":
+        return True
+    with np.load(path) as stored:  # files written before VHKS carried ShapeDNA
+        return "shapedna" in stored.files
 
 
 def load_features(paths: list[Path]) -> list[dict]:
@@ -247,7 +264,7 @@ def _distances(
     Bags use ``vocabulary`` when given, else one trained on the nulls' samples.
     """
     if method == "shapedna":
-        vectors = np.array([f["vector"] for f in features])
+        vectors = np.array([f["shapedna"] for f in features])
         length = int(np.min(np.sum(np.isfinite(vectors), axis=1)))
         logs = np.log(vectors[:, :length])
         return np.array([np.abs(logs[nulls] - row).sum(axis=1) for row in logs])
@@ -377,6 +394,56 @@ def run_benchmark(
     distance_matrix_png(result, out / f"{method}-distances.png")
     map_curves_png([result], out / f"{method}-map.png")
     return result
+
+
+def side_by_side(results: Sequence[BenchmarkResult], strength: int = 5) -> str:
+    """Markdown table of several methods' mAP at strength ≤ ``strength``, in percent.
+
+    Rows: transformations; columns: methods; a last row gives the mean feature
+    time per shape (as cached when it was computed).
+    """
+    column = list(STRENGTHS).index(strength)
+    lines = [
+        f"| ≤ {strength} | " + " | ".join(r.method for r in results) + " |",
+        "|---|" + "---:|" * len(results),
+    ]
+    for name in results[0].table:
+        cells = [r.table[name][column] for r in results]
+        text = ["" if np.isnan(v) else f"{100 * v:.2f}" for v in cells]
+        lines.append(f"| {name} | " + " | ".join(text) + " |")
+    lines.append("| seconds per shape | " + " | ".join(f"{r.seconds:.2f}" for r in results) + " |")
+    return "\n".join(lines)
+
+
+def run_all(
+    data: Path,
+    out: Path,
+    methods: Sequence[str] = METHODS,
+    **options,
+) -> list[BenchmarkResult]:
+    """Every method on the same queries in one run; writes ``out/all.md`` and ``out/all-map.png``.
+
+    Parameters
+    ----------
+    data, out
+        As for :func:`run_benchmark`.
+    methods : sequence of str
+        Methods to run, in this order.
+    **options
+        Passed to :func:`run_benchmark` (seed, config, workers, transformations,
+        progress, vocabulary).
+
+    Returns
+    -------
+    list of BenchmarkResult
+        One per method; each also wrote its own table and pictures.
+    """
+    results = [run_benchmark(data, method, out, **options) for method in methods]
+    (out / "all.md").write_text(side_by_side(results) + "\n")
+    from vhks.evaluation.plots import map_curves_png
+
+    map_curves_png(results, out / "all-map.png")
+    return results
 
 
 CLASS_COLLECTION = "shrec07_watertight"

@@ -146,6 +146,9 @@ class BagIndex:
         if allowed is not None:
             params = faiss.SearchParameters()
             params.sel = faiss.IDSelectorBatch(np.asarray(allowed, dtype=np.int64))
+        # OpenMP thread counts belong to the calling thread, and request threads are
+        # new threads: each search sets its own (parallelism comes from requests)
+        faiss.omp_set_num_threads(1)
         with self._lock.reading():
             wanted = min(k + TIE_MARGIN, len(self))
             if wanted == 0:

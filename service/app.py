@@ -48,7 +48,7 @@ def _start(settings: Settings, metrics: Metrics) -> Services:
     engine = make_engine(settings.sqlalchemy_url)
     sessions = make_session_factory(engine)
     blobs = BlobStore(settings.blob_dir)
-    indexes = IndexRegistry()
+    indexes = IndexRegistry(settings.search_threads)
     catalog = Catalog(sessions)
     executor = ProcessExecutor(settings.workers, settings.job_memory_mb)
     queue = JobQueue(sessions, executor, blobs, indexes, catalog, settings, metrics)

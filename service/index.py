@@ -78,10 +78,13 @@ class BagIndex:
     ----------
     dim : int
         Bag length V.
+    threads : int
+        OpenMP threads of one search; 0 keeps OpenMP's default (one per core).
     """
 
-    def __init__(self, dim: int) -> None:
+    def __init__(self, dim: int, threads: int = 0) -> None:
         self.dim = dim
+        self.threads = threads
         self._index = faiss.IndexIDMap2(faiss.IndexFlat(dim, faiss.METRIC_L1))
         self._cards: dict[int, ShapeCard] = {}
         self._lock = ReadWriteLock()
@@ -146,9 +149,8 @@ class BagIndex:
         if allowed is not None:
             params = faiss.SearchParameters()
             params.sel = faiss.IDSelectorBatch(np.asarray(allowed, dtype=np.int64))
-        # OpenMP thread counts belong to the calling thread, and request threads are
-        # new threads: each search sets its own (parallelism comes from requests)
-        faiss.omp_set_num_threads(1)
+        if self.threads:  # OpenMP thread counts belong to the calling (request) thread
+            faiss.omp_set_num_threads(self.threads)
         with self._lock.reading():
             wanted = min(k + TIE_MARGIN, len(self))
             if wanted == 0:
@@ -161,9 +163,16 @@ class BagIndex:
 
 
 class IndexRegistry:
-    """The bag index of every collection, by collection id."""
+    """The bag index of every collection, by collection id.
 
-    def __init__(self) -> None:
+    Parameters
+    ----------
+    threads : int
+        OpenMP threads per search (see :class:`BagIndex`).
+    """
+
+    def __init__(self, threads: int = 0) -> None:
+        self.threads = threads
         self._indexes: dict[int, BagIndex] = {}
         self._lock = threading.Lock()
         self.loaded = False
@@ -209,7 +218,7 @@ class IndexRegistry:
         with self._lock:
             index = self._indexes.get(collection_id)
             if index is None and dim is not None:
-                index = self._indexes[collection_id] = BagIndex(dim)
+                index = self._indexes[collection_id] = BagIndex(dim, self.threads)
             return index
 
     def add(self, collection_id: int, shape_id: int, bag: np.ndarray, card: ShapeCard) -> None:

@@ -30,6 +30,9 @@ class Settings(BaseSettings):
         4096, ge=0, description="address-space cap of a worker process in MiB (0: none)"
     )
     job_max_attempts: int = Field(3, ge=1, le=10, description="tries of a job whose worker died")
+    search_threads: int = Field(
+        0, ge=0, le=256, description="OpenMP threads of one index search (0: one per core)"
+    )
     search_timeout_s: float = Field(60.0, gt=0, description="limit of describing a query mesh")
     max_upload_bytes: int = Field(64 * MiB, ge=1, description="largest mesh upload")
     max_archive_bytes: int = Field(512 * MiB, ge=1, description="largest archive upload")

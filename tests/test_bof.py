@@ -26,7 +26,7 @@ def blob_description():
 
 def test_kmeans_finds_separated_clusters():
     points, log_centres = _clusters()
-    vocabulary = Vocabulary(n_words=3).fit(points)
+    vocabulary = Vocabulary(n_words=3, sigma_scale=1.0).fit(points)
     found = vocabulary.words_[np.argsort(vocabulary.words_[:, 0] + 2 * vocabulary.words_[:, 1])]
     expected = log_centres[np.argsort(log_centres[:, 0] + 2 * log_centres[:, 1])]
     np.testing.assert_allclose(found, expected, atol=0.01)

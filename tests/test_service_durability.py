@@ -99,26 +99,30 @@ def test_a_dead_worker_retries_its_job_and_the_pool_goes_on(tmp_path) -> None:
         server.stop()
 
 
+def _heavy_job_fails_then_a_quick_one_runs(server: LiveServer, config: dict) -> dict:
+    """Upload a blob into a collection of ``config`` and a box into a small one (both waited)."""
+    with server.client() as client:
+        client.post("/v1/collections", json={"name": "heavy", "config": config})
+        client.post("/v1/collections", json={"name": "quick", "config": SMALL})
+        heavy = client.post(
+            "/v1/collections/heavy/shapes?wait=true",
+            files={"file": ("blob.stl", mesh_bytes(sample_shapes()["blob"]))},
+        )
+        assert heavy.status_code == 422, heavy.text
+        assert heavy.json()["error"]["details"]["shape"]["state"] == "failed"
+        quick = client.post(
+            "/v1/collections/quick/shapes?wait=true",
+            files={"file": ("box.stl", mesh_bytes(sample_shapes()["box"]))},
+        )
+        assert quick.status_code == 201, quick.text
+    return heavy.json()["error"]
+
+
 def test_a_job_past_its_timeout_fails_and_later_jobs_run(tmp_path) -> None:
     server = LiveServer(tmp_path / "data", {"VHKS_JOB_TIMEOUT_S": "0.5"}).start()
     try:
-        with server.client() as client:
-            client.post(
-                "/v1/collections", json={"name": "slow", "config": {"target_voxels": 60000}}
-            )
-            client.post("/v1/collections", json={"name": "quick", "config": SMALL})
-            slow = client.post(
-                "/v1/collections/slow/shapes?wait=true",
-                files={"file": ("blob.stl", mesh_bytes(sample_shapes()["blob"]))},
-            )
-            assert slow.status_code == 422 and slow.json()["error"]["code"] == "timeout"
-            shape = slow.json()["error"]["details"]["shape"]
-            assert shape["state"] == "failed"
-            quick = client.post(
-                "/v1/collections/quick/shapes?wait=true",
-                files={"file": ("box.stl", mesh_bytes(sample_shapes()["box"]))},
-            )
-            assert quick.status_code == 201, quick.text
+        error = _heavy_job_fails_then_a_quick_one_runs(server, {"target_voxels": 60000})
+        assert error["code"] == "timeout"
     finally:
         server.stop()
 
@@ -127,21 +131,9 @@ def test_a_job_over_the_memory_cap_fails_and_later_jobs_run(tmp_path) -> None:
     # a worker holds ~570 MiB of address space once its libraries are loaded
     server = LiveServer(tmp_path / "data", {"VHKS_JOB_MEMORY_MB": "700"}).start()
     try:
-        with server.client() as client:
-            big = {"target_voxels": 50_000, "k_max": 500, "truncation_tol": 1e-6}
-            client.post("/v1/collections", json={"name": "huge", "config": big})
-            client.post("/v1/collections", json={"name": "quick", "config": SMALL})
-            heavy = client.post(
-                "/v1/collections/huge/shapes?wait=true",
-                files={"file": ("blob.stl", mesh_bytes(sample_shapes()["blob"]))},
-            )
-            assert heavy.status_code == 422, heavy.text
-            assert heavy.json()["error"]["code"] == "memory_exceeded"
-            quick = client.post(
-                "/v1/collections/quick/shapes?wait=true",
-                files={"file": ("box.stl", mesh_bytes(sample_shapes()["box"]))},
-            )
-            assert quick.status_code == 201, quick.text
+        big = {"target_voxels": 50_000, "k_max": 500, "truncation_tol": 1e-6}
+        error = _heavy_job_fails_then_a_quick_one_runs(server, big)
+        assert error["code"] == "memory_exceeded"
     finally:
         server.stop()
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import shutil
+import zipfile
 from pathlib import Path
 
 import pytest
@@ -105,6 +106,19 @@ def test_upload_search_and_click_through_in_a_browser(server, browser_page, tmp_
     page.set_input_files("#query-file", str(files["broken"]))
     page.wait_for_selector("#error:not([hidden])")
     assert "invalid_mesh" in page.locator("#error").inner_text()
+
+    archive = tmp_path / "more.zip"
+    with zipfile.ZipFile(archive, "w") as bundle:
+        bundle.writestr("cylinder.stl", mesh_bytes(sample_shapes()["cylinder"]))
+        bundle.writestr("broken.stl", b"not a mesh either")
+    page.click("[data-tab=add]")
+    page.set_input_files("#add-files", str(archive))
+    page.wait_for_selector(".job[data-state=failed]:has-text('broken.stl')")
+    page.wait_for_function(
+        "document.querySelectorAll('.job[data-state=succeeded]').length === 5", timeout=60_000
+    )
+    failed = page.locator(".job[data-state=failed]", has_text="broken.stl").inner_text()
+    assert "failed: the stl scene holds no triangle mesh" in failed  # the API's message
 
 
 def test_the_page_talks_to_another_origin_through_cors(server, browser_page, tmp_path) -> None:

@@ -11,10 +11,13 @@ import csv
 import io
 import tarfile
 import zipfile
+import zlib
 from dataclasses import dataclass, field
 from pathlib import PurePosixPath
 
 MANIFEST = "manifest.csv"
+COMPRESSED_MAGIC = (b"\x1f\x8b", b"BZh", b"\xfd7z")
+"""Leading bytes of gzip, bzip2 and xz: such a file is a damaged archive, not another format."""
 
 
 class ArchiveError(Exception):
@@ -76,7 +79,11 @@ def read_archive(data: bytes, limits: ArchiveLimits) -> ArchiveContent:
     else:
         entries = _tar_entries(data, limits)
     content = ArchiveContent()
+    seen: set[str] = set()
     for name, payload in entries:
+        if name in seen:
+            raise ArchiveError(400, "invalid_archive", f"entry {name!r} appears twice")
+        seen.add(name)
         if PurePosixPath(name).name.lower() == MANIFEST and "/" not in name.strip("/"):
             content.manifest = _parse_manifest(payload)
         else:
@@ -87,6 +94,8 @@ def read_archive(data: bytes, limits: ArchiveLimits) -> ArchiveContent:
 def _safe_name(name: str) -> str | None:
     """Normalized relative path, None for entries to skip; raises for unsafe ones."""
     path = PurePosixPath(name.replace("\\", "/"))
+    if not path.parts:
+        return None
     if path.is_absolute() or ".." in path.parts or (path.parts and ":" in path.parts[0]):
         raise ArchiveError(400, "unsafe_archive", f"entry {name!r} points outside the archive")
     if any(part.startswith(".") or part == "__MACOSX" for part in path.parts):
@@ -119,7 +128,8 @@ def _zip_entries(data: bytes, limits: ArchiveLimits) -> list[tuple[str, bytes]]:
     try:
         with zipfile.ZipFile(io.BytesIO(data)) as archive:
             for info in archive.infolist():
-                if info.is_dir():
+                budget.take(info.file_size)  # every entry counts, skipped ones too
+                if not info.filename or info.is_dir():
                     continue
                 mode = (info.external_attr >> 16) & 0o170000
                 if mode not in (0, 0o100000):  # symlinks and other non-regular entries
@@ -129,13 +139,14 @@ def _zip_entries(data: bytes, limits: ArchiveLimits) -> list[tuple[str, bytes]]:
                 name = _safe_name(info.filename)
                 if name is None:
                     continue
-                budget.take(info.file_size)
                 with archive.open(info) as handle:
                     payload = handle.read(info.file_size + 1)
                 if len(payload) != info.file_size:
                     raise ArchiveError(400, "invalid_archive", f"entry {name!r} has a wrong size")
                 entries.append((name, payload))
     except (zipfile.BadZipFile, zipfile.LargeZipFile, NotImplementedError, EOFError) as exc:
+        raise ArchiveError(400, "invalid_archive", f"cannot read the zip archive: {exc}") from exc
+    except (zlib.error, RuntimeError, ValueError, OSError) as exc:  # corrupt or encrypted
         raise ArchiveError(400, "invalid_archive", f"cannot read the zip archive: {exc}") from exc
     return entries
 
@@ -146,6 +157,7 @@ def _tar_entries(data: bytes, limits: ArchiveLimits) -> list[tuple[str, bytes]]:
     try:
         with tarfile.open(fileobj=io.BytesIO(data), mode="r:*") as archive:
             for member in archive:
+                budget.take(member.size if member.isfile() else 0)  # skipped ones count too
                 if member.isdir():
                     continue
                 if not member.isfile():
@@ -155,14 +167,15 @@ def _tar_entries(data: bytes, limits: ArchiveLimits) -> list[tuple[str, bytes]]:
                 name = _safe_name(member.name)
                 if name is None:
                     continue
-                budget.take(member.size)
                 handle = archive.extractfile(member)
                 entries.append((name, handle.read() if handle is not None else b""))
     except tarfile.ReadError as exc:
+        if data[:3] in COMPRESSED_MAGIC or data[:2] in COMPRESSED_MAGIC:
+            raise ArchiveError(400, "invalid_archive", f"cannot read the archive: {exc}") from exc
         raise ArchiveError(
             415, "unsupported_archive", "the file is neither a zip nor a tar archive"
         ) from exc
-    except (tarfile.TarError, EOFError, OSError) as exc:
+    except (tarfile.TarError, EOFError, OSError, zlib.error, ValueError) as exc:
         raise ArchiveError(400, "invalid_archive", f"cannot read the tar archive: {exc}") from exc
     return entries
 
@@ -172,7 +185,13 @@ def _parse_manifest(payload: bytes) -> dict[str, dict[str, str]]:
         text = payload.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
         raise ArchiveError(400, "invalid_manifest", "manifest.csv is not UTF-8 text") from exc
-    reader = csv.DictReader(io.StringIO(text))
+    try:
+        return _manifest_rows(csv.DictReader(io.StringIO(text)))
+    except csv.Error as exc:
+        raise ArchiveError(400, "invalid_manifest", f"manifest.csv: {exc}") from exc
+
+
+def _manifest_rows(reader: csv.DictReader) -> dict[str, dict[str, str]]:
     if reader.fieldnames is None or "file" not in reader.fieldnames:
         raise ArchiveError(400, "invalid_manifest", "manifest.csv needs a 'file' column")
     rows: dict[str, dict[str, str]] = {}

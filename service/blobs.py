@@ -13,6 +13,14 @@ def sha256_hex(data: bytes) -> str:
     return hashlib.sha256(data).hexdigest()
 
 
+def _fsync_directory(folder: Path) -> None:
+    descriptor = os.open(folder, os.O_RDONLY)
+    try:
+        os.fsync(descriptor)
+    finally:
+        os.close(descriptor)
+
+
 class BlobStore:
     """Files named by their SHA-256, written atomically (temporary file, fsync, rename).
 
@@ -42,6 +50,7 @@ class BlobStore:
             handle.flush()
             os.fsync(handle.fileno())
         os.replace(handle.name, target)
+        _fsync_directory(target.parent)  # the rename itself survives a power cut
         return digest
 
     def read(self, digest: str) -> bytes:

@@ -34,6 +34,12 @@ class Services:
     metrics: Metrics
     uploads: threading.Lock = field(default_factory=threading.Lock)
     """Serializes the check-then-insert of uploads (idempotency by content)."""
+    waiting: threading.BoundedSemaphore | None = None
+    """Request threads allowed to block on a worker at once (``max_waiting``)."""
+
+    def __post_init__(self) -> None:
+        if self.waiting is None:
+            self.waiting = threading.BoundedSemaphore(self.settings.max_waiting)
 
 
 def get_services(request: Request) -> Services:
@@ -56,7 +62,8 @@ def require_api_key(
     given = x_api_key
     if authorization and authorization.lower().startswith("bearer "):
         given = authorization[7:].strip()
-    if given is None or not hmac.compare_digest(given, expected.get_secret_value()):
+    secret = expected.get_secret_value().encode()
+    if given is None or not hmac.compare_digest(given.encode("utf-8", "replace"), secret):
         raise ApiError(
             401, "unauthorized", "this endpoint needs 'Authorization: Bearer <VHKS_API_KEY>'"
         )

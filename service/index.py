@@ -173,6 +173,9 @@ class IndexRegistry:
 
     def __init__(self, threads: int = 0) -> None:
         self.threads = threads
+        self.changes = threading.RLock()
+        """Held across "commit a change of indexed shapes + apply it to the index", so a
+        delete and a finishing job cannot interleave (a deleted shape left in the index)."""
         self._indexes: dict[int, BagIndex] = {}
         self._lock = threading.Lock()
         self.loaded = False

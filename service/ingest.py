@@ -10,6 +10,7 @@ from typing import Literal
 from sqlalchemy import select
 from sqlalchemy.orm import Session
 
+from service.blobs import sha256_hex
 from service.context import Services
 from service.db.models import Collection, Job, Shape
 from service.db.session import transaction
@@ -72,12 +73,16 @@ def parse_metadata(text: str | None) -> dict:
     if text is None or text.strip() == "":
         return {}
     try:
-        value = json.loads(text)
-    except json.JSONDecodeError as exc:
+        value = json.loads(text, parse_constant=_reject_constant)
+    except (json.JSONDecodeError, ValueError) as exc:
         raise ApiError(400, "invalid_metadata", f"metadata is not valid JSON: {exc}") from None
     if not isinstance(value, dict):
         raise ApiError(400, "invalid_metadata", "metadata must be a JSON object")
     return value
+
+
+def _reject_constant(name: str) -> None:
+    raise ValueError(f"{name} is not a JSON number")
 
 
 def accept_mesh(
@@ -101,7 +106,7 @@ def accept_mesh(
             raise ApiError(
                 409, "collection_failed", f"collection {collection_name!r} has no vocabulary"
             )
-        digest = services.blobs.put(data)
+        digest = sha256_hex(data)
         existing = session.scalars(
             select(Shape).where(Shape.collection_id == collection.id, Shape.sha256 == digest)
         ).first()
@@ -109,6 +114,7 @@ def accept_mesh(
             return _existing(session, existing)
         if external_id is not None:
             _check_external_id(session, collection, external_id)
+        services.blobs.put(data)
         shape = Shape(
             collection_id=collection.id,
             sha256=digest,

@@ -201,7 +201,12 @@ class JobQueue:
             job = claimed.job
             function = worker.train_vocabulary if job.kind == "vocabulary" else worker.ingest
             timeout = self._timeout(job.kind)
-            future = self._executor.submit(function, *claimed.args, timeout)
+            try:
+                future = self._executor.submit(function, *claimed.args, timeout)
+            except Exception:
+                logger.exception("could not start job %d; requeueing it", job.id)
+                self._requeue_id(job.id)
+                continue
             self._running[job.id] = _Running(
                 job.id,
                 job.kind,
@@ -269,18 +274,25 @@ class JobQueue:
         for entry in [r for r in self._running.values() if r.future.done()]:
             del self._running[entry.job_id]
             try:
-                result = entry.future.result()
-            except JobError as exc:
-                self._record_failure(entry, exc.code, exc.message)
-            except CancelledError:
+                self._record(entry)
+            except Exception:  # e.g. the database busy past its timeout: try the job again
+                logger.exception("could not record job %d; requeueing it", entry.job_id)
                 self._requeue(entry)
-            except BrokenProcessPool:
-                self._on_worker_died(entry)
+
+    def _record(self, entry: _Running) -> None:
+        try:
+            result = entry.future.result()
+        except JobError as exc:
+            self._record_failure(entry, exc.code, exc.message)
+        except CancelledError:
+            self._requeue(entry)
+        except BrokenProcessPool:
+            self._on_worker_died(entry)
+        else:
+            if entry.kind == "vocabulary":
+                self._record_vocabulary(entry, result)
             else:
-                if entry.kind == "vocabulary":
-                    self._record_vocabulary(entry, result)
-                else:
-                    self._record_ingest(entry, result)
+                self._record_ingest(entry, result)
 
     # -- outcomes ---------------------------------------------------------------
 
@@ -298,8 +310,11 @@ class JobQueue:
             self._requeue(entry)
 
     def _requeue(self, entry: _Running) -> None:
+        self._requeue_id(entry.job_id)
+
+    def _requeue_id(self, job_id: int) -> None:
         with transaction(self._sessions) as session:
-            job = session.get(Job, entry.job_id)
+            job = session.get(Job, job_id)
             if job is not None and job.state == "running":
                 job.state, job.started_at = "queued", None
         self._wake.set()
@@ -307,57 +322,79 @@ class JobQueue:
     def _record_failure(self, entry: _Running, code: str, message: str) -> None:
         with transaction(self._sessions) as session:
             job = session.get(Job, entry.job_id)
-            if job is None:
+            if job is None or job.state != "running":
                 return
             self._finish_job(job, "failed", {"code": code, "message": message})
             if entry.kind == "vocabulary":
-                collection = session.get(Collection, entry.collection_id)
-                if collection is not None:
-                    collection.state = "failed"
-                self._catalog.invalidate()
-            elif entry.shape_id is not None:
-                shape = session.get(Shape, entry.shape_id)
+                self._fail_collection(session, entry.collection_id, message)
+            elif job.shape_id is not None:
+                shape = session.get(Shape, job.shape_id)
                 if shape is not None:
                     shape.state, shape.error = "failed", message
+        if entry.kind == "vocabulary":
+            self._catalog.invalidate()
         self._notify(entry.job_id, "failed", entry.kind)
+
+    def _fail_collection(self, session: Session, collection_id: int, reason: str) -> None:
+        """A collection without words: its waiting uploads fail too (they could never run)."""
+        collection = session.get(Collection, collection_id)
+        if collection is None:
+            return
+        collection.state = "failed"
+        message = f"the collection's vocabulary could not be trained: {reason}"
+        waiting = session.scalars(
+            select(Job).where(Job.collection_id == collection_id, Job.state == "queued")
+        )
+        for job in waiting:
+            self._finish_job(job, "failed", {"code": "collection_failed", "message": message})
+            shape = session.get(Shape, job.shape_id) if job.shape_id is not None else None
+            if shape is not None:
+                shape.state, shape.error = "failed", message
 
     def _record_ingest(self, entry: _Running, result: dict) -> None:
         bag = np.frombuffer(result["bag"], dtype=np.float32)
+        # one lock over "commit, then update the index", shared with the deletes, so a
+        # delete cannot fall between the two and leave a deleted shape in the index
+        with self._indexes.changes:
+            outcome = self._commit_ingest(entry, result)
+            if outcome is None:
+                return
+            state, shape_id, card, seconds = outcome
+            if state == "succeeded":
+                self._indexes.add(entry.collection_id, shape_id, bag, card)
+                self._metrics.job_seconds.observe(seconds)
+        self._notify(entry.job_id, state, entry.kind)
+
+    def _commit_ingest(self, entry: _Running, result: dict) -> tuple | None:
         with transaction(self._sessions) as session:
             job = session.get(Job, entry.job_id)
-            shape = session.get(Shape, entry.shape_id) if entry.shape_id is not None else None
-            if job is None:
-                return
+            if job is None or job.state != "running":  # deleted meanwhile: drop the result
+                return None
+            # job.shape_id is NULL once the shape is deleted (ids of deleted rows are reused)
+            shape = session.get(Shape, job.shape_id) if job.shape_id is not None else None
             if shape is None:
-                self._finish_job(
-                    job, "failed", {"code": "deleted", "message": "the shape was deleted"}
-                )
-                state = "failed"
-            else:
-                session.merge(_feature(shape, result))
-                session.merge(
-                    Picture(
-                        shape_id=shape.id,
-                        thumbnail=result["thumbnail"],
-                        view_mesh=result["view_mesh"],
-                    )
-                )
-                shape.state, shape.error, shape.indexed_at = "indexed", None, utcnow()
-                shape.geometry, shape.description = result["geometry"], result["description"]
-                self._finish_job(job, "succeeded", None)
-                job.seconds = float(result["description"]["seconds"])
-                card = ShapeCard(shape.name, shape.external_id, shape.metadata_ or {})
-                state = "succeeded"
-        if state == "succeeded":
-            self._indexes.add(entry.collection_id, entry.shape_id, bag, card)
-            self._metrics.job_seconds.observe(job.seconds)
-        self._notify(entry.job_id, state, entry.kind)
+                deleted = {"code": "deleted", "message": "the shape was deleted"}
+                self._finish_job(job, "failed", deleted)
+                return "failed", None, None, None
+            session.merge(_feature(shape, result))
+            picture = Picture(
+                shape_id=shape.id, thumbnail=result["thumbnail"], view_mesh=result["view_mesh"]
+            )
+            session.merge(picture)
+            shape.state, shape.error, shape.indexed_at = "indexed", None, utcnow()
+            shape.geometry, shape.description = result["geometry"], result["description"]
+            self._finish_job(job, "succeeded", None)
+            job.seconds = float(result["description"]["seconds"])
+            card = ShapeCard(shape.name, shape.external_id, shape.metadata_ or {})
+            return "succeeded", shape.id, card, job.seconds
 
     def _record_vocabulary(self, entry: _Running, blob: bytes) -> None:
         with transaction(self._sessions) as session:
             job = session.get(Job, entry.job_id)
             collection = session.get(Collection, entry.collection_id)
             if job is None or collection is None:
+                return
+            if job.state != "running":
                 return
             collection.vocabulary = blob
             collection.vocabulary_info = vocabulary_info(blob, "synthetic")

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from datetime import UTC, datetime
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
@@ -11,6 +11,9 @@ from service.config import CollectionConfig
 from service.db.models import Collection, Job, Shape
 
 MAX_K = 1000
+MAX_ID = 2**63 - 1
+RowId = Annotated[int, Field(ge=1, le=MAX_ID)]
+"""A database id (faiss ids are int64)."""
 NAME_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9_.-]{0,63}$"
 MetadataValue = str | int | float | bool | None
 
@@ -186,7 +189,7 @@ class SearchRequest(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
 
-    shape_id: int | None = None
+    shape_id: RowId | None = None
     vector: list[float] | None = Field(None, max_length=65_536)
     k: int | None = Field(None, ge=1, le=MAX_K)
     filter: dict[str, MetadataValue] | None = Field(

@@ -33,6 +33,13 @@ class Settings(BaseSettings):
     search_threads: int = Field(
         0, ge=0, le=256, description="OpenMP threads of one index search (0: one per core)"
     )
+    max_waiting: int = Field(
+        16,
+        ge=1,
+        le=1000,
+        description="requests that may wait on a worker at once (?wait=true uploads and "
+        "searches by file); beyond, an upload answers 202 at once and a search 503",
+    )
     search_timeout_s: float = Field(60.0, gt=0, description="limit of describing a query mesh")
     max_upload_bytes: int = Field(64 * MiB, ge=1, description="largest mesh upload")
     max_archive_bytes: int = Field(512 * MiB, ge=1, description="largest archive upload")

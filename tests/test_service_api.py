@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import base64
 import io
 import json
 import tarfile
@@ -416,3 +417,28 @@ def test_the_3d_view_is_the_boundary_coloured_by_its_signature(client, collectio
     view = trimesh.load(io.BytesIO(reply.content), file_type="ply", process=False)
     colors = np.asarray(view.visual.vertex_colors)[:, :3].astype(float)
     assert len(view.faces) > 100 and colors.std(axis=0).min() > 5  # not one flat colour
+
+
+def test_odd_inputs_get_clear_errors_not_500s(client, collection, shapes) -> None:
+    base = "/v1/collections/api"
+    odd = client.post(f"{base}/shapes", files={"file": ('形 "x".stl', shapes["cylinder"])})
+    assert odd.status_code in (200, 202), odd.text
+    download = client.get(f"{base}/shapes/{odd.json()['shape']['id']}/mesh")
+    assert download.status_code == 200 and download.content == shapes["cylinder"]
+    assert "filename*=UTF-8''" in download.headers["content-disposition"]
+    nan = {"metadata": '{"a": NaN}'}
+    _error(
+        client.post(f"{base}/shapes", files={"file": ("c.stl", shapes["capsule"])}, data=nan), 400
+    )
+    huge = 2**70
+    _error(client.get(f"{base}/shapes/{huge}"), 422)
+    _error(client.get(f"/v1/jobs/{huge}"), 422)
+    _error(client.post(f"{base}/search", json={"shape_id": huge}), 422)
+    _error(client.post(f"{base}/search", json={"shape_id": 1, "filter": {"n": huge}}), 422)
+    cursor = base64.urlsafe_b64encode(str(huge).encode()).decode()
+    _error(client.get(f"{base}/shapes", params={"cursor": cursor}), 400, "invalid_cursor")
+    twice = _zip({"a.stl": shapes["box"], "./a.stl": shapes["ball"]})
+    _error(client.post(f"{base}/archives", files={"file": ("d.zip", twice)}), 400)
+    _error(client.post(f"{base}/archives", files={"file": ("c.tgz", b"\x1f\x8b" + b"0" * 64)}), 400)
+    as_file = {"file": ("q.stl", shapes["box"]), "filter": ("f.json", b"{}")}
+    _error(client.post(f"{base}/search", files=as_file), 400, "bad_request")

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from fastapi import APIRouter, Response
 from sqlalchemy import func, select
+from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session
 
 from service.context import ServicesDep, WriteAccess
@@ -43,6 +44,16 @@ def create_collection(
     With the default vocabulary the collection is ready at once; a
     ``synthetic`` vocabulary is trained by a job first (state ``preparing``).
     """
+    try:
+        out = _create(services, body)
+    except IntegrityError:  # created by a concurrent request
+        raise ApiError(409, "collection_exists", f"collection {body.name!r} exists") from None
+    services.catalog.invalidate()
+    services.queue.wake()
+    return out
+
+
+def _create(services, body: CollectionCreate) -> CollectionOut:
     with transaction(services.sessions) as session:
         if session.scalars(select(Collection.id).where(Collection.name == body.name)).first():
             raise ApiError(409, "collection_exists", f"collection {body.name!r} exists")
@@ -54,10 +65,7 @@ def create_collection(
             install_default_vocabulary(collection)
         else:
             session.add(Job(kind="vocabulary", collection_id=collection.id, state="queued"))
-        out = _out(session, collection)
-    services.catalog.invalidate()
-    services.queue.wake()
-    return out
+        return _out(session, collection)
 
 
 @router.get("", response_model=CollectionList)
@@ -79,6 +87,12 @@ def get_collection(name: str, services: ServicesDep) -> CollectionOut:
 @router.delete("/{name}", status_code=204, responses=ERRORS)
 def delete_collection(name: str, services: ServicesDep, _auth: None = WriteAccess) -> Response:
     """Delete a collection with its shapes, features, jobs and unshared mesh files."""
+    with services.uploads, services.indexes.changes:
+        _delete_collection(services, name)
+    return Response(status_code=204)
+
+
+def _delete_collection(services, name: str) -> None:
     with transaction(services.sessions) as session:
         collection = find_collection(session, name)
         digests = set(
@@ -92,4 +106,3 @@ def delete_collection(name: str, services: ServicesDep, _auth: None = WriteAcces
     services.indexes.drop(collection_id)
     for digest in digests - shared:
         services.blobs.delete(digest)
-    return Response(status_code=204)

@@ -4,14 +4,14 @@ from __future__ import annotations
 
 from typing import Annotated, Literal
 
-from fastapi import APIRouter, Query
+from fastapi import APIRouter, Path, Query
 from pydantic import BaseModel
 from sqlalchemy import select
 
 from service.context import ServicesDep
 from service.db.models import Collection, Job
 from service.errors import not_found
-from service.schemas import ErrorBody, JobOut
+from service.schemas import MAX_ID, ErrorBody, JobOut
 
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
 
@@ -21,7 +21,7 @@ class JobList(BaseModel):
 
 
 @router.get("/{job_id}", response_model=JobOut, responses={404: {"model": ErrorBody}})
-def get_job(job_id: int, services: ServicesDep) -> JobOut:
+def get_job(job_id: Annotated[int, Path(ge=1, le=MAX_ID)], services: ServicesDep) -> JobOut:
     """One job: state, attempts, error and the shape it indexes."""
     with services.sessions() as session:
         row = session.execute(

@@ -22,7 +22,7 @@ from service.errors import ApiError, not_found
 from service.index import BagIndex
 from service.ingest import mesh_format
 from service.jobs import QueryError
-from service.schemas import MAX_K, ErrorBody, SearchHit, SearchRequest, SearchResponse
+from service.schemas import MAX_ID, MAX_K, ErrorBody, SearchHit, SearchRequest, SearchResponse
 
 router = APIRouter(prefix="/v1/collections/{name}", tags=["search"])
 DEFAULT_K = 10
@@ -75,7 +75,7 @@ async def search(
         form = await request.form()
         body, upload = _form_request(form)
         data = await upload.read()
-        query = (data, upload.filename, form.get("format"))
+        query = (data, upload.filename, _text_field(form, "format"))
     else:
         body, query = _json_request(await request.body()), None
     k = k or body.k or DEFAULT_K
@@ -89,14 +89,21 @@ def _form_request(form) -> tuple[SearchRequest, UploadFile]:
     if not isinstance(upload, UploadFile):
         raise ApiError(400, "bad_request", "a multipart search needs a 'file' field")
     fields = {}
-    if form.get("k"):
-        fields["k"] = form.get("k")
-    if form.get("filter"):
+    if _text_field(form, "k"):
+        fields["k"] = _text_field(form, "k")
+    if _text_field(form, "filter"):
         try:
-            fields["filter"] = json.loads(form.get("filter"))
+            fields["filter"] = json.loads(_text_field(form, "filter"))
         except json.JSONDecodeError:
             raise ApiError(400, "bad_request", "filter must be a JSON object") from None
     return _validated(fields), upload
+
+
+def _text_field(form, name: str) -> str | None:
+    value = form.get(name)
+    if value is not None and not isinstance(value, str):
+        raise ApiError(400, "bad_request", f"the form field {name!r} must be text, not a file")
+    return value
 
 
 def _json_request(raw: bytes) -> SearchRequest:
@@ -177,6 +184,8 @@ def _query_bag(
             raise ApiError(413, "payload_too_large", f"the file is over the cap of {limit} bytes")
         if not data:
             raise ApiError(422, "invalid_mesh", "the mesh file is empty")
+        if not services.waiting.acquire(blocking=False):
+            raise ApiError(503, "busy", "too many queries are being described; try again shortly")
         try:
             return services.queue.query_bag(
                 data, file_type, collection.config, collection.vocabulary
@@ -184,6 +193,8 @@ def _query_bag(
         except QueryError as exc:
             status = QUERY_FAILURE_STATUS.get(exc.code, 422)
             raise ApiError(status, exc.code, str(exc)) from None
+        finally:
+            services.waiting.release()
     if body.shape_id is not None:
         return _stored_bag(services, collection, body.shape_id)
     vector = np.asarray(body.vector, dtype=np.float64)
@@ -214,6 +225,8 @@ def _filtered_ids(
         if not FILTER_KEY.match(key):
             raise ApiError(422, "validation_error", f"filter key {key!r} is not a plain name")
         extracted = func.json_extract(Shape.metadata_, f'$."{key}"')
+        if isinstance(value, int) and not isinstance(value, bool) and abs(value) > MAX_ID:
+            raise ApiError(422, "validation_error", f"filter value of {key!r} is out of range")
         if value is None:
             query = query.where(extracted.is_(None))
         elif isinstance(value, bool):

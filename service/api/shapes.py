@@ -6,9 +6,11 @@ import base64
 import binascii
 from pathlib import PurePosixPath
 from typing import Annotated, Literal
+from urllib.parse import quote
 
 import numpy as np
 from fastapi import APIRouter, File, Form, Query, Response, UploadFile
+from fastapi import Path as FastApiPath
 from fastapi.responses import JSONResponse
 from sqlalchemy import select, update
 
@@ -27,6 +29,7 @@ from service.ingest import (
     validate_mesh,
 )
 from service.schemas import (
+    MAX_ID,
     ArchiveAccepted,
     ArchiveItem,
     ArchiveRejected,
@@ -41,6 +44,7 @@ from service.schemas import (
 
 router = APIRouter(prefix="/v1/collections/{name}", tags=["shapes"])
 ERRORS = {code: {"model": ErrorBody} for code in (400, 401, 404, 409, 413, 415, 422)}
+ShapeId = Annotated[int, FastApiPath(ge=1, le=MAX_ID)]
 MEDIA_TYPES = {
     "stl": "model/stl",
     "obj": "model/obj",
@@ -100,9 +104,14 @@ def upload_shape(
         services, name, data, shape_name, file_type, external_id, parse_metadata(metadata)
     )
     if wait and accepted.outcome != "existing" and accepted.job is not None:
-        services.queue.wait(accepted.job.id, _wait_limit(services))
-        accepted = _refresh(services, accepted.shape.id) or accepted
-        return _waited(accepted, name)
+        # a bounded number of request threads may block; beyond, answer 202 at once
+        if services.waiting.acquire(blocking=False):
+            try:
+                services.queue.wait(accepted.job.id, _wait_limit(services))
+            finally:
+                services.waiting.release()
+            accepted = _refresh(services, accepted.shape.id) or accepted
+            return _waited(accepted, name)
     status = 200 if accepted.outcome == "existing" else 202
     headers = {"Location": f"/v1/jobs/{accepted.job.id}"} if accepted.job is not None else None
     return JSONResponse(_accepted_body(accepted, name), status_code=status, headers=headers)
@@ -200,9 +209,12 @@ def _decode_cursor(cursor: str | None) -> int:
     if not cursor:
         return 0
     try:
-        return int(base64.urlsafe_b64decode(cursor.encode() + b"==").decode())
+        after = int(base64.urlsafe_b64decode(cursor.encode() + b"==").decode())
     except (ValueError, binascii.Error, UnicodeDecodeError):
-        raise ApiError(400, "invalid_cursor", "the cursor is not one this API returned") from None
+        after = -1
+    if not 0 <= after <= MAX_ID:
+        raise ApiError(400, "invalid_cursor", "the cursor is not one this API returned")
+    return after
 
 
 def _encode_cursor(last_id: int) -> str:
@@ -233,6 +245,14 @@ def list_shapes(
     )
 
 
+def _attachment(filename: str) -> str:
+    """A Content-Disposition header for any file name (RFC 6266: ASCII fallback + UTF-8)."""
+    fallback = "".join(
+        c if c.isascii() and c.isprintable() and c not in '"\\' else "_" for c in filename
+    )
+    return f"attachment; filename=\"{fallback}\"; filename*=UTF-8''{quote(filename, safe='')}"
+
+
 def _find_shape(services: Services, name: str, shape_id: int) -> Shape:
     with services.sessions() as session:
         collection = find_collection(session, name)
@@ -243,24 +263,24 @@ def _find_shape(services: Services, name: str, shape_id: int) -> Shape:
 
 
 @router.get("/shapes/{shape_id}", response_model=ShapeOut, responses=ERRORS)
-def get_shape(name: str, shape_id: int, services: ServicesDep) -> ShapeOut:
+def get_shape(name: str, shape_id: ShapeId, services: ServicesDep) -> ShapeOut:
     """A shape's metadata, state, voxel count, pitch, geometry and timings."""
     return ShapeOut.build(_find_shape(services, name, shape_id), name)
 
 
 @router.get("/shapes/{shape_id}/mesh", responses=ERRORS)
-def get_shape_mesh(name: str, shape_id: int, services: ServicesDep) -> Response:
+def get_shape_mesh(name: str, shape_id: ShapeId, services: ServicesDep) -> Response:
     """The uploaded file, byte for byte."""
     shape = _find_shape(services, name, shape_id)
     return Response(
         services.blobs.read(shape.sha256),
         media_type=MEDIA_TYPES.get(shape.format, "application/octet-stream"),
-        headers={"Content-Disposition": f'attachment; filename="{shape.name}"'},
+        headers={"Content-Disposition": _attachment(shape.name)},
     )
 
 
 @router.get("/shapes/{shape_id}/features", response_model=FeaturesOut, responses=ERRORS)
-def get_shape_features(name: str, shape_id: int, services: ServicesDep) -> FeaturesOut:
+def get_shape_features(name: str, shape_id: ShapeId, services: ServicesDep) -> FeaturesOut:
     """A shape's bag (float32 values summing to 1), for search by vector elsewhere."""
     shape = _find_shape(services, name, shape_id)
     with services.sessions() as session:
@@ -290,7 +310,7 @@ def _picture(services: Services, name: str, shape_id: int) -> Picture:
     responses={200: {"content": {"image/png": {}}}} | ERRORS,
     response_class=Response,
 )
-def get_shape_thumbnail(name: str, shape_id: int, services: ServicesDep) -> Response:
+def get_shape_thumbnail(name: str, shape_id: ShapeId, services: ServicesDep) -> Response:
     """A PNG picture of the shape, shaded by its normals (rendered once, at ingest)."""
     picture = _picture(services, name, shape_id)
     return Response(picture.thumbnail, media_type="image/png", headers=IMMUTABLE)
@@ -301,7 +321,7 @@ def get_shape_thumbnail(name: str, shape_id: int, services: ServicesDep) -> Resp
     responses={200: {"content": {"application/octet-stream": {}}}} | ERRORS,
     response_class=Response,
 )
-def get_shape_view(name: str, shape_id: int, services: ServicesDep) -> Response:
+def get_shape_view(name: str, shape_id: ShapeId, services: ServicesDep) -> Response:
     """The boundary as a binary PLY with vertex colours = its first three VHKS values as RGB."""
     picture = _picture(services, name, shape_id)
     return Response(picture.view_mesh, media_type="application/octet-stream", headers=IMMUTABLE)
@@ -309,11 +329,22 @@ def get_shape_view(name: str, shape_id: int, services: ServicesDep) -> Response:
 
 @router.delete("/shapes/{shape_id}", status_code=204, responses=ERRORS)
 def delete_shape(
-    name: str, shape_id: int, services: ServicesDep, _auth: None = WriteAccess
+    name: str, shape_id: ShapeId, services: ServicesDep, _auth: None = WriteAccess
 ) -> Response:
     """Delete a shape; it leaves the search index at once."""
     shape = _find_shape(services, name, shape_id)
+    # uploads: a concurrent upload of the same bytes must not lose the file;
+    # changes: a job finishing meanwhile must not put the bag back into the index
+    with services.uploads, services.indexes.changes:
+        _delete_shape(services, shape)
+    return Response(status_code=204)
+
+
+def _delete_shape(services: Services, shape: Shape) -> None:
     with transaction(services.sessions) as session:
+        row = session.get(Shape, shape.id)
+        if row is None:  # deleted by a concurrent request
+            raise not_found("shape", shape.id)
         session.execute(
             update(Job)
             .where(Job.shape_id == shape.id, Job.state.in_(("queued", "running")))
@@ -323,10 +354,9 @@ def delete_shape(
                 error={"code": "deleted", "message": "the shape was deleted"},
             )
         )
-        session.delete(session.get(Shape, shape.id))
+        session.delete(row)
         session.flush()
         shared = session.scalars(select(Shape.id).where(Shape.sha256 == shape.sha256)).first()
     services.indexes.remove(shape.collection_id, [shape.id])
     if shared is None:
         services.blobs.delete(shape.sha256)
-    return Response(status_code=204)

@@ -144,3 +144,19 @@ def test_all_methods_in_one_run(data, tmp_path, capsys):
     assert "| scale |" in table and "| seconds per shape |" in table
     assert (tmp_path / "all-map.png").stat().st_size > 0
     assert table.strip() in capsys.readouterr().out
+
+
+def test_boundary_weighting_counts_cut_cells_only(data, tmp_path):
+    from vhks.evaluation.benchmark import bag_weights
+
+    weights = np.array([1.0, 1.0, 0.4, 0.9, 1.0])
+    np.testing.assert_array_equal(bag_weights(weights, "boundary"), [0, 0, 1, 1, 0])
+    np.testing.assert_array_equal(bag_weights(weights, "volume"), weights)
+    np.testing.assert_array_equal(bag_weights(np.ones(3), "boundary"), np.ones(3))
+    volume = run_benchmark(data, "vhks", tmp_path, config=FAST, transformations=["scale"])
+    both = run_benchmark(
+        data, "vhks", tmp_path, config=FAST, transformations=["scale"], weighting="both"
+    )
+    assert both.method == "vhks+both" and (tmp_path / "vhks+both.md").exists()
+    assert (tmp_path / "vhks.md").read_text().startswith("| vhks |")
+    assert not np.allclose(both.distances, volume.distances)

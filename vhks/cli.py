@@ -176,7 +176,7 @@ def _add_describe(sub: argparse.ArgumentParser) -> None:
 
 
 def _add_benchmark(sub: argparse.ArgumentParser) -> None:
-    from vhks.evaluation.benchmark import METHODS
+    from vhks.evaluation.benchmark import METHODS, WEIGHTINGS
     from vhks.evaluation.transformations import TRANSFORMATIONS
 
     sub.add_argument(
@@ -207,6 +207,13 @@ def _add_benchmark(sub: argparse.ArgumentParser) -> None:
         default="trained",
         help="'trained' (64 words from the database shapes), 'default' (shipped) or a "
         "vocabulary .npz file",
+    )
+    sub.add_argument(
+        "--weighting",
+        choices=WEIGHTINGS,
+        default="volume",
+        help="cell weights of the volumetric bags: volume (default, the paper's), boundary "
+        "(cut cells only) or both (the two bags side by side)",
     )
     sub.add_argument(
         "--suite",
@@ -295,7 +302,7 @@ def run_benchmark(args: argparse.Namespace) -> int:
     config = DescribeConfig(target_voxels=args.target_voxels)
     vocabulary = _vocabulary_from_arg(args.vocabulary)
     options = {"seed": args.seed, "config": config, "workers": args.workers}
-    options |= {"progress": progress, "vocabulary": vocabulary}
+    options |= {"progress": progress, "vocabulary": vocabulary, "weighting": args.weighting}
     methods = METHODS if args.method == "all" else (args.method,)
     if args.suite == "classes":
         for method in methods:

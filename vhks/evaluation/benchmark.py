@@ -39,6 +39,7 @@ from vhks.threads import limit_threads, single_threaded_children
 logger = logging.getLogger(__name__)
 
 METHODS: tuple[str, ...] = ("vhks", "si-vhks", "hks", "shapedna")
+WEIGHTINGS: tuple[str, ...] = ("volume", "boundary", "both")
 ISOMETRY_COLLECTIONS: tuple[str, ...] = ("tosca_5k", "sumner")
 SHAPEDNA_LENGTH = 40  # normalized eigenvalues compared by ShapeDNA
 
@@ -258,28 +259,83 @@ def _distances(
     nulls: list[int],
     seed: int,
     vocabulary: Vocabulary | None = None,
+    weighting: str = "volume",
 ) -> np.ndarray:
     """Query-to-null distances, shape (n_shapes, n_nulls).
 
-    Bags use ``vocabulary`` when given, else one trained on the nulls' samples.
+    Bags use ``vocabulary`` when given, else one trained on the nulls' samples;
+    cells are weighted by :func:`bag_weights` (``"both"``: the volume bag and the
+    boundary bag side by side, each half of the mass).
     """
     if method == "shapedna":
         vectors = np.array([f["shapedna"] for f in features])
         length = int(np.min(np.sum(np.isfinite(vectors), axis=1)))
         logs = np.log(vectors[:, :length])
         return np.array([np.abs(logs[nulls] - row).sum(axis=1) for row in logs])
+    if method == "hks":  # surface bags weigh by vertex area; the options are for solids
+        weighting = "volume"
+    if weighting == "both":
+        parts = [_bags(features, nulls, seed, vocabulary, w) for w in ("volume", "boundary")]
+        bags = 0.5 * np.hstack(parts)
+    else:
+        bags = _bags(features, nulls, seed, vocabulary, weighting)
+    return np.array([l1_distances(bag, bags[nulls]) for bag in bags])
+
+
+def _bags(
+    features: list[dict],
+    nulls: list[int],
+    seed: int,
+    vocabulary: Vocabulary | None,
+    weighting: str,
+) -> np.ndarray:
+    """Bags of all shapes, shape (n_shapes, V), with cells weighted by ``weighting``."""
+    weights = [bag_weights(f["weights"], weighting) for f in features]
     if vocabulary is None:
         training = np.concatenate(
             [
-                sample_descriptors(
-                    features[i]["descriptor"], features[i]["weights"], 2000, seed
-                ).descriptors
+                sample_descriptors(features[i]["descriptor"], weights[i], 2000, seed).descriptors
                 for i in nulls
             ]
         )
         vocabulary = Vocabulary(64, seed=seed).fit(training)
-    bags = np.array([vocabulary.encode(f["descriptor"], f["weights"]) for f in features])
-    return np.array([l1_distances(bag, bags[nulls]) for bag in bags])
+    return np.array(
+        [vocabulary.encode(f["descriptor"], w) for f, w in zip(features, weights, strict=True)]
+    )
+
+
+def run_name(method: str, weighting: str) -> str:
+    """Name of a run's tables: the method, suffixed by a weighting other than volume."""
+    if weighting == "volume" or method in ("hks", "shapedna"):
+        return method
+    return f"{method}+{weighting}"
+
+
+def bag_weights(weights: np.ndarray, weighting: str = "volume") -> np.ndarray:
+    """Cell weights of a bag: the solid's volume, or only its boundary cells.
+
+    Parameters
+    ----------
+    weights : np.ndarray, shape (N,)
+        Volume of the solid in each cell (fill · h³, ``Description.weights``).
+    weighting : {"volume", "boundary"}
+        ``"volume"``: the weights as they are (the bag integrates over the volume).
+        ``"boundary"``: weight 1 for cut cells (fill < 1, the boundary layer) and 0
+        for full ones — an area-like weighting of the volumetric descriptor, which a
+        locally inflated part sways less than the volume does.
+
+    Returns
+    -------
+    np.ndarray, shape (N,)
+    """
+    if weighting == "volume":
+        return weights
+    if weighting != "boundary":
+        raise ConfigError(f"unknown bag weighting {weighting!r}; choose one of {WEIGHTINGS}")
+    boundary = weights < weights.max() * (1 - 1e-9)
+    if not boundary.any():  # a solid of full cells only: fall back to the volume
+        return weights
+    return boundary.astype(np.float64)
 
 
 @dataclass(frozen=True)
@@ -326,6 +382,7 @@ def run_benchmark(
     transformations: Sequence[str] | None = None,
     progress: Callable | None = None,
     vocabulary: Vocabulary | None = None,
+    weighting: str = "volume",
 ) -> BenchmarkResult:
     """Describe, encode and rank the benchmark; write the table and the pictures.
 
@@ -353,6 +410,8 @@ def run_benchmark(
         Progress-bar wrapper (see :func:`ensure_features`).
     vocabulary : Vocabulary, optional
         Words for the bags; by default 64 words trained on the nulls.
+    weighting : {"volume", "boundary", "both"}
+        Cell weights of the bags (see :func:`bag_weights`).
 
     Returns
     -------
@@ -365,7 +424,7 @@ def run_benchmark(
         ensure_features(method, queries, out / "cache", seed, config, workers, progress)
     )
     nulls = [i for i, q in enumerate(queries) if q.transformation == "null"]
-    distances = _distances(method, features, nulls, seed, vocabulary)
+    distances = _distances(method, features, nulls, seed, vocabulary, weighting)
     null_labels = np.array([queries[i].label for i in nulls])
     table = {}
     names = ["isometry", *(transformations or TRANSFORMATIONS)]
@@ -386,13 +445,14 @@ def run_benchmark(
             )
         table[name] = row
     seconds = float(np.mean([f["seconds"] for f in features]))
-    result = BenchmarkResult(method, table, distances, queries, seconds)
+    name = run_name(method, weighting)
+    result = BenchmarkResult(name, table, distances, queries, seconds)
     out.mkdir(parents=True, exist_ok=True)
-    (out / f"{method}.md").write_text(result.markdown() + "\n")
+    (out / f"{name}.md").write_text(result.markdown() + "\n")
     from vhks.evaluation.plots import distance_matrix_png, map_curves_png
 
-    distance_matrix_png(result, out / f"{method}-distances.png")
-    map_curves_png([result], out / f"{method}-map.png")
+    distance_matrix_png(result, out / f"{name}-distances.png")
+    map_curves_png([result], out / f"{name}-map.png")
     return result
 
 
@@ -486,6 +546,7 @@ def run_class_benchmark(
     workers: int = 1,
     progress: Callable | None = None,
     vocabulary: Vocabulary | None = None,
+    weighting: str = "volume",
 ) -> ClassResult:
     """Leave-one-out retrieval over the classes of ``data/shrec07_watertight``.
 
@@ -506,7 +567,9 @@ def run_class_benchmark(
     features = load_features(
         ensure_features(method, shapes, out / "cache", seed, config, workers, progress)
     )
-    distances = _distances(method, features, list(range(len(shapes))), seed, vocabulary)
+    distances = _distances(
+        method, features, list(range(len(shapes))), seed, vocabulary, weighting
+    )
     labels = np.array([q.path.parent.name for q in shapes])
     precision, accuracy = np.zeros(len(shapes)), np.zeros(len(shapes))
     for i in range(len(shapes)):
@@ -519,7 +582,8 @@ def run_class_benchmark(
         name: (float(precision[labels == name].mean()), float(accuracy[labels == name].mean()))
         for name in dict.fromkeys(labels)
     }
-    result = ClassResult(method, by_class, (float(precision.mean()), float(accuracy.mean())))
+    name = run_name(method, weighting)
+    result = ClassResult(name, by_class, (float(precision.mean()), float(accuracy.mean())))
     out.mkdir(parents=True, exist_ok=True)
-    (out / f"{method}-classes.md").write_text(result.markdown() + "\n")
+    (out / f"{name}-classes.md").write_text(result.markdown() + "\n")
     return result

@@ -49,6 +49,7 @@ def metrics(services: ServicesDep) -> Response:
         names = dict(session.execute(select(Collection.id, Collection.name)).all())
     for state in ("queued", "running", "succeeded", "failed"):
         metrics.jobs.labels(state=state).set(jobs.get(state, 0))
+    metrics.indexed.clear()  # collections deleted since the last scrape drop out
     for collection_id, size in services.indexes.sizes().items():
         if collection_id in names:
             metrics.indexed.labels(collection=names[collection_id]).set(size)

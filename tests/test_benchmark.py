@@ -147,7 +147,7 @@ def test_all_methods_in_one_run(data, tmp_path, capsys):
 
 
 def test_boundary_weighting_counts_cut_cells_only(data, tmp_path):
-    from vhks.evaluation.benchmark import bag_weights
+    from vhks.bof import bag_weights
 
     weights = np.array([1.0, 1.0, 0.4, 0.9, 1.0])
     np.testing.assert_array_equal(bag_weights(weights, "boundary"), [0, 0, 1, 1, 0])

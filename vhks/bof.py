@@ -30,6 +30,8 @@ from vhks.errors import ConfigError
 logger = logging.getLogger(__name__)
 
 DEFAULT_VOCABULARY = "data/default_vocabulary.npz"
+BAG_WEIGHTINGS: tuple[str, ...] = ("volume", "boundary")
+"""Cell weights a bag can integrate with (see :func:`bag_weights`)."""
 DEFAULT_SIGMA_SCALE = 0.7
 """Measured on the robust benchmark (596 shapes, strength ≤ 5, 64 words): against 1.0,
 no row lower, noise 95.2 → 96.1, mixed 94.9 → 96.1, local scale 82.9 → 84.3, isometry
@@ -289,6 +291,33 @@ def _kmeans_plus_plus(
         words.append(points[index])
         closest = np.minimum(closest, _squared_distances(points, points[index : index + 1])[:, 0])
     return np.array(words)
+
+
+def bag_weights(weights: np.ndarray, weighting: str = "volume") -> np.ndarray:
+    """Cell weights of a bag: the solid's volume, or only its boundary cells.
+
+    Parameters
+    ----------
+    weights : np.ndarray, shape (N,)
+        Volume of the solid in each cell (fill · h³, ``Description.weights``).
+    weighting : {"volume", "boundary"}
+        ``"volume"``: the weights as they are (the bag integrates over the volume).
+        ``"boundary"``: weight 1 for cut cells (fill < 1, the boundary layer) and 0
+        for full ones — an area-like weighting of the volumetric descriptor, which a
+        locally inflated part sways less than the volume does.
+
+    Returns
+    -------
+    np.ndarray, shape (N,)
+    """
+    if weighting == "volume":
+        return weights
+    if weighting != "boundary":
+        raise ConfigError(f"unknown bag weighting {weighting!r}; choose one of {BAG_WEIGHTINGS}")
+    boundary = weights < weights.max() * (1 - 1e-9)
+    if not boundary.any():  # a solid of full cells only: fall back to the volume
+        return weights
+    return boundary.astype(np.float64)
 
 
 def l1_distances(bag: np.ndarray, bags: np.ndarray) -> np.ndarray:

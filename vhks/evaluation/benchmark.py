@@ -28,7 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
-from vhks.bof import Vocabulary, l1_distances, sample_descriptors
+from vhks.bof import BAG_WEIGHTINGS, Vocabulary, bag_weights, l1_distances, sample_descriptors
 from vhks.describe import DescribeConfig, describe
 from vhks.errors import ConfigError
 from vhks.evaluation.metrics import mean_average_precision
@@ -39,7 +39,7 @@ from vhks.threads import limit_threads, single_threaded_children
 logger = logging.getLogger(__name__)
 
 METHODS: tuple[str, ...] = ("vhks", "si-vhks", "hks", "shapedna")
-WEIGHTINGS: tuple[str, ...] = ("volume", "boundary", "both")
+WEIGHTINGS: tuple[str, ...] = (*BAG_WEIGHTINGS, "both")
 ISOMETRY_COLLECTIONS: tuple[str, ...] = ("tosca_5k", "sumner")
 SHAPEDNA_LENGTH = 40  # normalized eigenvalues compared by ShapeDNA
 
@@ -309,33 +309,6 @@ def run_name(method: str, weighting: str) -> str:
     if weighting == "volume" or method in ("hks", "shapedna"):
         return method
     return f"{method}+{weighting}"
-
-
-def bag_weights(weights: np.ndarray, weighting: str = "volume") -> np.ndarray:
-    """Cell weights of a bag: the solid's volume, or only its boundary cells.
-
-    Parameters
-    ----------
-    weights : np.ndarray, shape (N,)
-        Volume of the solid in each cell (fill · h³, ``Description.weights``).
-    weighting : {"volume", "boundary"}
-        ``"volume"``: the weights as they are (the bag integrates over the volume).
-        ``"boundary"``: weight 1 for cut cells (fill < 1, the boundary layer) and 0
-        for full ones — an area-like weighting of the volumetric descriptor, which a
-        locally inflated part sways less than the volume does.
-
-    Returns
-    -------
-    np.ndarray, shape (N,)
-    """
-    if weighting == "volume":
-        return weights
-    if weighting != "boundary":
-        raise ConfigError(f"unknown bag weighting {weighting!r}; choose one of {WEIGHTINGS}")
-    boundary = weights < weights.max() * (1 - 1e-9)
-    if not boundary.any():  # a solid of full cells only: fall back to the volume
-        return weights
-    return boundary.astype(np.float64)
 
 
 @dataclass(frozen=True)

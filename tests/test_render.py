@@ -49,6 +49,20 @@ def test_png_decodes_with_the_requested_size(box_mesh, tmp_path):
     assert imread(tmp_path / "box.png").shape == (40, 40, 4)
 
 
+@pytest.mark.parametrize("channels", [3, 4])
+def test_png_round_trips_every_pixel(channels):
+    pixels = np.random.default_rng(3).integers(0, 256, (17, 29, channels), dtype=np.uint8)
+    decoded = imread(io.BytesIO(to_png(pixels)))  # an independent decoder (Pillow)
+    assert decoded.shape == pixels.shape
+    assert np.array_equal(np.round(decoded * 255).astype(np.uint8), pixels)
+
+
+@pytest.mark.parametrize("shape", [(4, 4), (4, 4, 2), (0, 4, 3)])
+def test_png_refuses_what_is_not_an_image(shape):
+    with pytest.raises(ConfigError, match="image"):
+        to_png(np.zeros(shape, dtype=np.uint8))
+
+
 def test_picture_fills_the_frame_and_shows_shading(ball_mesh):
     image = render(ball_mesh, 128)
     assert image.shape == (128, 128, 4)

@@ -119,7 +119,8 @@ def _heavy_job_fails_then_a_quick_one_runs(server: LiveServer, config: dict) -> 
 
 
 def test_a_job_past_its_timeout_fails_and_later_jobs_run(tmp_path) -> None:
-    server = LiveServer(tmp_path / "data", {"VHKS_JOB_TIMEOUT_S": "0.5"}).start()
+    # the heavy job needs ~15 s on one core, the quick one ~0.2 s: wide margins both ways
+    server = LiveServer(tmp_path / "data", {"VHKS_JOB_TIMEOUT_S": "2"}).start()
     try:
         error = _heavy_job_fails_then_a_quick_one_runs(server, {"target_voxels": 60000})
         assert error["code"] == "timeout"

@@ -19,11 +19,12 @@ descriptor components as RGB, as Figure 3 of the VHKS paper does.
 
 from __future__ import annotations
 
-import io
 import itertools
 import logging
 import math
+import struct
 import time
+import zlib
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -553,6 +554,9 @@ def _checked_view(view: tuple[float, float]) -> tuple[float, float]:
 def to_png(image: np.ndarray) -> bytes:
     """Encode an RGBA (or RGB) uint8 image as PNG bytes.
 
+    A minimal encoder (8-bit colour, no filter, zlib level 6): loading an
+    imaging library for this cost a worker's first thumbnail about 0.6 s.
+
     Parameters
     ----------
     image : np.ndarray of uint8, shape (H, W, 4) or (H, W, 3)
@@ -562,11 +566,30 @@ def to_png(image: np.ndarray) -> bytes:
     bytes
         The PNG file.
     """
-    from matplotlib.image import imsave  # heavy import, only when encoding
+    pixels = np.ascontiguousarray(image, dtype=np.uint8)
+    if pixels.ndim != 3 or pixels.shape[2] not in (3, 4) or 0 in pixels.shape[:2]:
+        raise ConfigError(f"an image must be (H, W, 3 or 4) uint8, got shape {pixels.shape}")
+    height, width, channels = pixels.shape
+    rows = np.zeros((height, 1 + width * channels), dtype=np.uint8)  # filter byte 0 per row
+    rows[:, 1:] = pixels.reshape(height, -1)
+    header = struct.pack(">IIBBBBB", width, height, 8, _PNG_COLOR_TYPE[channels], 0, 0, 0)
+    return b"".join(
+        [
+            b"\x89PNG\r\n\x1a\n",
+            _png_chunk(b"IHDR", header),
+            _png_chunk(b"IDAT", zlib.compress(rows.tobytes(), 6)),
+            _png_chunk(b"IEND", b""),
+        ]
+    )
 
-    buffer = io.BytesIO()
-    imsave(buffer, np.asarray(image), format="png")
-    return buffer.getvalue()
+
+_PNG_COLOR_TYPE = {3: 2, 4: 6}
+"""PNG colour type of RGB and RGBA."""
+
+
+def _png_chunk(kind: bytes, data: bytes) -> bytes:
+    crc = zlib.crc32(data, zlib.crc32(kind))
+    return struct.pack(">I", len(data)) + kind + data + struct.pack(">I", crc)
 
 
 def save_png(image: np.ndarray, path: str | Path) -> None:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import os
 import signal
 import time
+from pathlib import Path
 
 import pytest
 
@@ -128,9 +129,31 @@ def test_a_job_past_its_timeout_fails_and_later_jobs_run(tmp_path) -> None:
         server.stop()
 
 
+def _quick_worker_peak_mib(data_dir) -> int:
+    """Peak address space of the workers after one quick job, MiB (~360 here)."""
+    server = LiveServer(data_dir).start()
+    try:
+        with server.client() as client:
+            client.post("/v1/collections", json={"name": "quick", "config": SMALL})
+            reply = client.post(
+                "/v1/collections/quick/shapes?wait=true",
+                files={"file": ("box.stl", mesh_bytes(sample_shapes()["box"]))},
+            )
+            assert reply.status_code == 201, reply.text
+        peaks = []
+        for pid in server.worker_pids():
+            status = Path(f"/proc/{pid}/status").read_text()
+            peaks.append(int(status.split("VmPeak:")[1].split()[0]) // 1024)
+        return max(peaks)
+    finally:
+        server.stop()
+
+
 def test_a_job_over_the_memory_cap_fails_and_later_jobs_run(tmp_path) -> None:
-    # a worker holds ~570 MiB of address space once its libraries are loaded
-    server = LiveServer(tmp_path / "data", {"VHKS_JOB_MEMORY_MB": "700"}).start()
+    # the cap leaves a quick job 200 MiB over what it needed on this machine; the
+    # heavy one (5e4 cells, 500 pairs) needs over 600 MiB more
+    cap = _quick_worker_peak_mib(tmp_path / "probe") + 200
+    server = LiveServer(tmp_path / "data", {"VHKS_JOB_MEMORY_MB": str(cap)}).start()
     try:
         big = {"target_voxels": 50_000, "k_max": 500, "truncation_tol": 1e-6}
         error = _heavy_job_fails_then_a_quick_one_runs(server, big)

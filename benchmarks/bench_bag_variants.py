@@ -28,41 +28,29 @@ from pathlib import Path
 
 import numpy as np
 
-from vhks.bof import DEFAULT_SIGMA_SCALE, Vocabulary, bag_weights, l1_distances, sample_descriptors
+from vhks.bof import bag_weights, l1_distances
 from vhks.evaluation.benchmark import (
     TRANSFORMATIONS,
     collect_queries,
+    encode_bags,
     ensure_features,
     load_features,
+    strength_table,
 )
-from vhks.evaluation.metrics import mean_average_precision
 
 Weights = Callable[[dict], np.ndarray]
+"""Cell weights of one shape's cached features, shape (N,)."""
 
 
 def _bags(features: list[dict], nulls: list[int], weights: Weights, words: int) -> np.ndarray:
-    cell_weights = [weights(f) for f in features]
-    training = np.concatenate(
-        [
-            sample_descriptors(features[i]["descriptor"], cell_weights[i], 2000, 0).descriptors
-            for i in nulls
-        ]
-    )
-    vocabulary = Vocabulary(words, sigma_scale=DEFAULT_SIGMA_SCALE, seed=0).fit(training)
-    return np.array(
-        [vocabulary.encode(f["descriptor"], w) for f, w in zip(features, cell_weights, strict=True)]
-    )
+    return encode_bags(features, [weights(f) for f in features], nulls, n_words=words)
 
 
 def _row(queries, nulls: list[int], bags: np.ndarray) -> dict[str, float]:
+    """mAP % at strength ≤ 5 per transformation."""
     distances = np.array([l1_distances(bag, bags[nulls]) for bag in bags])
-    null_labels = np.array([queries[i].label for i in nulls])
-    row = {}
-    for name in ["isometry", *TRANSFORMATIONS]:
-        chosen = [i for i, q in enumerate(queries) if q.transformation == name]
-        labels = np.array([queries[i].label for i in chosen])
-        row[name] = 100 * mean_average_precision(distances[chosen], labels, null_labels)
-    return row
+    table = strength_table(distances, queries, nulls, ["isometry", *TRANSFORMATIONS])
+    return {name: 100 * row[-1] for name, row in table.items()}
 
 
 def main(argv: list[str] | None = None) -> int:

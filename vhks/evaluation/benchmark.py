@@ -291,6 +291,39 @@ def _bags(
 ) -> np.ndarray:
     """Bags of all shapes, shape (n_shapes, V), with cells weighted by ``weighting``."""
     weights = [bag_weights(f["weights"], weighting) for f in features]
+    return encode_bags(features, weights, nulls, seed, vocabulary)
+
+
+def encode_bags(
+    features: list[dict],
+    weights: Sequence[np.ndarray],
+    nulls: list[int],
+    seed: int = 0,
+    vocabulary: Vocabulary | None = None,
+    n_words: int = 64,
+) -> np.ndarray:
+    """Bags of cached features with given cell weights.
+
+    Parameters
+    ----------
+    features : list of dict
+        Cached features (``descriptor``, N × D each).
+    weights : sequence of np.ndarray
+        Cell weights of each shape, shape (N,).
+    nulls : list of int
+        Shapes whose 2000-descriptor samples train the words when no
+        ``vocabulary`` is given.
+    seed : int
+        Seed of the samples and of the vocabulary.
+    vocabulary : Vocabulary, optional
+        Fitted words to use instead.
+    n_words : int
+        Words of a trained vocabulary.
+
+    Returns
+    -------
+    np.ndarray, shape (n_shapes, V)
+    """
     if vocabulary is None:
         training = np.concatenate(
             [
@@ -298,7 +331,7 @@ def _bags(
                 for i in nulls
             ]
         )
-        vocabulary = Vocabulary(64, seed=seed).fit(training)
+        vocabulary = Vocabulary(n_words, seed=seed).fit(training)
     return np.array(
         [vocabulary.encode(f["descriptor"], w) for f, w in zip(features, weights, strict=True)]
     )
@@ -343,6 +376,46 @@ class BenchmarkResult:
             cells = " | ".join("" if np.isnan(v) else f"{100 * v:.2f}" for v in values)
             lines.append(f"| {name} | {cells} |")
         return "\n".join(lines)
+
+
+def strength_table(
+    distances: np.ndarray, queries: list[Query], nulls: list[int], names: Sequence[str]
+) -> dict[str, list[float]]:
+    """mAP for strength ≤ 1 … ≤ 5 of each named transformation.
+
+    Parameters
+    ----------
+    distances : np.ndarray, shape (n_shapes, n_nulls)
+        Query-to-null distances of every benchmark shape.
+    queries : list of Query
+        The shapes, in the rows' order.
+    nulls : list of int
+        Indices of the null shapes (the columns).
+    names : sequence of str
+        Transformations, one row each (NaN where a strength has no query).
+
+    Returns
+    -------
+    dict of str to list of float
+    """
+    null_labels = np.array([queries[i].label for i in nulls])
+    table = {}
+    for name in names:
+        row = []
+        for strength in STRENGTHS:
+            chosen = [
+                i
+                for i, q in enumerate(queries)
+                if q.transformation == name and q.strength <= strength
+            ]
+            labels = np.array([queries[i].label for i in chosen])
+            row.append(
+                mean_average_precision(distances[chosen], labels, null_labels)
+                if chosen
+                else float("nan")
+            )
+        table[name] = row
+    return table
 
 
 def run_benchmark(
@@ -398,25 +471,9 @@ def run_benchmark(
     )
     nulls = [i for i, q in enumerate(queries) if q.transformation == "null"]
     distances = _distances(method, features, nulls, seed, vocabulary, weighting)
-    null_labels = np.array([queries[i].label for i in nulls])
-    table = {}
-    names = ["isometry", *(transformations or TRANSFORMATIONS)]
-    for name in names:
-        row = []
-        for strength in STRENGTHS:
-            chosen = [
-                i
-                for i, q in enumerate(queries)
-                if q.transformation == name and q.strength <= strength
-            ]
-            row.append(
-                mean_average_precision(
-                    distances[chosen], np.array([queries[i].label for i in chosen]), null_labels
-                )
-                if chosen
-                else float("nan")
-            )
-        table[name] = row
+    table = strength_table(
+        distances, queries, nulls, ["isometry", *(transformations or TRANSFORMATIONS)]
+    )
     seconds = float(np.mean([f["seconds"] for f in features]))
     name = run_name(method, weighting)
     result = BenchmarkResult(name, table, distances, queries, seconds)
@@ -540,9 +597,7 @@ def run_class_benchmark(
     features = load_features(
         ensure_features(method, shapes, out / "cache", seed, config, workers, progress)
     )
-    distances = _distances(
-        method, features, list(range(len(shapes))), seed, vocabulary, weighting
-    )
+    distances = _distances(method, features, list(range(len(shapes))), seed, vocabulary, weighting)
     labels = np.array([q.path.parent.name for q in shapes])
     precision, accuracy = np.zeros(len(shapes)), np.zeros(len(shapes))
     for i in range(len(shapes)):

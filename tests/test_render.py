@@ -61,6 +61,8 @@ def test_png_round_trips_every_pixel(channels):
 def test_png_refuses_what_is_not_an_image(shape):
     with pytest.raises(ConfigError, match="image"):
         to_png(np.zeros(shape, dtype=np.uint8))
+    with pytest.raises(ConfigError, match="float64"):
+        to_png(np.zeros((4, 4, 3)))
 
 
 def test_picture_fills_the_frame_and_shows_shading(ball_mesh):

@@ -118,10 +118,11 @@ def test_tiny_islands_are_dropped():
     assert everything.n_components == 2 and everything.n_voxels == 516
 
 
-def test_a_solid_too_thin_for_the_grid_is_an_error():
+def test_a_grid_that_misses_the_solid_is_an_error():
+    # sheets off: a torus thinner than the grid holds no cell centre nor fine voxel
     ring = trimesh.creation.torus(major_radius=1.0, minor_radius=0.03)
     with pytest.raises(MeshError, match="encloses no volume"):
-        voxelize(ring, pitch=0.3, supersampling=1)
+        voxelize(ring, pitch=0.3, supersampling=1, sheets=False)
 
 
 @pytest.mark.parametrize(

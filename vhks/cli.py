@@ -217,10 +217,12 @@ def _add_benchmark(sub: argparse.ArgumentParser) -> None:
     )
     sub.add_argument(
         "--suite",
-        choices=("robust", "classes"),
+        choices=("robust", "classes", "soups"),
         default="robust",
         help="robust: transformed queries against nulls (tosca_5k, sumner); "
-        "classes: leave-one-out by class (shrec07_watertight)",
+        "classes: leave-one-out by class (shrec07_watertight); soups: leave-one-out by "
+        "class over real-world models (--data holding psb_soups/, or any folder of class "
+        "sub-folders), vhks, hks, shapedna and d2 side by side with their cost (soups.md)",
     )
 
 
@@ -287,7 +289,15 @@ def run_benchmark(args: argparse.Namespace) -> int:
 
     from tqdm import tqdm
 
-    from vhks.evaluation.benchmark import METHODS, run_all, run_class_benchmark, side_by_side
+    from vhks.evaluation.benchmark import (
+        METHODS,
+        SOUP_METHODS,
+        run_all,
+        run_class_benchmark,
+        run_soups_benchmark,
+        side_by_side,
+        soups_report,
+    )
     from vhks.evaluation.benchmark import run_benchmark as run
 
     data = Path(args.data)
@@ -304,6 +314,12 @@ def run_benchmark(args: argparse.Namespace) -> int:
     options = {"seed": args.seed, "config": config, "workers": args.workers}
     options |= {"progress": progress, "vocabulary": vocabulary, "weighting": args.weighting}
     methods = METHODS if args.method == "all" else (args.method,)
+    if args.suite == "soups":
+        methods = SOUP_METHODS if args.method == "all" else methods
+        results = run_soups_benchmark(data, Path(args.out), methods, **options)
+        sys.stdout.write(soups_report(results, config.k_max) + "\n")
+        sys.stdout.write(f"\nreport written to {Path(args.out) / 'soups.md'}\n")
+        return 0
     if args.suite == "classes":
         for method in methods:
             classes = run_class_benchmark(data, method, Path(args.out), **options)

@@ -28,8 +28,8 @@ from vhks.signatures import (
     si_vhks,
     vhks,
 )
-from vhks.spectrum import SOLVERS, truncated_spectrum
-from vhks.voxelize import Solid, voxelize
+from vhks.spectrum import SOLVERS, Spectrum, component_spectrum, truncated_spectrum
+from vhks.voxelize import MIN_COMPACTNESS, Solid, voxelize
 
 logger = logging.getLogger(__name__)
 
@@ -71,6 +71,11 @@ class DescribeConfig:
         For ``si-vhks``: low frequencies kept.
     min_component_fraction : float
         Components below this fraction of the largest one's volume are dropped.
+    min_compactness : float
+        Floor κ of V / A^(3/2) for the grid and the length unit ℓ (see
+        :data:`vhks.voxelize.MIN_COMPACTNESS`); 0 follows the volume alone.
+    sheets : bool
+        Give surfaces that enclose no volume a thin slab (see :mod:`vhks.sheets`).
     solver : str
         Eigen-solver back end (see :data:`vhks.spectrum.SOLVERS`).
     limits : MeshLimits
@@ -88,6 +93,8 @@ class DescribeConfig:
     normalization: Literal["none", "trace"] = "none"
     n_frequencies: int = 6
     min_component_fraction: float = 0.01
+    min_compactness: float = MIN_COMPACTNESS
+    sheets: bool = True
     solver: str = "auto"
     limits: mesh_io.MeshLimits = field(default_factory=mesh_io.MeshLimits)
 
@@ -127,6 +134,10 @@ class DescribeConfig:
         _check(
             0 <= self.min_component_fraction <= 1,
             f"min_component_fraction must lie in [0, 1], got {self.min_component_fraction}",
+        )
+        _check(
+            0 <= self.min_compactness <= 0.09,
+            f"min_compactness must lie in [0, 0.09], got {self.min_compactness}",
         )
         times = self.time_scales
         _check(len(times) >= 1, "at least one time scale is needed")
@@ -195,6 +206,8 @@ class Description:
         Solid volume, mesh-unit³.
     n_components : int
         Connected components of the solid.
+    solid : dict
+        What the solid is made of (see :meth:`vhks.voxelize.Solid.summary`).
     truncation_error : float
         Estimated relative heat-trace truncation error at the smallest time.
     solver : str
@@ -215,6 +228,7 @@ class Description:
     eigenvalues: np.ndarray
     volume: float
     n_components: int
+    solid: dict
     truncation_error: float
     solver: str
     timings: dict[str, float]
@@ -237,6 +251,7 @@ class Description:
             "volume": self.volume,
             "pitch": self.pitch,
             "components": self.n_components,
+            "solid": dict(self.solid),
             "eigenpairs": len(self.eigenvalues),
             "truncation_error": self.truncation_error,
             "solver": self.solver,
@@ -320,21 +335,16 @@ def describe(
         target_voxels=config.target_voxels,
         supersampling=config.supersampling,
         min_component_fraction=config.min_component_fraction,
+        min_compactness=config.min_compactness,
+        sheets=config.sheets,
     )
     lap("voxelize")
     laplacian = neumann_laplacian(solid)
     lap("operator")
     unit = _time_unit(solid, config)
     times = np.asarray(config.time_scales, dtype=np.float64)
-    spectrum = truncated_spectrum(
-        laplacian,
-        solid.mass,
-        t_min=float(unit.to_mesh_time(times[:1])[0]),
-        tol=config.truncation_tol,
-        k_max=config.k_max,
-        k=config.eigenpair_count,
-        solver=config.solver,
-        boundary_area=float(surface.area),
+    spectrum = _spectrum(
+        solid, laplacian, float(unit.to_mesh_time(times[:1])[0]), config, float(surface.area)
     )
     lap("spectrum")
     if config.signature == "si-vhks":
@@ -360,6 +370,7 @@ def describe(
         eigenvalues=spectrum.eigenvalues,
         volume=solid.volume,
         n_components=solid.n_components,
+        solid=solid.summary(),
         truncation_error=spectrum.truncation_error,
         solver=spectrum.solver,
         timings=timings,
@@ -367,7 +378,33 @@ def describe(
     )
 
 
+def _spectrum(
+    solid: Solid, laplacian, t_min: float, config: DescribeConfig, area: float
+) -> Spectrum:
+    """Adaptive pairs per component when there are several, else one solve."""
+    if config.eigenpair_count is None and solid.n_components > 1 and solid.component is not None:
+        return component_spectrum(
+            laplacian,
+            solid.mass,
+            solid.component,
+            t_min,
+            tol=config.truncation_tol,
+            k_max=config.k_max,
+            solver=config.solver,
+        )
+    return truncated_spectrum(
+        laplacian,
+        solid.mass,
+        t_min=t_min,
+        tol=config.truncation_tol,
+        k_max=config.k_max,
+        k=config.eigenpair_count,
+        solver=config.solver,
+        boundary_area=solid.boundary_area or area,
+    )
+
+
 def _time_unit(solid: Solid, config: DescribeConfig) -> TimeUnit:
     if config.pitch is not None:
         return TimeUnit.pitch(solid.pitch)
-    return TimeUnit.volume_normalized(solid.volume)
+    return TimeUnit.volume_normalized(solid.volume, solid.reference_volume(config.min_compactness))

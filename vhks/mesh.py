@@ -208,6 +208,11 @@ def validate_mesh(mesh: trimesh.Trimesh, limits: MeshLimits | None = None) -> No
         raise MeshError(f"the mesh has {len(faces)} faces, more than the cap of {limits.max_faces}")
     if not np.all(np.isfinite(vertices)):
         raise MeshError("the mesh has non-finite vertex coordinates (NaN or infinity)")
+    if faces.min() < 0 or faces.max() >= len(vertices):
+        raise MeshError(
+            f"a face refers to vertex {int(faces.max())}, but the mesh has only "
+            f"{len(vertices)} vertices"
+        )
     used = vertices[np.unique(faces)]
     extents = used.max(axis=0) - used.min(axis=0)
     scale = float(extents.max())
@@ -215,4 +220,13 @@ def validate_mesh(mesh: trimesh.Trimesh, limits: MeshLimits | None = None) -> No
         raise MeshError(
             "the mesh's bounding box is degenerate (flat or a point): "
             f"extents {np.array2string(extents, precision=4)}"
+        )
+    triangles = vertices[faces]
+    doubled_areas = np.linalg.norm(
+        np.cross(triangles[:, 1] - triangles[:, 0], triangles[:, 2] - triangles[:, 0]), axis=1
+    )
+    if not doubled_areas.max() > 1e-12 * scale**2:
+        raise MeshError(
+            f"the mesh's {len(faces)} faces have no area: every one is degenerate "
+            "(repeated or collinear vertices)"
         )

@@ -20,6 +20,7 @@ with Q the regularized upper incomplete gamma function. The reported
 
 from __future__ import annotations
 
+import itertools
 import logging
 import math
 from dataclasses import dataclass
@@ -368,3 +369,69 @@ def _last_gap(values: np.ndarray, k_max: int) -> int:
         if _has_gap(values, count):
             return count
     return min(k_max, len(values))
+
+
+def component_spectrum(
+    laplacian: sp.sparray,
+    mass: np.ndarray,
+    component: np.ndarray,
+    t_min: float,
+    tol: float = 0.01,
+    k_max: int = 150,
+    solver: str = "auto",
+) -> Spectrum:
+    """Adaptive eigenpairs of a solid in several components, one component at a time.
+
+    The Laplacian of a solid in C components is block diagonal, so its
+    spectrum is the union of the components' spectra, each eigenvector
+    vanishing outside its own component. Solving the blocks apart costs about
+    what one component of the same total size costs, however many components
+    there are; solving them together would need every component's modes below
+    the cut from one Lanczos run, and at least C eigenpairs.
+
+    Parameters
+    ----------
+    laplacian : scipy.sparse array, shape (N, N)
+        Symmetric Laplacian, 1 / mesh-unit², with no link between components.
+    mass : np.ndarray, shape (N,)
+        Cell masses, mesh-unit³.
+    component : np.ndarray of int, shape (N,)
+        Component of each cell, 0 … C − 1.
+    t_min, tol, k_max, solver
+        As for :func:`truncated_spectrum`, applied to each component (``k_max``
+        caps each component's count).
+
+    Returns
+    -------
+    Spectrum
+        All components' pairs in ascending order; ``truncation_error`` is the
+        summed tail estimate over the summed kept heat trace.
+    """
+    laplacian = sp.csr_array(laplacian)
+    n = laplacian.shape[0]
+    order = np.argsort(component, kind="stable")
+    starts = np.searchsorted(component[order], np.arange(component.max() + 2))
+    values, blocks, tails, kept, used = [], [], [], 0.0, set()
+    for start, stop in itertools.pairwise(starts):
+        cells = order[start:stop]
+        if len(cells) == 0:
+            continue
+        block = laplacian[cells][:, cells]
+        part = truncated_spectrum(block, mass[cells], t_min, tol, k_max, solver=solver)
+        values.append(part.eigenvalues)
+        blocks.append((cells, part.eigenvectors))
+        used.add(part.solver)
+        if np.isfinite(t_min):
+            tails.append(heat_trace_tail(part.eigenvalues, t_min))
+            kept += float(np.exp(-part.eigenvalues * t_min).sum())
+    eigenvalues = np.concatenate(values)
+    vectors = np.zeros((n, len(eigenvalues)))
+    column = 0
+    for cells, part_vectors in blocks:
+        vectors[cells, column : column + part_vectors.shape[1]] = part_vectors
+        column += part_vectors.shape[1]
+    ascending = np.argsort(eigenvalues, kind="stable")
+    error = sum(tails) / kept if tails else math.nan
+    return Spectrum(
+        eigenvalues[ascending], vectors[:, ascending], error, "+".join(sorted(used)), mass
+    )

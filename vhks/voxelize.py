@@ -1,28 +1,34 @@
-"""Solid: rasterize the inside of a closed triangle mesh to a regular voxel grid.
+"""Solid: rasterize the inside of a triangle mesh or polygon soup to a regular voxel grid.
 
 Inside test
 -----------
-Occupancy is decided at the centres of a fine grid by ray parity along each of
-the three grid axes, and the three answers are combined by a vote:
+The faces are first oriented consistently and outward, part by part (see
+:mod:`vhks.orientation`). Occupancy is then decided at the centres of a fine
+grid by the winding number along rays of each of the three grid axes (the
+non-zero rule), and the three answers are combined by a vote:
 
 * One ray per grid column and axis. Every triangle whose projection contains the
-  column centre is a crossing; a centre is inside for that axis when an odd
-  number of crossings lie before it. The point-in-triangle test evaluates edge
-  functions with the edge's end points in a canonical order and perturbs the ray
-  symbolically (simulation of simplicity), so a ray through a shared edge or
-  vertex of a closed mesh is counted exactly once: the parity is exact for a
-  closed surface, with no epsilon.
-* A column crossed an odd number of times cannot be right (the ray went through
-  a hole or crack); it abstains from the vote.
+  column centre is a crossing, counted +1 or −1 by the side it faces; the
+  winding number of a centre is the sum of the crossings before it, and the
+  centre is inside for that axis when it is not zero. The point-in-triangle test
+  evaluates edge functions with the edge's end points in a canonical order and
+  perturbs the ray symbolically (simulation of simplicity), so a ray through a
+  shared edge or vertex of a closed mesh is counted exactly once: the count is
+  exact for a closed surface, with no epsilon.
+* A column whose crossings do not sum to zero cannot be right (the ray went
+  through a hole or crack); it abstains from the vote.
 * A centre is inside when more valid axes say inside than outside; a tie is
-  broken by the raw parity of all three axes.
+  broken by the raw answers of all three axes.
 
-Guarantees: for a closed (watertight) mesh the result equals the exact
-point-in-solid test at every fine centre (crossings exactly at a centre are
-resolved consistently). Where a self-intersecting mesh overlaps itself, the
-overlap counts as outside (parity, not winding number). A hole or crack smaller
-than a few voxels only corrupts the columns through it, which the two other axes
-out-vote, so the interior is kept.
+Guarantees: for a closed, consistently oriented mesh the result equals the
+exact point-in-solid test at every fine centre (crossings exactly at a centre
+are resolved consistently); parts that overlap, and poses that pass through
+themselves, give the union (winding number 2 is inside). On a closed mesh that
+does not overlap itself this is the same set as ray parity. A hole or crack
+smaller than a few voxels only corrupts the columns through it, which the two
+other axes out-vote, so the interior is kept. Surfaces that enclose no volume
+(single-sided sheets, open shells, parts thinner than a fine voxel) are given a
+thin slab (see :mod:`vhks.sheets`), so they count and connect what they touch.
 
 Cells
 -----
@@ -52,12 +58,24 @@ import scipy.sparse as sp
 import trimesh
 from scipy.sparse import csgraph
 
+from vhks import sheets as sheets_module
 from vhks.errors import ConfigError, MeshError
+from vhks.orientation import orient_parts
 
 logger = logging.getLogger(__name__)
-
 _MAX_CANDIDATES = 1_000_000  # (triangle, column) pairs tested at once: bounds memory
 _MAX_FINE_VOXELS = 2**28
+
+MIN_COMPACTNESS = 0.02
+"""Floor of the compactness V / A^(3/2) used for the grid and the time unit.
+
+A solid of volume V and boundary area A is given the grid and the length unit ℓ
+of a solid of volume max(V, κ A^(3/2)). For compact shapes (a ball has
+1 / (6√π) ≈ 0.094) nothing changes; for plates, sheets and rods, whose volume
+says little about their size, the floor keeps the grid and the number of
+eigenpairs below the time scales bounded instead of growing with their
+aspect ratio (a plate of extent D and thickness τ would need ~ (D/τ)^(2/3)
+times more eigenpairs than a ball)."""
 
 
 @dataclass(frozen=True)
@@ -84,6 +102,21 @@ class Solid:
         Number of connected components kept.
     supersampling : int
         Fine voxels per cell edge used to measure fill and conductance.
+    dropped_volume : float
+        Volume of the components dropped as too small, mesh units³.
+    component : np.ndarray of int64, shape (N,), optional
+        Component of each cell, 0 … n_components − 1 (None when not labelled).
+    surface_area : float
+        Area of the input surface, mesh units².
+    boundary_area : float
+        Estimated area of the solid's boundary, mesh units²: the surface with
+        one side inside, plus both sides of the sheets.
+    sheet_area : float
+        Area of the surface that enclosed no volume and was given a slab.
+    open_area : float
+        Area of the surface in parts with a boundary or non-manifold edge.
+    shell_thickness : float
+        Thickness of the slab given to sheets, mesh units.
     """
 
     voxels: np.ndarray
@@ -95,7 +128,13 @@ class Solid:
     conductance: np.ndarray
     n_components: int = 1
     supersampling: int = 1
-    dropped_volume: float = field(default=0.0)
+    dropped_volume: float = 0.0
+    component: np.ndarray | None = field(default=None, repr=False)
+    surface_area: float = 0.0
+    boundary_area: float = 0.0
+    sheet_area: float = 0.0
+    open_area: float = 0.0
+    shell_thickness: float = 0.0
 
     @property
     def n_voxels(self) -> int:
@@ -128,6 +167,34 @@ class Solid:
         """Mesh-unit coordinates of the cell centres, shape (N, 3)."""
         return self.origin + self.voxels * self.pitch
 
+    def reference_volume(self, min_compactness: float = MIN_COMPACTNESS) -> float:
+        """max(V, κ A^(3/2)): the volume that sets the length unit (see :data:`MIN_COMPACTNESS`).
+
+        Parameters
+        ----------
+        min_compactness : float
+            κ; 0 gives the solid's own volume.
+
+        Returns
+        -------
+        float
+            Mesh units³.
+        """
+        return max(self.volume, min_compactness * self.boundary_area**1.5)
+
+    def summary(self) -> dict:
+        """JSON-ready description of what the solid is made of."""
+        area = self.surface_area or 1.0
+        return {
+            "volume": self.volume,
+            "components": self.n_components,
+            "dropped_volume": self.dropped_volume,
+            "shell": self.sheet_area > 0,
+            "shell_thickness": self.shell_thickness if self.sheet_area > 0 else 0.0,
+            "sheet_fraction": self.sheet_area / area,
+            "open_fraction": self.open_area / area,
+        }
+
 
 def voxelize(
     mesh: trimesh.Trimesh,
@@ -135,17 +202,21 @@ def voxelize(
     target_voxels: int = 10_000,
     supersampling: int = 3,
     min_component_fraction: float = 0.01,
+    min_compactness: float = MIN_COMPACTNESS,
+    sheets: bool = True,
 ) -> Solid:
-    """Rasterize the solid bounded by a mesh.
+    """Rasterize the solid bounded by a mesh or polygon soup.
 
     Parameters
     ----------
     mesh : trimesh.Trimesh
-        A closed (or nearly closed) triangle mesh.
+        A triangle mesh: closed or not, in one or many parts, which may
+        overlap and be oriented any way.
     pitch : float, optional
         Cell edge in mesh units (the paper's fixed voxel size). When omitted, the
         pitch is chosen so the solid's volume is about ``target_voxels`` cells,
-        h = (V / target_voxels)^(1/3): a shape and its scaled copy get the same grid.
+        h = (V / target_voxels)^(1/3), with V floored by ``min_compactness``: a
+        shape and its scaled copy get the same grid.
     target_voxels : int
         Solid volume, in cells, aimed at in volume-normalized mode. Partly filled
         boundary cells make the cell count N somewhat larger.
@@ -156,6 +227,11 @@ def voxelize(
         one's volume are dropped: they are discretization islands (a thin part
         cut by the grid), whose heat kernel would be a large constant. Use 0 to
         keep every component.
+    min_compactness : float
+        κ of :data:`MIN_COMPACTNESS`: the pitch never falls below that of a
+        solid of volume κ A^(3/2), A the surface area.
+    sheets : bool
+        Give surfaces that enclose no volume a slab (see :mod:`vhks.sheets`).
 
     Returns
     -------
@@ -175,6 +251,9 @@ def voxelize(
         raise ConfigError(
             f"min_component_fraction must lie in [0, 1], got {min_component_fraction}"
         )
+    if not 0 <= min_compactness <= 0.09:
+        raise ConfigError(f"min_compactness must lie in [0, 0.09], got {min_compactness}")
+    surface = oriented_surface(mesh)
     if pitch is not None:
         if not np.isfinite(pitch) or pitch <= 0:
             raise ConfigError(f"pitch must be a positive number, got {pitch}")
@@ -182,55 +261,149 @@ def voxelize(
     else:
         if target_voxels < 1:
             raise ConfigError(f"target_voxels must be at least 1, got {target_voxels}")
-        pitch = volume_normalized_pitch(mesh, target_voxels)
-    origin, shape = grid_for_bounds(np.asarray(mesh.bounds), pitch)
+        pitch = volume_normalized_pitch(surface, target_voxels, min_compactness)
+    origin, shape = grid_for_bounds(surface.bounds, pitch)
     if math.prod(shape) * supersampling**3 > _MAX_FINE_VOXELS:
         raise ConfigError(
             f"pitch {pitch:g} with supersampling {supersampling} needs a grid of {shape} "
             f"cells of {supersampling}^3 voxels, too large: use a larger pitch or fewer "
             "target voxels"
         )
-    solid = cut_cells(mesh, origin, shape, pitch, supersampling)
+    solid = cut_cells(surface, origin, shape, pitch, supersampling, sheets)
     return keep_components(solid, min_component_fraction)
 
 
-def volume_normalized_pitch(mesh: trimesh.Trimesh, target_voxels: int) -> float:
-    """Pitch h at which the solid's volume is about ``target_voxels`` cells.
+@dataclass(frozen=True)
+class OrientedSurface:
+    """Triangles of a mesh, oriented outward part by part (see :mod:`vhks.orientation`).
 
-    A watertight mesh's own volume gives the pitch at once. For open meshes it
-    is unreliable, so the volume is counted by rasterization at trial pitches,
-    refined until it agrees with the target to 1 %. (Where a mesh overlaps
-    itself, the parity fill holds 3–5 % less than its signed volume: the grid is
-    then 1–2 % finer than the target, and the descriptor, normalized by the
-    cells' own volume, does not change unit.)
+    Attributes
+    ----------
+    triangles : np.ndarray, shape (M, 3, 3)
+        Corner coordinates, mesh units.
+    part : np.ndarray of int64, shape (M,)
+        Part of each triangle.
+    closed : np.ndarray of bool, shape (n_parts,)
+        Parts without a boundary or non-manifold edge.
+    """
+
+    triangles: np.ndarray
+    part: np.ndarray
+    closed: np.ndarray
+
+    @property
+    def bounds(self) -> np.ndarray:
+        """Lower and upper corner, shape (2, 3), mesh units."""
+        corners = self.triangles.reshape(-1, 3)
+        return np.stack([corners.min(axis=0), corners.max(axis=0)])
+
+    @property
+    def areas(self) -> np.ndarray:
+        """Triangle areas, shape (M,), mesh units²."""
+        return triangle_areas(self.triangles)
+
+    @property
+    def open_area(self) -> float:
+        """Area of the triangles in open parts, mesh units²."""
+        return float(self.areas[~self.closed[self.part]].sum())
+
+    def closed_volume(self) -> float | None:
+        """Signed volume when the surface is one closed part, else None (mesh units³)."""
+        if len(self.closed) != 1 or not self.closed[0]:
+            return None
+        t = self.triangles - self.triangles.reshape(-1, 3).mean(axis=0)
+        return float(np.einsum("ij,ij->i", t[:, 0], np.cross(t[:, 1], t[:, 2])).sum() / 6)
+
+
+def oriented_surface(mesh: trimesh.Trimesh | OrientedSurface) -> OrientedSurface:
+    """The mesh's triangles with each part oriented consistently and outward.
 
     Parameters
     ----------
-    mesh : trimesh.Trimesh
-        The mesh.
+    mesh : trimesh.Trimesh or OrientedSurface
+        The surface (an :class:`OrientedSurface` is returned as it is).
+
+    Returns
+    -------
+    OrientedSurface
+    """
+    if isinstance(mesh, OrientedSurface):
+        return mesh
+    vertices = np.asarray(mesh.vertices, dtype=np.float64)
+    oriented = orient_parts(vertices, np.asarray(mesh.faces))
+    return OrientedSurface(vertices[oriented.faces], oriented.part, oriented.closed)
+
+
+def triangle_areas(triangles: np.ndarray) -> np.ndarray:
+    """Areas of triangles given by corners, shape (M, 3, 3) → (M,)."""
+    cross = np.cross(triangles[:, 1] - triangles[:, 0], triangles[:, 2] - triangles[:, 0])
+    return 0.5 * np.linalg.norm(cross, axis=1)
+
+
+def volume_normalized_pitch(
+    mesh: trimesh.Trimesh | OrientedSurface,
+    target_voxels: int,
+    min_compactness: float = MIN_COMPACTNESS,
+) -> float:
+    """Pitch h at which the solid's volume is about ``target_voxels`` cells.
+
+    The volume is floored by κ A^(3/2) (A the area of the surface less the
+    faces buried inside overlapping parts), so a model that
+    encloses little or no volume still gets a grid of about ``target_voxels``
+    cells' worth. A single closed part's own volume gives the pitch at once;
+    otherwise (open, overlapping or many parts) the volume is counted by
+    rasterization at trial pitches, refined until it agrees with the target to
+    1 %.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh or OrientedSurface
+        The surface.
     target_voxels : int
         Aimed-at volume in cells.
+    min_compactness : float
+        κ, see :data:`MIN_COMPACTNESS`.
 
     Returns
     -------
     float
         The pitch, in mesh units.
     """
-    if mesh.is_watertight and mesh.volume > 0:
-        return float(mesh.volume / target_voxels) ** (1 / 3)
-    bounds = np.asarray(mesh.bounds)
+    surface = oriented_surface(mesh)
+    bounds = surface.bounds
     pitch = float(np.prod(bounds[1] - bounds[0]) / target_voxels) ** (1 / 3)
+    floor = (min_compactness * _outer_area(surface, pitch) ** 1.5 / target_voxels) ** (1 / 3)
+    volume = surface.closed_volume()
+    if volume is not None and volume > 0:
+        return max(float(volume / target_voxels) ** (1 / 3), floor)
+    pitch = max(pitch, floor)
     for _ in range(6):
         origin, shape = grid_for_bounds(bounds, pitch)
-        count = int(np.count_nonzero(rasterize(mesh, origin, shape, pitch)))
-        if count == 0:
-            pitch /= 2
-            continue
-        new_pitch = pitch * (count / target_voxels) ** (1 / 3)
+        count = int(np.count_nonzero(rasterize(surface, origin, shape, pitch)))
+        new_pitch = pitch * (count / target_voxels) ** (1 / 3) if count else pitch / 2
+        new_pitch = max(new_pitch, floor)
         if abs(new_pitch / pitch - 1) < 0.01:
             return new_pitch
         pitch = new_pitch
     return pitch
+
+
+def _outer_area(surface: OrientedSurface, pitch: float) -> float:
+    """Surface area less the faces buried inside the solid (mesh units²).
+
+    Overlapping parts bring faces that lie inside other parts; they are no
+    boundary, and counting them would floor the pitch too high. A face is
+    buried when the grid voxels half a cell in front of and behind it are
+    both inside, on a grid of the given (coarse) pitch.
+    """
+    areas = surface.areas
+    if len(surface.closed) == 1:
+        return float(areas.sum())
+    origin, shape = grid_for_bounds(surface.bounds, pitch)
+    rays = _GridRays(surface.triangles, origin, shape, pitch)
+    front, back = sheets_module.probe_points(surface.triangles, pitch / 2)
+    buried = rays.inside(rays.nearest_voxel(front)) & rays.inside(rays.nearest_voxel(back))
+    return float(areas[~buried].sum())
 
 
 def grid_for_bounds(bounds: np.ndarray, pitch: float) -> tuple[np.ndarray, tuple[int, int, int]]:
@@ -259,13 +432,16 @@ def grid_for_bounds(bounds: np.ndarray, pitch: float) -> tuple[np.ndarray, tuple
 
 
 def rasterize(
-    mesh: trimesh.Trimesh, origin: np.ndarray, shape: tuple[int, int, int], pitch: float
+    mesh: trimesh.Trimesh | OrientedSurface,
+    origin: np.ndarray,
+    shape: tuple[int, int, int],
+    pitch: float,
 ) -> np.ndarray:
-    """Inside test at the centres of a grid, by three-axis ray parity with a vote.
+    """Inside test at the centres of a grid, by three-axis ray winding numbers with a vote.
 
     Parameters
     ----------
-    mesh : trimesh.Trimesh
+    mesh : trimesh.Trimesh or OrientedSurface
         The surface.
     origin : np.ndarray, shape (3,)
         Centre of voxel (0, 0, 0), mesh units.
@@ -279,22 +455,22 @@ def rasterize(
     np.ndarray of bool, shape ``shape``
         True where the centre is inside.
     """
-    triangles = np.asarray(mesh.vertices, dtype=np.float64)[np.asarray(mesh.faces)]
+    triangles = oriented_surface(mesh).triangles
     votes = []
     for axis in range(3):
-        parity, valid_columns = _axis_parity(triangles, origin, shape, pitch, axis)
-        votes.append((parity, np.expand_dims(valid_columns, axis)))
+        inside, valid_columns = _axis_winding(triangles, origin, shape, pitch, axis)
+        votes.append((inside, np.expand_dims(valid_columns, axis)))
     return _vote(votes)
 
 
 def _vote(votes: list[tuple[np.ndarray, np.ndarray]]) -> np.ndarray:
-    """Combine the three axes' parities: valid axes vote, raw parity breaks ties.
+    """Combine the three axes' answers: valid axes vote, raw answers break ties.
 
     Parameters
     ----------
-    votes : list of (parity, valid)
-        Per axis, the inside parity (uint8, 0 or 1) and whether the column was
-        crossed an even number of times (bool, broadcastable to the parity).
+    votes : list of (inside, valid)
+        Per axis, whether the winding number is non-zero (bool) and whether the
+        column's crossings sum to zero (bool, broadcastable to the former).
 
     Returns
     -------
@@ -305,10 +481,11 @@ def _vote(votes: list[tuple[np.ndarray, np.ndarray]]) -> np.ndarray:
     inside_votes = np.zeros(shape, dtype=np.uint8)
     valid_votes = np.zeros(shape, dtype=np.uint8)
     raw_inside = np.zeros(shape, dtype=np.uint8)
-    for parity, valid in votes:
+    for inside, valid in votes:
+        inside = inside.astype(np.uint8)
         valid = valid.astype(np.uint8)
-        raw_inside += parity
-        inside_votes += parity * valid
+        raw_inside += inside
+        inside_votes += inside * valid
         valid_votes += valid
     inside_votes *= 2
     tie = (inside_votes == valid_votes) & (raw_inside >= 2)
@@ -316,26 +493,29 @@ def _vote(votes: list[tuple[np.ndarray, np.ndarray]]) -> np.ndarray:
 
 
 def cut_cells(
-    mesh: trimesh.Trimesh,
+    mesh: trimesh.Trimesh | OrientedSurface,
     origin: np.ndarray,
     shape: tuple[int, int, int],
     pitch: float,
     supersampling: int,
+    sheets: bool = True,
 ) -> Solid:
     """Cells of ``supersampling``³ fine voxels: fill fractions and face conductances.
 
-    Only the cells that a triangle's bounding box touches are sampled finely; any
-    other cell lies wholly inside or wholly outside, which its centre tells. The
-    cost therefore grows with the surface, not with the bounding box.
+    Only the cells near a triangle are sampled finely; any other cell lies
+    wholly inside or wholly outside, which its centre tells. The cost therefore
+    grows with the surface, not with the bounding box.
 
     Parameters
     ----------
-    mesh : trimesh.Trimesh
+    mesh : trimesh.Trimesh or OrientedSurface
         The surface.
     origin, shape, pitch
         The cell grid (see :func:`grid_for_bounds`).
     supersampling : int
         Fine voxels per cell edge, r.
+    sheets : bool
+        Give surfaces that enclose no volume a slab of √3 fine voxels.
 
     Returns
     -------
@@ -348,18 +528,42 @@ def cut_cells(
         If no cell holds any of the solid.
     """
     r = supersampling
-    triangles = np.asarray(mesh.vertices, dtype=np.float64)[np.asarray(mesh.faces)]
-    centre_inside = rasterize(mesh, origin, shape, pitch)
-    surface = _surface_cells(triangles, origin, shape, pitch) if r > 1 else np.zeros(shape, bool)
-    surface_index = np.argwhere(surface)
+    surface = oriented_surface(mesh)
+    triangles = surface.triangles
+    fine_pitch = pitch / r
+    fine_origin = origin - (r - 1) / 2 * fine_pitch
+    fine_shape = (shape[0] * r, shape[1] * r, shape[2] * r)
+    fine_rays = _GridRays(triangles, fine_origin, fine_shape, fine_pitch)
+    areas = surface.areas
+    if sheets:
+        sheet = find_sheets(triangles, fine_rays, pitch)
+        radius = sheets_module.SHELL_THICKNESS * fine_pitch / 2
+        if sheets_module.slab_spills(sheet.triangles, fine_origin, fine_shape, fine_pitch, radius):
+            # a sheet on the bounding box: one more cell on every side holds its slab
+            # (same cell centres, so nothing else changes)
+            grown = (shape[0] + 2, shape[1] + 2, shape[2] + 2)
+            return cut_cells(surface, origin - pitch, grown, pitch, supersampling, sheets)
+        slab = sheets_module.slab_voxels(
+            sheet.triangles, fine_origin, fine_shape, fine_pitch, radius
+        )
+    else:
+        sheet = Sheets(np.zeros((0, 3, 3)), 0.0, float(areas.sum()))
+        slab = np.zeros(0, dtype=np.int64)
+    centre_inside = rasterize(surface, origin, shape, pitch)
+    surface_cells = (
+        _surface_cells(triangles, origin, shape, pitch) if r > 1 else np.zeros(shape, bool)
+    )
+    slab_index = np.stack(np.unravel_index(slab, fine_shape), axis=1)
+    surface_cells[tuple((slab_index // r).T)] = True
+    surface_index = np.argwhere(surface_cells)
     offsets = np.stack(np.unravel_index(np.arange(r**3), (r, r, r)), axis=1)
     fine_points = (surface_index[:, None, :] * r + offsets[None]).reshape(-1, 3)
-    fine_origin = origin - (r - 1) / 2 * (pitch / r)
-    fine_shape = (shape[0] * r, shape[1] * r, shape[2] * r)
-    fine_inside = _inside_at(triangles, fine_points, fine_origin, fine_shape, pitch / r)
+    fine_inside = fine_rays.inside(fine_points)
+    if len(slab):
+        fine_inside |= np.isin(np.ravel_multi_index(fine_points.T, fine_shape), slab)
     surface_blocks = fine_inside.reshape(-1, r, r, r)
 
-    whole = centre_inside & ~surface
+    whole = centre_inside & ~surface_cells
     partial = np.zeros(shape, dtype=bool)
     partial[tuple(surface_index.T)] = surface_blocks.any(axis=(1, 2, 3))
     occupied = whole | partial
@@ -385,7 +589,115 @@ def cut_cells(
         links=links,
         conductance=conductance,
         supersampling=r,
+        surface_area=float(areas.sum()),
+        boundary_area=sheet.boundary_area,
+        sheet_area=sheet.area,
+        open_area=surface.open_area,
+        shell_thickness=sheets_module.SHELL_THICKNESS * fine_pitch if len(slab) else 0.0,
     )
+
+
+@dataclass(frozen=True)
+class Sheets:
+    """The part of a surface that encloses no volume.
+
+    Attributes
+    ----------
+    triangles : np.ndarray, shape (S, 3, 3)
+        Sheet triangles, mesh units.
+    area : float
+        Their area, mesh units².
+    boundary_area : float
+        Estimated boundary area of the solid, mesh units²: triangles with the
+        solid on one side, plus both sides of the sheets.
+    """
+
+    triangles: np.ndarray
+    area: float
+    boundary_area: float
+
+
+def find_sheets(triangles: np.ndarray, rays: _GridRays, max_edge: float) -> Sheets:
+    """Triangles with the outside on both sides, probed on a fine grid.
+
+    Each triangle (split to pieces no longer than ``max_edge``) is probed at
+    :data:`vhks.sheets.PROBE_DEPTH` fine voxels in front of and behind its
+    centroid; both probes outside make it a sheet, both inside an inner face of
+    overlapping parts, one of each a boundary of the solid.
+
+    Parameters
+    ----------
+    triangles : np.ndarray, shape (M, 3, 3)
+        Oriented triangles, mesh units.
+    rays : _GridRays
+        The inside test on the fine grid.
+    max_edge : float
+        Longest piece probed, mesh units (a cell edge: sheets are found to
+        the resolution of the cells).
+
+    Returns
+    -------
+    Sheets
+    """
+    pieces = sheets_module.split_to_size(triangles, max_edge)
+    front, back = sheets_module.probe_points(pieces, sheets_module.PROBE_DEPTH * rays.pitch)
+    inside_front = rays.inside(rays.nearest_voxel(front))
+    inside_back = rays.inside(rays.nearest_voxel(back))
+    areas = triangle_areas(pieces)
+    is_sheet = ~inside_front & ~inside_back & (areas > 0)
+    boundary = inside_front != inside_back
+    sheet_area = float(areas[is_sheet].sum())
+    return Sheets(pieces[is_sheet], sheet_area, float(areas[boundary].sum()) + 2 * sheet_area)
+
+
+class _GridRays:
+    """The winding-number vote of :func:`rasterize`, at chosen voxels of one grid.
+
+    The signed crossings of every column are computed once per axis and kept
+    sorted, so any set of voxels is then tested by binary search.
+
+    Parameters
+    ----------
+    triangles : np.ndarray, shape (M, 3, 3)
+        Oriented triangles, mesh units.
+    origin, shape, pitch
+        The grid.
+    """
+
+    def __init__(
+        self,
+        triangles: np.ndarray,
+        origin: np.ndarray,
+        shape: tuple[int, int, int],
+        pitch: float,
+    ) -> None:
+        self.origin, self.shape, self.pitch = origin, shape, pitch
+        self._axes = []
+        for axis in range(3):
+            keys, signs = _crossing_keys(triangles, origin, shape, pitch, axis)
+            order = np.argsort(keys, kind="stable")
+            prefix = np.r_[0, np.cumsum(signs[order], dtype=np.int64)]
+            self._axes.append((keys[order], prefix))
+
+    def nearest_voxel(self, points: np.ndarray) -> np.ndarray:
+        """Grid indices of the voxels holding mesh-unit points, clipped to the grid, (P, 3)."""
+        index = np.rint((points - self.origin) / self.pitch).astype(np.int64)
+        return np.clip(index, 0, np.array(self.shape) - 1)
+
+    def inside(self, points: np.ndarray) -> np.ndarray:
+        """Inside test at voxels given by grid indices, shape (P, 3) → (P,) bool."""
+        votes = []
+        for axis, (keys, prefix) in enumerate(self._axes):
+            u_axis, v_axis = (a for a in range(3) if a != axis)
+            nv, nw = self.shape[v_axis], self.shape[axis]
+            column = (points[:, u_axis] * nv + points[:, v_axis]) * (nw + 1)
+            start = np.searchsorted(keys, column, side="left")
+            before = np.searchsorted(keys, column + points[:, axis], side="right")
+            end = np.searchsorted(keys, column + nw, side="right")
+            winding = prefix[before] - prefix[start]
+            total = prefix[end] - prefix[start]
+            votes.append((winding != 0, total == 0))
+        return _vote(votes)
 
 
 def _cell_links(
@@ -447,8 +759,37 @@ def _surface_cells(
     return surface.reshape(shape)
 
 
+def _surface_cells(
+    triangles: np.ndarray, origin: np.ndarray, shape: tuple[int, int, int], pitch: float
+) -> np.ndarray:
+    """Cells that some triangle's bounding box overlaps, as a boolean grid."""
+    # cell i spans [origin + (i - 1/2) h, origin + (i + 1/2) h)
+    lo = np.floor((triangles.min(axis=1) - origin) / pitch + 0.5).astype(np.int64)
+    hi = np.floor((triangles.max(axis=1) - origin) / pitch + 0.5).astype(np.int64)
+    lo = np.clip(lo, 0, np.array(shape) - 1)
+    hi = np.clip(hi, 0, np.array(shape) - 1)
+    spans = hi - lo + 1
+    n_cells = spans.prod(axis=1)
+    surface = np.zeros(math.prod(shape), dtype=bool)
+    for chunk in _chunk_slices(n_cells, _MAX_CANDIDATES):
+        counts = n_cells[chunk]
+        tri = np.repeat(np.arange(len(counts)), counts)
+        local = np.arange(len(tri)) - np.repeat(np.cumsum(counts) - counts, counts)
+        span = spans[chunk][tri]
+        index = lo[chunk][tri] + np.stack(
+            [
+                local // (span[:, 1] * span[:, 2]),
+                (local // span[:, 2]) % span[:, 1],
+                local % span[:, 2],
+            ],
+            axis=1,
+        )
+        surface[np.ravel_multi_index(index.T, shape)] = True
+    return surface.reshape(shape)
+
+
 def keep_components(solid: Solid, min_component_fraction: float = 0.01) -> Solid:
-    """Drop connected components much smaller than the largest.
+    """Drop connected components much smaller than the largest, and label the rest.
 
     Parameters
     ----------
@@ -461,10 +802,11 @@ def keep_components(solid: Solid, min_component_fraction: float = 0.01) -> Solid
     Returns
     -------
     Solid
-        The solid with ``n_components`` set to the number of components kept.
-        Each kept component contributes one zero eigenvalue to the Laplacian;
-        the heat kernel is block diagonal and stays well defined, tending to
-        1 / (volume of the component) at large t.
+        The solid with ``n_components`` set to the number of components kept
+        and ``component`` labelling each cell. Each kept component contributes
+        one zero eigenvalue to the Laplacian; the heat kernel is block diagonal
+        and stays well defined, tending to 1 / (volume of the component) at
+        large t.
     """
     n = solid.n_voxels
     graph = sp.coo_array(
@@ -473,24 +815,23 @@ def keep_components(solid: Solid, min_component_fraction: float = 0.01) -> Solid
     n_labels, labels = csgraph.connected_components(graph, directed=False)
     volumes = np.bincount(labels, weights=solid.fill, minlength=n_labels)
     keep_label = volumes >= min_component_fraction * volumes.max()
+    new_label = np.cumsum(keep_label) - 1
     if keep_label.all():
-        return replace(solid, n_components=n_labels)
+        return replace(solid, n_components=n_labels, component=labels.astype(np.int64))
     keep = keep_label[labels]
     new_index = np.cumsum(keep) - 1
     kept_links = keep[solid.links[:, 0]] & keep[solid.links[:, 1]]
     dropped = float(solid.fill[~keep].sum()) * solid.voxel_volume
     logger.debug("dropped %d small components (volume %.3g)", int((~keep_label).sum()), dropped)
-    return Solid(
+    return replace(
+        solid,
         voxels=solid.voxels[keep],
-        shape=solid.shape,
-        origin=solid.origin,
-        pitch=solid.pitch,
         fill=solid.fill[keep],
         links=new_index[solid.links[kept_links]],
         conductance=solid.conductance[kept_links],
         n_components=int(keep_label.sum()),
-        supersampling=solid.supersampling,
         dropped_volume=solid.dropped_volume + dropped,
+        component=new_label[labels[keep]].astype(np.int64),
     )
 
 
@@ -500,8 +841,8 @@ def _crossing_keys(
     shape: tuple[int, int, int],
     pitch: float,
     axis: int,
-) -> np.ndarray:
-    """Crossings of the grid columns along one axis, as flat toggle indices.
+) -> tuple[np.ndarray, np.ndarray]:
+    """Signed crossings of the grid columns along one axis, as flat toggle indices.
 
     Parameters
     ----------
@@ -514,10 +855,13 @@ def _crossing_keys(
 
     Returns
     -------
-    np.ndarray of int64, shape (H,)
+    keys : np.ndarray of int64, shape (H,)
         For each crossing, ``column * (nw + 1) + w``, where ``column = iu * nv + iv``
         indexes the other two axes in order and w is the first voxel beyond the
-        crossing along the ray (0 … nw): the crossing toggles voxels w … nw − 1.
+        crossing along the ray (0 … nw): the crossing changes the winding
+        number of voxels w … nw − 1.
+    signs : np.ndarray of int8, shape (H,)
+        +1 or −1 by the side the triangle faces along the ray.
     """
     u_axis, v_axis = (a for a in range(3) if a != axis)
     nu, nv, nw = shape[u_axis], shape[v_axis], shape[axis]
@@ -528,79 +872,44 @@ def _crossing_keys(
     hi = np.minimum(np.floor(plane.max(axis=1)).astype(np.int64), [nu - 1, nv - 1])
     spans = np.clip(hi - lo + 1, 0, None)
     n_columns = spans[:, 0] * spans[:, 1]
-    keys = []
+    keys, signs = [], []
     for chunk in _chunk_slices(n_columns, _MAX_CANDIDATES):
-        iu, iv, hit_depth = _column_crossings(
+        iu, iv, hit_depth, sign = _column_crossings(
             plane[chunk], depth[chunk], lo[chunk], spans[chunk], n_columns[chunk]
         )
         first_after = np.floor((hit_depth - origin[axis]) / pitch).astype(np.int64) + 1
         np.clip(first_after, 0, nw, out=first_after)
         keys.append((iu * nv + iv) * (nw + 1) + first_after)
-    return np.concatenate(keys) if keys else np.zeros(0, dtype=np.int64)
+        signs.append(sign)
+    if not keys:
+        return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int8)
+    return np.concatenate(keys), np.concatenate(signs)
 
 
-def _axis_parity(
+def _axis_winding(
     triangles: np.ndarray,
     origin: np.ndarray,
     shape: tuple[int, int, int],
     pitch: float,
     axis: int,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Inside parity of every voxel centre for rays along one axis.
+    """Non-zero winding number of every voxel centre for rays along one axis.
 
     Returns
     -------
-    parity : np.ndarray of uint8, shape ``shape``
-        1 where an odd number of crossings lie before the voxel centre.
+    inside : np.ndarray of bool, shape ``shape``
+        True where the signed crossings before the voxel centre do not sum to zero.
     valid_columns : np.ndarray of bool, shape ``shape`` without ``axis``
-        False for columns crossed an odd number of times.
+        False for columns whose crossings do not sum to zero.
     """
     u_axis, v_axis = (a for a in range(3) if a != axis)
     nu, nv, nw = shape[u_axis], shape[v_axis], shape[axis]
-    keys = _crossing_keys(triangles, origin, shape, pitch, axis)
-    counts = np.bincount(keys, minlength=nu * nv * (nw + 1))
-    # Only parities matter, so uint8 sums that wrap modulo 256 are exact here.
-    toggles = counts.astype(np.uint8).reshape(nu, nv, nw + 1)
-    parity = np.cumsum(toggles[:, :, :nw], axis=2, dtype=np.uint8)
-    parity &= 1
-    valid_columns = (toggles.sum(axis=2, dtype=np.uint8) & 1) == 0
-    return np.moveaxis(parity, 2, axis), valid_columns
-
-
-def _inside_at(
-    triangles: np.ndarray,
-    points: np.ndarray,
-    origin: np.ndarray,
-    shape: tuple[int, int, int],
-    pitch: float,
-) -> np.ndarray:
-    """The inside test of :func:`rasterize` at some voxels of a grid only.
-
-    Parameters
-    ----------
-    triangles : np.ndarray, shape (M, 3, 3)
-        Triangle corners, mesh units.
-    points : np.ndarray of int, shape (P, 3)
-        Grid indices of the voxels to test.
-    origin, shape, pitch
-        The grid.
-
-    Returns
-    -------
-    np.ndarray of bool, shape (P,)
-        Same answers as ``rasterize(...)[tuple(points.T)]``.
-    """
-    votes = []
-    for axis in range(3):
-        u_axis, v_axis = (a for a in range(3) if a != axis)
-        nv, nw = shape[v_axis], shape[axis]
-        keys = np.sort(_crossing_keys(triangles, origin, shape, pitch, axis))
-        column = (points[:, u_axis] * nv + points[:, v_axis]) * (nw + 1)
-        start = np.searchsorted(keys, column, side="left")
-        before = np.searchsorted(keys, column + points[:, axis], side="right") - start
-        total = np.searchsorted(keys, column + nw, side="right") - start
-        votes.append(((before & 1).astype(np.uint8), (total & 1) == 0))
-    return _vote(votes)
+    keys, signs = _crossing_keys(triangles, origin, shape, pitch, axis)
+    counts = np.bincount(keys, weights=signs, minlength=nu * nv * (nw + 1))
+    toggles = np.rint(counts).astype(np.int32).reshape(nu, nv, nw + 1)
+    winding = np.cumsum(toggles[:, :, :nw], axis=2, dtype=np.int32)
+    valid_columns = toggles.sum(axis=2) == 0
+    return np.moveaxis(winding != 0, 2, axis), valid_columns
 
 
 def _chunk_slices(weights: np.ndarray, budget: int) -> list[slice]:
@@ -619,7 +928,7 @@ def _column_crossings(
     lo: np.ndarray,
     spans: np.ndarray,
     n_columns: np.ndarray,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """Columns whose centre lies in a projected triangle, and the crossing depth.
 
     Parameters
@@ -639,6 +948,8 @@ def _column_crossings(
         Column indices of the H crossings.
     hit_depth : np.ndarray, shape (H,)
         Crossing coordinate along the ray, mesh units.
+    sign : np.ndarray of int8, shape (H,)
+        Orientation of the projected triangle, ±1.
     """
     tri = np.repeat(np.arange(len(plane)), n_columns)
     local = np.arange(len(tri)) - np.repeat(np.cumsum(n_columns) - n_columns, n_columns)
@@ -656,7 +967,8 @@ def _column_crossings(
     hit = (signs[:, 0] == signs[:, 1]) & (signs[:, 1] == signs[:, 2]) & (area != 0)
     weights = values[hit] / area[hit, None]
     hit_depth = np.einsum("ij,ij->i", weights, depth[tri[hit]])
-    return iu[hit], iv[hit], hit_depth
+    sign = np.where(area[hit] > 0, 1, -1).astype(np.int8)
+    return iu[hit], iv[hit], hit_depth, sign
 
 
 def _edge_function(a: np.ndarray, b: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

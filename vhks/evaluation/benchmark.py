@@ -23,7 +23,7 @@ import multiprocessing
 import re
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -38,7 +38,7 @@ from vhks.threads import limit_threads, single_threaded_children
 
 logger = logging.getLogger(__name__)
 
-METHODS: tuple[str, ...] = ("vhks", "si-vhks", "hks", "shapedna")
+METHODS: tuple[str, ...] = ("vhks", "si-vhks", "hks", "shapedna", "d2")
 WEIGHTINGS: tuple[str, ...] = (*BAG_WEIGHTINGS, "both")
 ISOMETRY_COLLECTIONS: tuple[str, ...] = ("tosca_5k", "sumner")
 SHAPEDNA_LENGTH = 40  # normalized eigenvalues compared by ShapeDNA
@@ -134,11 +134,13 @@ def compute_features(method: str, query: Query, seed: int, config: DescribeConfi
     -------
     dict
         ``descriptor`` (N × D) and ``weights`` (N); for ``vhks`` also
-        ``shapedna`` (L normalized eigenvalues of the same spectrum, NaN-padded);
-        plus ``seconds``.
+        ``shapedna`` (L normalized eigenvalues of the same spectrum, NaN-padded),
+        ``eigenpairs`` and ``sheet_fraction``; for ``d2`` the histogram as a
+        one-row descriptor; plus ``seconds`` (from the file's bytes on).
     """
     import time
 
+    from vhks.shape_distribution import d2_histogram
     from vhks.surface import surface_hks
 
     start = time.perf_counter()
@@ -146,6 +148,8 @@ def compute_features(method: str, query: Query, seed: int, config: DescribeConfi
     if method == "hks":
         surface = surface_hks(mesh)
         out = {"descriptor": surface.descriptor, "weights": surface.weights}
+    elif method == "d2":
+        out = {"descriptor": d2_histogram(mesh, seed=seed)[None], "weights": np.ones(1)}
     else:
         signature_config = _si_config(config) if method == "si-vhks" else config
         description = describe(mesh, signature_config)
@@ -153,6 +157,8 @@ def compute_features(method: str, query: Query, seed: int, config: DescribeConfi
         if method == "vhks":  # ShapeDNA comes from the same spectrum
             dna = description.shapedna[:SHAPEDNA_LENGTH]
             out["shapedna"] = np.pad(dna, (0, SHAPEDNA_LENGTH - len(dna)), constant_values=np.nan)
+            out["eigenpairs"] = len(description.eigenvalues)
+            out["sheet_fraction"] = description.solid["sheet_fraction"]
     out["seconds"] = time.perf_counter() - start
     return out
 
@@ -272,6 +278,9 @@ def _distances(
         length = int(np.min(np.sum(np.isfinite(vectors), axis=1)))
         logs = np.log(vectors[:, :length])
         return np.array([np.abs(logs[nulls] - row).sum(axis=1) for row in logs])
+    if method == "d2":
+        vectors = np.concatenate([f["descriptor"] for f in features])
+        return np.array([l1_distances(row, vectors[nulls]) for row in vectors])
     if method == "hks":  # surface bags weigh by vertex area; the options are for solids
         weighting = "volume"
     if weighting == "both":
@@ -537,6 +546,7 @@ def run_all(
 
 
 CLASS_COLLECTION = "shrec07_watertight"
+SOUP_COLLECTION = "psb_soups"
 
 
 @dataclass(frozen=True)
@@ -550,11 +560,20 @@ class ClassResult:
         Per class, (mAP, nearest-neighbour accuracy).
     overall : tuple of float
         Both figures over all shapes.
+    seconds : np.ndarray, shape (n_shapes,)
+        Feature time of each shape, from the file's bytes on (as cached).
+    eigenpairs : np.ndarray of int, shape (n_shapes,), optional
+        Eigenpairs kept per shape, for the volumetric methods.
+    names : list of str
+        The shapes, as paths relative to the data folder.
     """
 
     method: str
     by_class: dict[str, tuple[float, float]]
     overall: tuple[float, float]
+    seconds: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    eigenpairs: np.ndarray | None = None
+    names: list[str] = field(default_factory=list)
 
     def markdown(self) -> str:
         """A table with one row per class and the overall figures last."""
@@ -567,6 +586,27 @@ class ClassResult:
         return "\n".join(lines)
 
 
+def class_shapes(folder: Path) -> list[Query]:
+    """Every mesh file of a folder of class sub-folders, as one query each.
+
+    Parameters
+    ----------
+    folder : Path
+        ``folder/<class>/<mesh file>``; files of any supported format.
+
+    Returns
+    -------
+    list of Query
+        Sorted by path; the label is the sub-folder's name.
+    """
+    from vhks.mesh import SUPPORTED_FORMATS
+
+    paths = sorted(
+        p for p in folder.glob("*/*") if p.suffix.lower().lstrip(".") in SUPPORTED_FORMATS
+    )
+    return [Query(p.parent.name, p, "null", 0) for p in paths]
+
+
 def run_class_benchmark(
     data: Path,
     method: str,
@@ -577,28 +617,34 @@ def run_class_benchmark(
     progress: Callable | None = None,
     vocabulary: Vocabulary | None = None,
     weighting: str = "volume",
+    collection: str | None = CLASS_COLLECTION,
 ) -> ClassResult:
-    """Leave-one-out retrieval over the classes of ``data/shrec07_watertight``.
+    """Leave-one-out retrieval over the classes of ``data/collection``.
 
     Each shape queries all the others; its relevant shapes are those of its
     class. The vocabulary is trained on samples of every shape (the benchmark
-    measures the descriptor, not generalization of the vocabulary). Writes
-    ``out/{method}-classes.md``.
+    measures the descriptor, not generalization of the vocabulary) unless one
+    is given. Writes ``out/{method}-classes.md``.
+
+    Parameters
+    ----------
+    data : Path
+        Data folder.
+    collection : str, optional
+        Sub-folder of ``data`` holding one folder per class; None when ``data``
+        itself does.
     """
     from vhks.evaluation.metrics import average_precision
 
-    folder = data / CLASS_COLLECTION
-    shapes = [
-        Query(f"{CLASS_COLLECTION}/{p.parent.name}", p, "null", 0)
-        for p in sorted(folder.glob("*/*.ply"))
-    ]
+    folder = data / collection if collection else data
+    shapes = class_shapes(folder)
     if not shapes:
         raise ConfigError(f"no shapes under {folder}")
     features = load_features(
         ensure_features(method, shapes, out / "cache", seed, config, workers, progress)
     )
     distances = _distances(method, features, list(range(len(shapes))), seed, vocabulary, weighting)
-    labels = np.array([q.path.parent.name for q in shapes])
+    labels = np.array([q.label for q in shapes])
     precision, accuracy = np.zeros(len(shapes)), np.zeros(len(shapes))
     for i in range(len(shapes)):
         order = np.argsort(distances[i], kind="stable")
@@ -611,7 +657,100 @@ def run_class_benchmark(
         for name in dict.fromkeys(labels)
     }
     name = run_name(method, weighting)
-    result = ClassResult(name, by_class, (float(precision.mean()), float(accuracy.mean())))
+    pairs = [f.get("eigenpairs") for f in features]
+    result = ClassResult(
+        name,
+        by_class,
+        (float(precision.mean()), float(accuracy.mean())),
+        seconds=np.array([float(f["seconds"]) for f in features]),
+        eigenpairs=None if any(p is None for p in pairs) else np.array(pairs, dtype=int),
+        names=[str(q.path.relative_to(folder)) for q in shapes],
+    )
     out.mkdir(parents=True, exist_ok=True)
     (out / f"{name}-classes.md").write_text(result.markdown() + "\n")
     return result
+
+
+SOUP_METHODS: tuple[str, ...] = ("vhks", "hks", "shapedna", "d2")
+"""Methods of the soups suite: the volumetric bag, its surface and spectral baselines, and D2."""
+
+
+def run_soups_benchmark(
+    data: Path,
+    out: Path,
+    methods: Sequence[str] = SOUP_METHODS,
+    k_max: int | None = None,
+    **options,
+) -> list[ClassResult]:
+    """Leave-one-out class retrieval on real-world models, every method in one run.
+
+    Writes ``out/soups.md``: mAP and nearest-neighbour accuracy per class and
+    method, the time per shape (median, p95, max) and how many shapes kept
+    ``k_max`` eigenpairs (their spectrum was cut by the cap, not by the
+    tolerance).
+
+    Parameters
+    ----------
+    data : Path
+        A folder of class sub-folders, or a data folder holding ``psb_soups/``.
+    out : Path
+        Output folder (report and descriptor cache).
+    methods : sequence of str
+        Methods to run, in this order.
+    k_max : int, optional
+        The cap to count against; the configuration's when omitted.
+    **options
+        Passed to :func:`run_class_benchmark` (seed, config, workers, progress,
+        vocabulary, weighting).
+
+    Returns
+    -------
+    list of ClassResult
+    """
+    collection = SOUP_COLLECTION if (data / SOUP_COLLECTION).is_dir() else None
+    results = [
+        run_class_benchmark(data, method, out, collection=collection, **options)
+        for method in methods
+    ]
+    config = options.get("config") or DescribeConfig()
+    cap = config.k_max if k_max is None else k_max
+    report = soups_report(results, cap)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "soups.md").write_text(report + "\n")
+    return results
+
+
+def soups_report(results: Sequence[ClassResult], k_max: int) -> str:
+    """Markdown tables: retrieval per class and method, then cost per method.
+
+    Parameters
+    ----------
+    results : sequence of ClassResult
+        One per method, over the same shapes.
+    k_max : int
+        Eigenpair cap the volumetric runs were made with.
+
+    Returns
+    -------
+    str
+    """
+    head = "| class | " + " | ".join(f"{r.method} mAP | {r.method} NN" for r in results) + " |"
+    lines = [head, "|---|" + "---:|---:|" * len(results)]
+    for name in results[0].by_class:
+        cells = " | ".join(
+            f"{100 * r.by_class[name][0]:.1f} | {100 * r.by_class[name][1]:.1f}" for r in results
+        )
+        lines.append(f"| {name} | {cells} |")
+    overall = " | ".join(
+        f"**{100 * r.overall[0]:.1f}** | **{100 * r.overall[1]:.1f}**" for r in results
+    )
+    lines += [f"| **all** | {overall} |", ""]
+    lines += [
+        "| method | median s | p95 s | max s | shapes at k_max |",
+        "|---|---:|---:|---:|---:|",
+    ]
+    for r in results:
+        median, p95, top = np.percentile(r.seconds, [50, 95, 100])
+        capped = "" if r.eigenpairs is None else str(int(np.sum(r.eigenpairs >= k_max)))
+        lines.append(f"| {r.method} | {median:.2f} | {p95:.2f} | {top:.2f} | {capped} |")
+    return "\n".join(lines)

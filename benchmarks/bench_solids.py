@@ -1,0 +1,171 @@
+"""Benchmark of the solid on clean and real-world meshes: cost per shape, and drift of the bags.
+
+Run ``python benchmarks/bench_solids.py [--data DIR] [--out FILE] [--compare FILE]``.
+
+* Every mesh of TOSCA-5k, Sumner, SHREC'07 watertight and psb_soups under the
+  data folder is described at the default settings in this one process (one
+  BLAS thread), from its file's bytes to the bag of the shipped vocabulary.
+* Prints, per collection and over all: the time per shape (median, p95, max),
+  the cells, the eigenpairs and how many shapes kept ``k_max`` of them (their
+  truncation is set by the cap, not by the tolerance), the components, and
+  the share of shapes given a sheet slab.
+* ``--out FILE`` writes every shape's bag and figures as JSON; ``--compare
+  FILE`` reads such a file from another run (another commit) and prints the
+  L1 distance between the two bags of each shape: how far a change of the
+  solid moves the descriptor.
+
+Prints markdown; asserts nothing. Meshes are read from ``--data`` or
+``VHKS_DATA`` (default ``../shared/data/meshes``); without them it says so
+and stops.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import subprocess
+import sys
+import time
+from datetime import date
+from pathlib import Path
+
+import numpy as np
+
+from vhks import DescribeConfig, describe
+from vhks.bof import Vocabulary
+from vhks.mesh import SUPPORTED_FORMATS
+from vhks.threads import limit_threads
+
+COLLECTIONS = ("tosca_5k", "sumner", "shrec07_watertight", "psb_soups")
+
+
+def mesh_files(data: Path) -> list[Path]:
+    """Mesh files of the benchmark collections, sorted."""
+    files = []
+    for collection in COLLECTIONS:
+        files += sorted(
+            p
+            for p in (data / collection).glob("*/*")
+            if p.suffix.lower().lstrip(".") in SUPPORTED_FORMATS
+        )
+    return files
+
+
+def measure(path: Path, vocabulary: Vocabulary, config: DescribeConfig) -> dict:
+    """Describe one file; its bag, time and what the solid was."""
+    start = time.perf_counter()
+    description = describe(path, config)
+    bag = vocabulary.encode(description.descriptor, description.weights)
+    seconds = time.perf_counter() - start
+    solid = description.solid
+    return {
+        "seconds": seconds,
+        "cells": description.n_voxels,
+        "eigenpairs": len(description.eigenvalues),
+        "components": description.n_components,
+        "shell": bool(solid["shell"]),
+        "sheet_fraction": solid["sheet_fraction"],
+        "truncation_error": description.truncation_error,
+        "timings": description.timings,
+        "bag": bag.tolist(),
+    }
+
+
+def table(rows: dict[str, dict], k_max: int) -> str:
+    """Per collection and overall: time, cells, eigenpairs, k_max hits, components, slabs."""
+    groups: dict[str, list[dict]] = {}
+    for name, row in rows.items():
+        groups.setdefault(name.split("/")[0], []).append(row)
+    groups["all"] = list(rows.values())
+    lines = [
+        "| collection | shapes | median s | p95 s | max s | median cells | median k | "
+        "at k_max | median components | with slab |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+    ]
+    for name, group in groups.items():
+        seconds = np.array([r["seconds"] for r in group])
+        median, p95, top = np.percentile(seconds, [50, 95, 100])
+        lines.append(
+            f"| {name} | {len(group)} | {median:.2f} | {p95:.2f} | {top:.2f} | "
+            f"{np.median([r['cells'] for r in group]):.0f} | "
+            f"{np.median([r['eigenpairs'] for r in group]):.0f} | "
+            f"{sum(r['eigenpairs'] >= k_max for r in group)} | "
+            f"{np.median([r['components'] for r in group]):.0f} | "
+            f"{sum(r['shell'] for r in group)} |"
+        )
+    return "\n".join(lines)
+
+
+def drift(rows: dict[str, dict], reference: dict[str, dict]) -> str:
+    """L1 between this run's bags and a reference run's, per collection."""
+    distances: dict[str, list[float]] = {}
+    worst: list[tuple[float, str]] = []
+    for name, row in rows.items():
+        if name not in reference or "bag" not in reference[name]:
+            continue
+        gap = float(np.abs(np.array(row["bag"]) - np.array(reference[name]["bag"])).sum())
+        distances.setdefault(name.split("/")[0], []).append(gap)
+        worst.append((gap, name))
+    lines = [
+        "| collection | shapes | median L1 | p90 L1 | max L1 | below 0.017 |",
+        "|---|---:|---:|---:|---:|---:|",
+    ]
+    for name, gaps in distances.items():
+        gaps_ = np.array(gaps)
+        lines.append(
+            f"| {name} | {len(gaps_)} | {np.median(gaps_):.4f} | "
+            f"{np.percentile(gaps_, 90):.4f} | {gaps_.max():.4f} | {int((gaps_ < 0.017).sum())} |"
+        )
+    worst.sort(reverse=True)
+    lines.append("")
+    lines.append("largest: " + ", ".join(f"{n} {g:.3f}" for g, n in worst[:8]))
+    return "\n".join(lines)
+
+
+def _commit() -> str:
+    try:
+        return subprocess.run(
+            ["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True, check=True
+        ).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--data", default=os.environ.get("VHKS_DATA", "../shared/data/meshes"))
+    parser.add_argument("--out", help="JSON file for every shape's bag and figures")
+    parser.add_argument("--compare", help="JSON file of another run: print the bags' L1 drift")
+    parser.add_argument("--limit", type=int, help="only the first N files (a quick look)")
+    args = parser.parse_args()
+    data = Path(args.data)
+    files = mesh_files(data)[: args.limit]
+    if not files:
+        sys.stdout.write(f"no meshes under {data}: nothing to measure\n")
+        return 0
+    limit_threads()
+    config = DescribeConfig()
+    vocabulary = Vocabulary.default()
+    rows = {}
+    from tqdm import tqdm
+
+    for path in tqdm(files, desc="describe"):
+        rows[str(path.relative_to(data))] = measure(path, vocabulary, config)
+    sys.stdout.write(
+        f"# Solids benchmark\n\n{date.today()}, {platform.machine()} {os.cpu_count()} cores, "
+        f"commit {_commit()}, `python benchmarks/bench_solids.py {' '.join(sys.argv[1:])}`\n\n"
+    )
+    sys.stdout.write(table(rows, config.k_max) + "\n")
+    if args.compare:
+        reference = json.loads(Path(args.compare).read_text())
+        sys.stdout.write("\nBag L1 against " + args.compare + ":\n\n")
+        sys.stdout.write(drift(rows, reference) + "\n")
+    if args.out:
+        Path(args.out).write_text(json.dumps(rows))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -108,7 +108,7 @@ def test_a_thin_slab_top_overlapping_the_legs_is_one_solid():
 
 def test_a_torus_thinner_than_the_grid_becomes_a_thin_ring():
     ring = trimesh.creation.torus(major_radius=1.0, minor_radius=0.03)
-    solid = voxelize(ring, pitch=0.3, supersampling=1)
+    solid = voxelize(ring, pitch=0.3, supersampling=3)
     assert solid.n_components == 1 and solid.summary()["shell"]
 
 

@@ -65,6 +65,11 @@ def test_cracks_along_a_seam_keep_the_interior(box_mesh):
     cracked = trimesh.Trimesh(vertices, faces, process=False)
     solid = voxelize(cracked, pitch=0.25, supersampling=1)
     assert solid.n_voxels == 16 * 12 * 8
+    # on cut cells, the top's 1e-4 overhang past the side is a sheet where a fine
+    # column centre hits it: it adds a lip of slab, the interior stays whole
+    lipped = voxelize(cracked, pitch=0.25, supersampling=3)
+    inside = lipped.fill == 1
+    assert inside.sum() >= 14 * 10 * 6 and lipped.n_components == 1
 
 
 def test_rotation_by_90_degrees_is_exact(blob_mesh):
@@ -118,11 +123,10 @@ def test_tiny_islands_are_dropped():
     assert everything.n_components == 2 and everything.n_voxels == 516
 
 
-def test_a_grid_that_misses_the_solid_is_an_error():
-    # sheets off: a torus thinner than the grid holds no cell centre nor fine voxel
+def test_a_solid_too_thin_for_the_grid_is_an_error():
     ring = trimesh.creation.torus(major_radius=1.0, minor_radius=0.03)
     with pytest.raises(MeshError, match="encloses no volume"):
-        voxelize(ring, pitch=0.3, supersampling=1, sheets=False)
+        voxelize(ring, pitch=0.3, supersampling=1)
 
 
 @pytest.mark.parametrize(

@@ -3,216 +3,159 @@
 Single-sided quads (a table top, a leaf, a sail), open shells (a cup modelled
 as one surface) and parts thinner than the fine grid have no inside for the
 winding-number test, so they would vanish from the solid and stop connecting
-the parts they touch. A piece of surface is a *sheet* when the points a little
-in front of it and a little behind it are both outside the solid; the solid
-then gains a slab of thickness τ = √3 h_f centred on the sheet (h_f the fine
-voxel edge): the fine voxels whose centres lie within τ / 2 of it. √3 h_f is
-the thinnest constant thickness whose digital slab is face-connected at every
-orientation (a digital plane is 6-connected when its thickness is at least
-‖n‖₁ h_f ≤ √3 h_f), so heat flows along a sheet whatever its direction.
+the parts they touch. A piece of surface is a *sheet* when the fine voxels a
+little in front of it and a little behind it are both outside the solid; the
+solid then gains a slab of thickness τ = √3 h_f centred on the sheet (h_f the
+fine voxel edge). √3 h_f is the thinnest constant thickness whose digital slab
+is face-connected at every orientation (a digital plane is 6-connected when
+its thickness is at least ‖n‖₁ h_f, and ‖n‖₁ ≤ √3 for a unit normal), so heat
+flows along a sheet whatever its direction.
+
+Both the test and the slab work on the fine grid's columns along each
+triangle's dominant normal axis: where a column crosses the triangle, the
+probes are the column's voxels at :data:`PROBE_DEPTH` fine voxels (measured
+along the normal) in front and behind, and the slab is the run of the
+column's voxels whose centres lie within τ / 2 of the triangle's plane. The
+cost follows the surface's area in fine voxels; no triangle is split.
 """
 
 from __future__ import annotations
 
-import itertools
 import math
+from dataclasses import dataclass
 
 import numpy as np
-import trimesh
+
+from vhks.rays import GridRays, column_hits
 
 SHELL_THICKNESS = math.sqrt(3)
 """Thickness of the slab given to a sheet, in fine voxels."""
 
 PROBE_DEPTH = 1.5
-"""Distance in front of and behind a sheet candidate that is tested, in fine voxels."""
-
-_MAX_CANDIDATES = 2_000_000  # (triangle, fine voxel) pairs measured at once
+"""Distance in front of and behind the surface that is tested, in fine voxels."""
 
 
-def split_to_size(triangles: np.ndarray, max_edge: float) -> np.ndarray:
-    """Split triangles until no edge is longer than ``max_edge``.
+@dataclass(frozen=True)
+class Sheets:
+    """The part of a surface that encloses no volume, and its slab.
+
+    Attributes
+    ----------
+    voxels : np.ndarray of int64, shape (P,)
+        Flat (C-order) indices of the fine voxels of the slab, sorted, unique.
+    spills : bool
+        True when the slab reaches past the grid (a sheet on the bounding box).
+    area : float
+        Area of the sheets, mesh units².
+    boundary_area : float
+        Estimated area of the solid's boundary, mesh units²: the surface with
+        the solid on one side, plus both sides of the sheets.
+    thickness : float
+        Slab thickness τ, mesh units.
+    """
+
+    voxels: np.ndarray
+    spills: bool
+    area: float
+    boundary_area: float
+    thickness: float
+
+
+def find_sheets(triangles: np.ndarray, rays: GridRays) -> Sheets:
+    """Sheets of an oriented surface and their slab, on the grid of ``rays``.
 
     Parameters
     ----------
     triangles : np.ndarray, shape (M, 3, 3)
-        Corner coordinates, mesh units.
-    max_edge : float
-        Longest edge kept, mesh units.
+        Oriented triangles, mesh units.
+    rays : GridRays
+        The inside test on the (fine) grid.
 
     Returns
     -------
-    np.ndarray, shape (M', 3, 3)
-        The same surface in triangles no longer than ``max_edge`` (those
-        already short are returned unchanged).
+    Sheets
     """
-    edges = np.linalg.norm(triangles - np.roll(triangles, 1, axis=1), axis=2).max(axis=1)
-    long = edges > max_edge
-    if not long.any():
-        return triangles
-    vertices = triangles[long].reshape(-1, 3)
-    faces = np.arange(len(vertices)).reshape(-1, 3)
-    vertices, faces = trimesh.remesh.subdivide_to_size(vertices, faces, max_edge, max_iter=12)
-    return np.concatenate([triangles[~long], vertices[faces]])
-
-
-def probe_points(triangles: np.ndarray, depth: float) -> tuple[np.ndarray, np.ndarray]:
-    """Points at ``depth`` in front of and behind each triangle's centroid.
-
-    Parameters
-    ----------
-    triangles : np.ndarray, shape (M, 3, 3)
-        Corner coordinates, mesh units.
-    depth : float
-        Distance from the triangle's plane, mesh units.
-
-    Returns
-    -------
-    front, back : np.ndarray, shape (M, 3)
-        Mesh-unit points; a degenerate triangle gets its centroid twice.
-    """
-    centroid = triangles.mean(axis=1)
     normal = np.cross(triangles[:, 1] - triangles[:, 0], triangles[:, 2] - triangles[:, 0])
-    length = np.linalg.norm(normal, axis=1, keepdims=True)
-    normal = np.divide(normal, length, out=np.zeros_like(normal), where=length > 0)
-    return centroid + depth * normal, centroid - depth * normal
-
-
-def slab_voxels(
-    triangles: np.ndarray,
-    origin: np.ndarray,
-    shape: tuple[int, int, int],
-    pitch: float,
-    radius: float,
-) -> np.ndarray:
-    """Voxels of a grid whose centres lie within ``radius`` of some triangle.
-
-    Parameters
-    ----------
-    triangles : np.ndarray, shape (M, 3, 3)
-        Corner coordinates, mesh units; best no larger than a few voxels, since
-        each triangle's bounding box is searched.
-    origin : np.ndarray, shape (3,)
-        Centre of voxel (0, 0, 0), mesh units.
-    shape : tuple of int
-        Grid size.
-    pitch : float
-        Voxel edge, mesh units.
-    radius : float
-        Half the slab thickness, mesh units.
-
-    Returns
-    -------
-    np.ndarray of int64, shape (P,)
-        Flat (C-order) indices of the voxels, sorted and unique.
-    """
-    if len(triangles) == 0:
-        return np.zeros(0, dtype=np.int64)
-    grid = np.array(shape)
-    normal = np.cross(triangles[:, 1] - triangles[:, 0], triangles[:, 2] - triangles[:, 0])
-    length = np.linalg.norm(normal, axis=1, keepdims=True)
-    unit = np.divide(normal, length, out=np.zeros_like(normal), where=length > 0)
-    lo = np.ceil((triangles.min(axis=1) - radius - origin) / pitch).astype(np.int64)
-    hi = np.floor((triangles.max(axis=1) + radius - origin) / pitch).astype(np.int64)
-    lo, hi = np.clip(lo, 0, grid - 1), np.clip(hi, 0, grid - 1)
-    spans = np.clip(hi - lo + 1, 0, None)
-    n_voxels = spans.prod(axis=1)
-    found = []
-    total = np.cumsum(n_voxels)
-    edges = np.unique(
-        np.r_[0, np.searchsorted(total, np.arange(0, total[-1], _MAX_CANDIDATES)), len(total)]
-    )
-    for start, stop in itertools.pairwise(edges):
-        chunk = slice(start, stop)
-        counts = n_voxels[chunk]
-        tri = np.repeat(np.arange(start, stop), counts)
-        local = np.arange(len(tri)) - np.repeat(np.cumsum(counts) - counts, counts)
-        span = spans[tri]
-        index = lo[tri] + np.stack(
-            [
-                local // (span[:, 1] * span[:, 2]),
-                (local // span[:, 2]) % span[:, 1],
-                local % span[:, 2],
-            ],
-            axis=1,
+    length = np.linalg.norm(normal, axis=1)
+    proper = length > 0
+    unit = np.zeros_like(normal)
+    unit[proper] = normal[proper] / length[proper, None]
+    dominant = np.argmax(np.abs(unit), axis=1)
+    found, spills, sheet_area, boundary_area = [], False, 0.0, 0.0
+    for axis in range(3):
+        chosen = np.flatnonzero(proper & (dominant == axis))
+        if len(chosen) == 0:
+            continue
+        iu, iv, depth, _, tri = column_hits(
+            triangles[chosen], rays.origin, rays.shape, rays.pitch, axis
         )
-        points = origin + index * pitch
-        # the plane's distance first: it rules out most of a bounding box cheaply
-        near_plane = np.abs(np.einsum("ij,ij->i", points - triangles[tri, 0], unit[tri])) <= radius
-        points, index, tri = points[near_plane], index[near_plane], tri[near_plane]
-        near = point_triangle_distance_squared(points, triangles[tri]) <= radius**2
-        found.append(np.ravel_multi_index(index[near].T, shape))
-    return np.unique(np.concatenate(found))
+        cosine = np.abs(unit[chosen[tri], axis])
+        position = (depth - rays.origin[axis]) / rays.pitch
+        inside_front = _inside_column(rays, axis, iu, iv, position + PROBE_DEPTH / cosine)
+        inside_back = _inside_column(rays, axis, iu, iv, position - PROBE_DEPTH / cosine)
+        area = rays.pitch**2 / cosine
+        sheet = ~inside_front & ~inside_back
+        sheet_area += float(area[sheet].sum())
+        boundary_area += float(area[inside_front != inside_back].sum())
+        half = SHELL_THICKNESS / 2 / cosine[sheet]
+        voxels, spilled = _slab_runs(rays.shape, axis, iu[sheet], iv[sheet], position[sheet], half)
+        found.append(voxels)
+        spills |= spilled
+    voxels = np.unique(np.concatenate(found)) if found else np.zeros(0, dtype=np.int64)
+    return Sheets(
+        voxels=voxels,
+        spills=spills,
+        area=sheet_area,
+        boundary_area=boundary_area + 2 * sheet_area,
+        thickness=SHELL_THICKNESS * rays.pitch,
+    )
 
 
-def slab_spills(
-    triangles: np.ndarray,
-    origin: np.ndarray,
+def _grid_points(axis: int, iu: np.ndarray, iv: np.ndarray, w: np.ndarray) -> np.ndarray:
+    """Grid indices (P, 3) of column (iu, iv) along ``axis`` at position w."""
+    u_axis, v_axis = (a for a in range(3) if a != axis)
+    points = np.empty((len(w), 3), dtype=np.int64)
+    points[:, u_axis], points[:, v_axis], points[:, axis] = iu, iv, w
+    return points
+
+
+def _inside_column(
+    rays: GridRays, axis: int, iu: np.ndarray, iv: np.ndarray, position: np.ndarray
+) -> np.ndarray:
+    """Inside test at the voxel nearest ``position`` in each column; beyond the grid is outside."""
+    w = np.rint(position).astype(np.int64)
+    within = (w >= 0) & (w < rays.shape[axis])
+    inside = np.zeros(len(w), dtype=bool)
+    inside[within] = rays.inside(_grid_points(axis, iu[within], iv[within], w[within]))
+    return inside
+
+
+def _slab_runs(
     shape: tuple[int, int, int],
-    pitch: float,
-    radius: float,
-) -> bool:
-    """Whether the slab of :func:`slab_voxels` may reach past the grid's edge.
-
-    Parameters
-    ----------
-    triangles, origin, shape, pitch, radius
-        As for :func:`slab_voxels`.
+    axis: int,
+    iu: np.ndarray,
+    iv: np.ndarray,
+    position: np.ndarray,
+    half: np.ndarray,
+) -> tuple[np.ndarray, bool]:
+    """Voxels of each column whose centre lies within ``half`` of ``position`` along ``axis``.
 
     Returns
     -------
-    bool
-        True when some triangle, widened by ``radius``, reaches a voxel centre
-        beyond the grid (a sheet on the bounding box would lose half its slab).
+    voxels : np.ndarray of int64
+        Flat indices of the voxels inside the grid.
+    spills : bool
+        Whether some run reached past the grid.
     """
-    if len(triangles) == 0:
-        return False
-    lo = np.ceil((triangles.min(axis=1) - radius - origin) / pitch)
-    hi = np.floor((triangles.max(axis=1) + radius - origin) / pitch)
-    return bool((lo < 0).any() or (hi > np.array(shape) - 1).any())
-
-
-def point_triangle_distance_squared(points: np.ndarray, triangles: np.ndarray) -> np.ndarray:
-    """Squared distance from each point to its triangle.
-
-    Parameters
-    ----------
-    points : np.ndarray, shape (P, 3)
-        Mesh units.
-    triangles : np.ndarray, shape (P, 3, 3)
-        One triangle per point, mesh units.
-
-    Returns
-    -------
-    np.ndarray, shape (P,)
-        Mesh units².
-    """
-    a, b, c = triangles[:, 0], triangles[:, 1], triangles[:, 2]
-    normal = np.cross(b - a, c - a)
-    area2 = np.einsum("ij,ij->i", normal, normal)
-    offset = np.einsum("ij,ij->i", points - a, normal)
-    projected = (
-        points
-        - np.divide(offset, area2, out=np.zeros_like(offset), where=area2 > 0)[:, None] * normal
-    )
-    inside = area2 > 0
-    for p, q in ((a, b), (b, c), (c, a)):
-        side = np.einsum("ij,ij->i", np.cross(q - p, projected - p), normal)
-        inside &= side >= 0
-    plane = np.divide(offset**2, area2, out=np.full_like(offset, np.inf), where=area2 > 0)
-    best = np.where(inside, plane, np.inf)
-    for p, q in ((a, b), (b, c), (c, a)):
-        best = np.minimum(best, _segment_distance_squared(points, p, q))
-    return best
-
-
-def _segment_distance_squared(points: np.ndarray, p: np.ndarray, q: np.ndarray) -> np.ndarray:
-    edge = q - p
-    length2 = np.einsum("ij,ij->i", edge, edge)
-    t = np.divide(
-        np.einsum("ij,ij->i", points - p, edge),
-        length2,
-        out=np.zeros_like(length2),
-        where=length2 > 0,
-    )
-    closest = p + np.clip(t, 0, 1)[:, None] * edge
-    return np.einsum("ij,ij->i", points - closest, points - closest)
+    if len(position) == 0:
+        return np.zeros(0, dtype=np.int64), False
+    lo = np.ceil(position - half).astype(np.int64)
+    hi = np.floor(position + half).astype(np.int64)
+    spills = bool((lo < 0).any() or (hi >= shape[axis]).any())
+    runs = []
+    for offset in range(int((hi - lo).max()) + 1):
+        w = lo + offset
+        keep = (w <= hi) & (w >= 0) & (w < shape[axis])
+        points = _grid_points(axis, iu[keep], iv[keep], w[keep])
+        runs.append(np.ravel_multi_index(points.T, shape))
+    return np.concatenate(runs), spills

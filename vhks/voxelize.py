@@ -48,7 +48,6 @@ translations and 90° rotations of the mesh give the same (permuted) cells.
 
 from __future__ import annotations
 
-import itertools
 import logging
 import math
 from dataclasses import dataclass, field, replace
@@ -58,9 +57,10 @@ import scipy.sparse as sp
 import trimesh
 from scipy.sparse import csgraph
 
-from vhks import sheets as sheets_module
 from vhks.errors import ConfigError, MeshError
 from vhks.orientation import orient_parts
+from vhks.rays import GridRays, chunk_slices, winding_inside
+from vhks.sheets import find_sheets
 
 logger = logging.getLogger(__name__)
 _MAX_CANDIDATES = 1_000_000  # (triangle, column) pairs tested at once: bounds memory
@@ -231,7 +231,8 @@ def voxelize(
         κ of :data:`MIN_COMPACTNESS`: the pitch never falls below that of a
         solid of volume κ A^(3/2), A the surface area.
     sheets : bool
-        Give surfaces that enclose no volume a slab (see :mod:`vhks.sheets`).
+        Give surfaces that enclose no volume a slab (see :mod:`vhks.sheets`);
+        only with ``supersampling`` > 1.
 
     Returns
     -------
@@ -400,9 +401,15 @@ def _outer_area(surface: OrientedSurface, pitch: float) -> float:
     if len(surface.closed) == 1:
         return float(areas.sum())
     origin, shape = grid_for_bounds(surface.bounds, pitch)
-    rays = _GridRays(surface.triangles, origin, shape, pitch)
-    front, back = sheets_module.probe_points(surface.triangles, pitch / 2)
-    buried = rays.inside(rays.nearest_voxel(front)) & rays.inside(rays.nearest_voxel(back))
+    rays = GridRays(surface.triangles, origin, shape, pitch)
+    triangles = surface.triangles
+    centroid = triangles.mean(axis=1)
+    normal = np.cross(triangles[:, 1] - triangles[:, 0], triangles[:, 2] - triangles[:, 0])
+    length = np.linalg.norm(normal, axis=1, keepdims=True)
+    offset = np.divide(normal, length, out=np.zeros_like(normal), where=length > 0) * pitch / 2
+    buried = rays.inside(rays.nearest_voxel(centroid + offset)) & rays.inside(
+        rays.nearest_voxel(centroid - offset)
+    )
     return float(areas[~buried].sum())
 
 
@@ -455,41 +462,7 @@ def rasterize(
     np.ndarray of bool, shape ``shape``
         True where the centre is inside.
     """
-    triangles = oriented_surface(mesh).triangles
-    votes = []
-    for axis in range(3):
-        inside, valid_columns = _axis_winding(triangles, origin, shape, pitch, axis)
-        votes.append((inside, np.expand_dims(valid_columns, axis)))
-    return _vote(votes)
-
-
-def _vote(votes: list[tuple[np.ndarray, np.ndarray]]) -> np.ndarray:
-    """Combine the three axes' answers: valid axes vote, raw answers break ties.
-
-    Parameters
-    ----------
-    votes : list of (inside, valid)
-        Per axis, whether the winding number is non-zero (bool) and whether the
-        column's crossings sum to zero (bool, broadcastable to the former).
-
-    Returns
-    -------
-    np.ndarray of bool
-        Inside.
-    """
-    shape = np.broadcast_shapes(*(p.shape for p, _ in votes))
-    inside_votes = np.zeros(shape, dtype=np.uint8)
-    valid_votes = np.zeros(shape, dtype=np.uint8)
-    raw_inside = np.zeros(shape, dtype=np.uint8)
-    for inside, valid in votes:
-        inside = inside.astype(np.uint8)
-        valid = valid.astype(np.uint8)
-        raw_inside += inside
-        inside_votes += inside * valid
-        valid_votes += valid
-    inside_votes *= 2
-    tie = (inside_votes == valid_votes) & (raw_inside >= 2)
-    return (inside_votes > valid_votes) | tie
+    return winding_inside(oriented_surface(mesh).triangles, origin, shape, pitch)
 
 
 def cut_cells(
@@ -502,7 +475,7 @@ def cut_cells(
 ) -> Solid:
     """Cells of ``supersampling``³ fine voxels: fill fractions and face conductances.
 
-    Only the cells near a triangle are sampled finely; any other cell lies
+    Only the cells near a triangle or a sheet's slab are sampled finely; any other cell lies
     wholly inside or wholly outside, which its centre tells. The cost therefore
     grows with the surface, not with the bounding box.
 
@@ -515,7 +488,8 @@ def cut_cells(
     supersampling : int
         Fine voxels per cell edge, r.
     sheets : bool
-        Give surfaces that enclose no volume a slab of √3 fine voxels.
+        Give surfaces that enclose no volume a slab of √3 fine voxels (only
+        with ``supersampling`` > 1: binary voxels are the paper's).
 
     Returns
     -------
@@ -533,22 +507,16 @@ def cut_cells(
     fine_pitch = pitch / r
     fine_origin = origin - (r - 1) / 2 * fine_pitch
     fine_shape = (shape[0] * r, shape[1] * r, shape[2] * r)
-    fine_rays = _GridRays(triangles, fine_origin, fine_shape, fine_pitch)
+    fine_rays = GridRays(triangles, fine_origin, fine_shape, fine_pitch)
     areas = surface.areas
-    if sheets:
-        sheet = find_sheets(triangles, fine_rays, pitch)
-        radius = sheets_module.SHELL_THICKNESS * fine_pitch / 2
-        if sheets_module.slab_spills(sheet.triangles, fine_origin, fine_shape, fine_pitch, radius):
-            # a sheet on the bounding box: one more cell on every side holds its slab
-            # (same cell centres, so nothing else changes)
-            grown = (shape[0] + 2, shape[1] + 2, shape[2] + 2)
-            return cut_cells(surface, origin - pitch, grown, pitch, supersampling, sheets)
-        slab = sheets_module.slab_voxels(
-            sheet.triangles, fine_origin, fine_shape, fine_pitch, radius
-        )
-    else:
-        sheet = Sheets(np.zeros((0, 3, 3)), 0.0, float(areas.sum()))
-        slab = np.zeros(0, dtype=np.int64)
+    # binary voxels (r = 1) stay the paper's rasterization: no slabs
+    sheet = find_sheets(triangles, fine_rays) if sheets and r > 1 else None
+    if sheet is not None and sheet.spills:
+        # a sheet on the bounding box: one more cell on every side holds its slab
+        # (the same cell centres, so nothing else changes)
+        grown = (shape[0] + 2, shape[1] + 2, shape[2] + 2)
+        return cut_cells(surface, origin - pitch, grown, pitch, supersampling, sheets)
+    slab = sheet.voxels if sheet is not None else np.zeros(0, dtype=np.int64)
     centre_inside = rasterize(surface, origin, shape, pitch)
     surface_cells = (
         _surface_cells(triangles, origin, shape, pitch) if r > 1 else np.zeros(shape, bool)
@@ -590,114 +558,11 @@ def cut_cells(
         conductance=conductance,
         supersampling=r,
         surface_area=float(areas.sum()),
-        boundary_area=sheet.boundary_area,
-        sheet_area=sheet.area,
+        boundary_area=sheet.boundary_area if sheet is not None else float(areas.sum()),
+        sheet_area=sheet.area if sheet is not None else 0.0,
         open_area=surface.open_area,
-        shell_thickness=sheets_module.SHELL_THICKNESS * fine_pitch if len(slab) else 0.0,
+        shell_thickness=sheet.thickness if len(slab) else 0.0,
     )
-
-
-@dataclass(frozen=True)
-class Sheets:
-    """The part of a surface that encloses no volume.
-
-    Attributes
-    ----------
-    triangles : np.ndarray, shape (S, 3, 3)
-        Sheet triangles, mesh units.
-    area : float
-        Their area, mesh units².
-    boundary_area : float
-        Estimated boundary area of the solid, mesh units²: triangles with the
-        solid on one side, plus both sides of the sheets.
-    """
-
-    triangles: np.ndarray
-    area: float
-    boundary_area: float
-
-
-def find_sheets(triangles: np.ndarray, rays: _GridRays, max_edge: float) -> Sheets:
-    """Triangles with the outside on both sides, probed on a fine grid.
-
-    Each triangle (split to pieces no longer than ``max_edge``) is probed at
-    :data:`vhks.sheets.PROBE_DEPTH` fine voxels in front of and behind its
-    centroid; both probes outside make it a sheet, both inside an inner face of
-    overlapping parts, one of each a boundary of the solid.
-
-    Parameters
-    ----------
-    triangles : np.ndarray, shape (M, 3, 3)
-        Oriented triangles, mesh units.
-    rays : _GridRays
-        The inside test on the fine grid.
-    max_edge : float
-        Longest piece probed, mesh units (a cell edge: sheets are found to
-        the resolution of the cells).
-
-    Returns
-    -------
-    Sheets
-    """
-    pieces = sheets_module.split_to_size(triangles, max_edge)
-    front, back = sheets_module.probe_points(pieces, sheets_module.PROBE_DEPTH * rays.pitch)
-    inside_front = rays.inside(rays.nearest_voxel(front))
-    inside_back = rays.inside(rays.nearest_voxel(back))
-    areas = triangle_areas(pieces)
-    is_sheet = ~inside_front & ~inside_back & (areas > 0)
-    boundary = inside_front != inside_back
-    sheet_area = float(areas[is_sheet].sum())
-    return Sheets(pieces[is_sheet], sheet_area, float(areas[boundary].sum()) + 2 * sheet_area)
-
-
-class _GridRays:
-    """The winding-number vote of :func:`rasterize`, at chosen voxels of one grid.
-
-    The signed crossings of every column are computed once per axis and kept
-    sorted, so any set of voxels is then tested by binary search.
-
-    Parameters
-    ----------
-    triangles : np.ndarray, shape (M, 3, 3)
-        Oriented triangles, mesh units.
-    origin, shape, pitch
-        The grid.
-    """
-
-    def __init__(
-        self,
-        triangles: np.ndarray,
-        origin: np.ndarray,
-        shape: tuple[int, int, int],
-        pitch: float,
-    ) -> None:
-        self.origin, self.shape, self.pitch = origin, shape, pitch
-        self._axes = []
-        for axis in range(3):
-            keys, signs = _crossing_keys(triangles, origin, shape, pitch, axis)
-            order = np.argsort(keys, kind="stable")
-            prefix = np.r_[0, np.cumsum(signs[order], dtype=np.int64)]
-            self._axes.append((keys[order], prefix))
-
-    def nearest_voxel(self, points: np.ndarray) -> np.ndarray:
-        """Grid indices of the voxels holding mesh-unit points, clipped to the grid, (P, 3)."""
-        index = np.rint((points - self.origin) / self.pitch).astype(np.int64)
-        return np.clip(index, 0, np.array(self.shape) - 1)
-
-    def inside(self, points: np.ndarray) -> np.ndarray:
-        """Inside test at voxels given by grid indices, shape (P, 3) → (P,) bool."""
-        votes = []
-        for axis, (keys, prefix) in enumerate(self._axes):
-            u_axis, v_axis = (a for a in range(3) if a != axis)
-            nv, nw = self.shape[v_axis], self.shape[axis]
-            column = (points[:, u_axis] * nv + points[:, v_axis]) * (nw + 1)
-            start = np.searchsorted(keys, column, side="left")
-            before = np.searchsorted(keys, column + points[:, axis], side="right")
-            end = np.searchsorted(keys, column + nw, side="right")
-            winding = prefix[before] - prefix[start]
-            total = prefix[end] - prefix[start]
-            votes.append((winding != 0, total == 0))
-        return _vote(votes)
 
 
 def _cell_links(
@@ -742,36 +607,7 @@ def _surface_cells(
     spans = hi - lo + 1
     n_cells = spans.prod(axis=1)
     surface = np.zeros(math.prod(shape), dtype=bool)
-    for chunk in _chunk_slices(n_cells, _MAX_CANDIDATES):
-        counts = n_cells[chunk]
-        tri = np.repeat(np.arange(len(counts)), counts)
-        local = np.arange(len(tri)) - np.repeat(np.cumsum(counts) - counts, counts)
-        span = spans[chunk][tri]
-        index = lo[chunk][tri] + np.stack(
-            [
-                local // (span[:, 1] * span[:, 2]),
-                (local // span[:, 2]) % span[:, 1],
-                local % span[:, 2],
-            ],
-            axis=1,
-        )
-        surface[np.ravel_multi_index(index.T, shape)] = True
-    return surface.reshape(shape)
-
-
-def _surface_cells(
-    triangles: np.ndarray, origin: np.ndarray, shape: tuple[int, int, int], pitch: float
-) -> np.ndarray:
-    """Cells that some triangle's bounding box overlaps, as a boolean grid."""
-    # cell i spans [origin + (i - 1/2) h, origin + (i + 1/2) h)
-    lo = np.floor((triangles.min(axis=1) - origin) / pitch + 0.5).astype(np.int64)
-    hi = np.floor((triangles.max(axis=1) - origin) / pitch + 0.5).astype(np.int64)
-    lo = np.clip(lo, 0, np.array(shape) - 1)
-    hi = np.clip(hi, 0, np.array(shape) - 1)
-    spans = hi - lo + 1
-    n_cells = spans.prod(axis=1)
-    surface = np.zeros(math.prod(shape), dtype=bool)
-    for chunk in _chunk_slices(n_cells, _MAX_CANDIDATES):
+    for chunk in chunk_slices(n_cells, _MAX_CANDIDATES):
         counts = n_cells[chunk]
         tri = np.repeat(np.arange(len(counts)), counts)
         local = np.arange(len(tri)) - np.repeat(np.cumsum(counts) - counts, counts)
@@ -833,172 +669,3 @@ def keep_components(solid: Solid, min_component_fraction: float = 0.01) -> Solid
         dropped_volume=solid.dropped_volume + dropped,
         component=new_label[labels[keep]].astype(np.int64),
     )
-
-
-def _crossing_keys(
-    triangles: np.ndarray,
-    origin: np.ndarray,
-    shape: tuple[int, int, int],
-    pitch: float,
-    axis: int,
-) -> tuple[np.ndarray, np.ndarray]:
-    """Signed crossings of the grid columns along one axis, as flat toggle indices.
-
-    Parameters
-    ----------
-    triangles : np.ndarray, shape (M, 3, 3)
-        Triangle corner coordinates, mesh units.
-    origin, shape, pitch
-        The grid (see :func:`grid_for_bounds`).
-    axis : int
-        Ray direction, 0, 1 or 2.
-
-    Returns
-    -------
-    keys : np.ndarray of int64, shape (H,)
-        For each crossing, ``column * (nw + 1) + w``, where ``column = iu * nv + iv``
-        indexes the other two axes in order and w is the first voxel beyond the
-        crossing along the ray (0 … nw): the crossing changes the winding
-        number of voxels w … nw − 1.
-    signs : np.ndarray of int8, shape (H,)
-        +1 or −1 by the side the triangle faces along the ray.
-    """
-    u_axis, v_axis = (a for a in range(3) if a != axis)
-    nu, nv, nw = shape[u_axis], shape[v_axis], shape[axis]
-    # Column centres sit on the integer lattice of these grid coordinates.
-    plane = (triangles[:, :, [u_axis, v_axis]] - origin[[u_axis, v_axis]]) / pitch
-    depth = triangles[:, :, axis]
-    lo = np.clip(np.ceil(plane.min(axis=1)), 0, None).astype(np.int64)
-    hi = np.minimum(np.floor(plane.max(axis=1)).astype(np.int64), [nu - 1, nv - 1])
-    spans = np.clip(hi - lo + 1, 0, None)
-    n_columns = spans[:, 0] * spans[:, 1]
-    keys, signs = [], []
-    for chunk in _chunk_slices(n_columns, _MAX_CANDIDATES):
-        iu, iv, hit_depth, sign = _column_crossings(
-            plane[chunk], depth[chunk], lo[chunk], spans[chunk], n_columns[chunk]
-        )
-        first_after = np.floor((hit_depth - origin[axis]) / pitch).astype(np.int64) + 1
-        np.clip(first_after, 0, nw, out=first_after)
-        keys.append((iu * nv + iv) * (nw + 1) + first_after)
-        signs.append(sign)
-    if not keys:
-        return np.zeros(0, dtype=np.int64), np.zeros(0, dtype=np.int8)
-    return np.concatenate(keys), np.concatenate(signs)
-
-
-def _axis_winding(
-    triangles: np.ndarray,
-    origin: np.ndarray,
-    shape: tuple[int, int, int],
-    pitch: float,
-    axis: int,
-) -> tuple[np.ndarray, np.ndarray]:
-    """Non-zero winding number of every voxel centre for rays along one axis.
-
-    Returns
-    -------
-    inside : np.ndarray of bool, shape ``shape``
-        True where the signed crossings before the voxel centre do not sum to zero.
-    valid_columns : np.ndarray of bool, shape ``shape`` without ``axis``
-        False for columns whose crossings do not sum to zero.
-    """
-    u_axis, v_axis = (a for a in range(3) if a != axis)
-    nu, nv, nw = shape[u_axis], shape[v_axis], shape[axis]
-    keys, signs = _crossing_keys(triangles, origin, shape, pitch, axis)
-    counts = np.bincount(keys, weights=signs, minlength=nu * nv * (nw + 1))
-    toggles = np.rint(counts).astype(np.int32).reshape(nu, nv, nw + 1)
-    winding = np.cumsum(toggles[:, :, :nw], axis=2, dtype=np.int32)
-    valid_columns = toggles.sum(axis=2) == 0
-    return np.moveaxis(winding != 0, 2, axis), valid_columns
-
-
-def _chunk_slices(weights: np.ndarray, budget: int) -> list[slice]:
-    """Consecutive slices of ``weights`` whose sums stay near ``budget``."""
-    total = np.cumsum(weights)
-    if len(total) == 0 or total[-1] == 0:
-        return []
-    cuts = np.searchsorted(total, np.arange(budget, total[-1], budget), side="right")
-    edges = np.unique(np.r_[0, cuts, len(weights)])
-    return [slice(a, b) for a, b in itertools.pairwise(edges)]
-
-
-def _column_crossings(
-    plane: np.ndarray,
-    depth: np.ndarray,
-    lo: np.ndarray,
-    spans: np.ndarray,
-    n_columns: np.ndarray,
-) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Columns whose centre lies in a projected triangle, and the crossing depth.
-
-    Parameters
-    ----------
-    plane : np.ndarray, shape (M, 3, 2)
-        Projected corners in grid units (column centres are integer points).
-    depth : np.ndarray, shape (M, 3)
-        Corner coordinates along the ray, mesh units.
-    lo, spans : np.ndarray, shape (M, 2)
-        First column and number of columns of each triangle's bounding box.
-    n_columns : np.ndarray, shape (M,)
-        ``spans[:, 0] * spans[:, 1]``.
-
-    Returns
-    -------
-    iu, iv : np.ndarray of int64, shape (H,)
-        Column indices of the H crossings.
-    hit_depth : np.ndarray, shape (H,)
-        Crossing coordinate along the ray, mesh units.
-    sign : np.ndarray of int8, shape (H,)
-        Orientation of the projected triangle, ±1.
-    """
-    tri = np.repeat(np.arange(len(plane)), n_columns)
-    local = np.arange(len(tri)) - np.repeat(np.cumsum(n_columns) - n_columns, n_columns)
-    span_v = spans[tri, 1]
-    iu = lo[tri, 0] + local // span_v
-    iv = lo[tri, 1] + local % span_v
-    point = np.stack([iu, iv], axis=1).astype(np.float64)
-    corners = plane[tri]
-    edge = [
-        _edge_function(corners[:, a], corners[:, b], point) for a, b in ((1, 2), (2, 0), (0, 1))
-    ]
-    values = np.stack([e[0] for e in edge], axis=1)
-    signs = np.stack([e[1] for e in edge], axis=1)
-    area = values.sum(axis=1)
-    hit = (signs[:, 0] == signs[:, 1]) & (signs[:, 1] == signs[:, 2]) & (area != 0)
-    weights = values[hit] / area[hit, None]
-    hit_depth = np.einsum("ij,ij->i", weights, depth[tri[hit]])
-    sign = np.where(area[hit] > 0, 1, -1).astype(np.int8)
-    return iu[hit], iv[hit], hit_depth, sign
-
-
-def _edge_function(a: np.ndarray, b: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Signed area of (a, b, p) and its sign under a symbolic perturbation of p.
-
-    The value is computed with the edge's end points in lexicographic order and
-    negated afterwards, so the two triangles sharing an edge evaluate the very
-    same number; a zero is replaced by the sign the point would get when moved
-    by (ε, ε²). Together this counts a ray through an edge or vertex once.
-
-    Parameters
-    ----------
-    a, b : np.ndarray, shape (H, 2)
-        Edge end points.
-    p : np.ndarray, shape (H, 2)
-        Query points.
-
-    Returns
-    -------
-    value : np.ndarray, shape (H,)
-        Twice the signed area of (a, b, p).
-    sign : np.ndarray of int8, shape (H,)
-        Never zero.
-    """
-    swap = (a[:, 0] > b[:, 0]) | ((a[:, 0] == b[:, 0]) & (a[:, 1] > b[:, 1]))
-    first = np.where(swap[:, None], b, a)
-    second = np.where(swap[:, None], a, b)
-    du, dv = (second - first).T
-    value = du * (p[:, 1] - first[:, 1]) - dv * (p[:, 0] - first[:, 0])
-    tie = np.where(dv != 0, -dv, du)
-    sign = np.sign(np.where(value != 0, value, tie)).astype(np.int8)
-    orientation = np.where(swap, -1, 1)
-    return value * orientation, sign * orientation.astype(np.int8)

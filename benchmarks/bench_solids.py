@@ -6,9 +6,9 @@ Run ``python benchmarks/bench_solids.py [--data DIR] [--out FILE] [--compare FIL
   data folder is described at the default settings in this one process (one
   BLAS thread), from its file's bytes to the bag of the shipped vocabulary.
 * Prints, per collection and over all: the time per shape (median, p95, max),
-  the cells, the eigenpairs and how many shapes kept ``k_max`` of them (their
-  truncation is set by the cap, not by the tolerance), the components, and
-  the share of shapes given a sheet slab.
+  the cells, the eigenpairs, how many shapes kept ``k_max`` of them and how
+  many had their time unit stretched for it (the cap, not the tolerance, set
+  their count), the components, and how many shapes were given a sheet slab.
 * ``--out FILE`` writes every shape's bag and figures as JSON; ``--compare
   FILE`` reads such a file from another run (another commit) and prints the
   L1 distance between the two bags of each shape: how far a change of the
@@ -68,6 +68,7 @@ def measure(path: Path, vocabulary: Vocabulary, config: DescribeConfig) -> dict:
         "shell": bool(solid["shell"]),
         "sheet_fraction": solid["sheet_fraction"],
         "truncation_error": description.truncation_error,
+        "time_stretch": description.time_stretch,
         "timings": description.timings,
         "bag": bag.tolist(),
     }
@@ -81,8 +82,8 @@ def table(rows: dict[str, dict], k_max: int) -> str:
     groups["all"] = list(rows.values())
     lines = [
         "| collection | shapes | median s | p95 s | max s | median cells | median k | "
-        "at k_max | median components | with slab |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "at k_max | stretched | median components | with slab |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for name, group in groups.items():
         seconds = np.array([r["seconds"] for r in group])
@@ -92,6 +93,7 @@ def table(rows: dict[str, dict], k_max: int) -> str:
             f"{np.median([r['cells'] for r in group]):.0f} | "
             f"{np.median([r['eigenpairs'] for r in group]):.0f} | "
             f"{sum(r['eigenpairs'] >= k_max for r in group)} | "
+            f"{sum(r['time_stretch'] > 1 for r in group)} | "
             f"{np.median([r['components'] for r in group]):.0f} | "
             f"{sum(r['shell'] for r in group)} |"
         )

@@ -106,6 +106,31 @@ def test_upload_wait_indexes_and_search_by_file_finds_itself(client, collection,
         assert reply.json()["timings"]["describe_ms"] > 0
 
 
+def test_a_soup_upload_says_what_its_solid_is(client) -> None:
+    import trimesh
+
+    legs = [
+        trimesh.creation.box(extents=(0.1, 0.1, 1.0)).apply_translation((x, y, 0.5))
+        for x in (-0.9, 0.9)
+        for y in (-0.4, 0.4)
+    ]
+    top = trimesh.Trimesh(
+        [[-1, -0.5, 1], [1, -0.5, 1], [1, 0.5, 1], [-1, 0.5, 1]], [[0, 1, 2], [0, 2, 3]]
+    )
+    table = trimesh.util.concatenate([*legs, top])
+    created = client.post("/v1/collections", json={"name": "soups", "config": SMALL})
+    assert created.status_code == 201, created.text
+    reply = client.post(
+        "/v1/collections/soups/shapes?wait=true",
+        files={"file": ("table.obj", table.export(file_type="obj").encode())},
+    )
+    assert reply.status_code == 201, reply.text
+    solid = reply.json()["shape"]["description"]["solid"]
+    assert solid["components"] == 1 and solid["shell"] and solid["shell_thickness"] > 0
+    assert 0.4 < solid["sheet_fraction"] < 0.7 and solid["open_fraction"] > 0.4
+    assert solid["volume"] > 0
+
+
 def test_upload_without_wait_gives_202_a_job_and_its_location(client, shapes) -> None:
     reply = client.post("/v1/collections/api/shapes", files={"file": ("slab.stl", shapes["slab"])})
     assert reply.status_code == 202

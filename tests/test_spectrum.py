@@ -133,3 +133,36 @@ def test_box_groups_are_what_the_closed_form_says():
     values = box_spectrum(6, 6, 6, 1.0)
     levels = [len(list(g)) for _, g in itertools.groupby(np.round(values[:10], 10))]
     assert levels[:3] == [1, 3, 3]
+
+
+def test_stretch_meets_the_tolerance_at_the_shortest_time():
+    from vhks.spectrum import relative_truncation_error, stretch_for_tolerance
+
+    # the first 60 Neumann eigenvalues of a 1 x 1 x 8 box: a rod needs many pairs
+    n = np.arange(12)
+    values = np.sort(
+        (np.pi * n[:, None, None]) ** 2
+        + (np.pi * n[None, :, None]) ** 2
+        + (np.pi * n[None, None, :] / 8) ** 2,
+        axis=None,
+    )[:60]
+    t_min, tol = 1e-3, 0.01
+    assert relative_truncation_error(values, t_min) > tol
+    factor = stretch_for_tolerance(values, t_min, tol)
+    assert factor > 1
+    assert relative_truncation_error(values, factor * t_min) <= tol
+    assert relative_truncation_error(values, factor / 1.01 * t_min) > tol
+    assert stretch_for_tolerance(values, 10 * factor * t_min, tol) == 1.0
+
+
+def test_a_capped_thin_plate_stretches_its_time_unit():
+    import trimesh
+
+    from vhks.describe import DescribeConfig, describe
+
+    plate = trimesh.creation.box(extents=(4.0, 4.0, 0.1))
+    capped = describe(plate, DescribeConfig(target_voxels=3000, k_max=30))
+    assert len(capped.eigenvalues) <= 30
+    assert capped.time_stretch > 1 and capped.truncation_error <= 0.01
+    free = describe(plate, DescribeConfig(target_voxels=3000, k_max=30, stretch_times=False))
+    assert free.time_stretch == 1 and free.truncation_error > 0.01

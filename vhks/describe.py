@@ -10,7 +10,7 @@ import json
 import logging
 import math
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Literal
 
@@ -28,7 +28,14 @@ from vhks.signatures import (
     si_vhks,
     vhks,
 )
-from vhks.spectrum import SOLVERS, Spectrum, component_spectrum, truncated_spectrum
+from vhks.spectrum import (
+    SOLVERS,
+    Spectrum,
+    component_spectrum,
+    relative_truncation_error,
+    stretch_for_tolerance,
+    truncated_spectrum,
+)
 from vhks.voxelize import MIN_COMPACTNESS, Solid, voxelize
 
 logger = logging.getLogger(__name__)
@@ -61,6 +68,12 @@ class DescribeConfig:
         :data:`~vhks.signatures.DEFAULT_SI_TIMES`).
     k_max : int
         Cap on the adaptive eigenpair count.
+    stretch_times : bool
+        When the cap cuts the spectrum before the tolerance is met (thin
+        shapes), stretch the time unit to the shortest time the kept pairs
+        resolve (see :func:`vhks.spectrum.stretch_for_tolerance`) rather than
+        keep a larger truncation error; ``time_stretch`` in the summary says
+        by how much.
     truncation_tol : float
         Largest estimated relative heat-trace truncation error at the smallest time.
     signature : {"vhks", "si-vhks"}
@@ -72,7 +85,7 @@ class DescribeConfig:
     min_component_fraction : float
         Components below this fraction of the largest one's volume are dropped.
     min_compactness : float
-        Floor κ of V / A^(3/2) for the grid and the length unit ℓ (see
+        Floor κ of V / A^(3/2) for the grid (see
         :data:`vhks.voxelize.MIN_COMPACTNESS`); 0 follows the volume alone.
     sheets : bool
         Give surfaces that enclose no volume a thin slab (see :mod:`vhks.sheets`).
@@ -88,6 +101,7 @@ class DescribeConfig:
     times: tuple[float, ...] | None = None
     k: int | None = None
     k_max: int = 150
+    stretch_times: bool = True
     truncation_tol: float = 0.01
     signature: Literal["vhks", "si-vhks"] = "vhks"
     normalization: Literal["none", "trace"] = "none"
@@ -139,6 +153,7 @@ class DescribeConfig:
             0 <= self.min_compactness <= 0.09,
             f"min_compactness must lie in [0, 0.09], got {self.min_compactness}",
         )
+
         times = self.time_scales
         _check(len(times) >= 1, "at least one time scale is needed")
         _check(
@@ -210,6 +225,8 @@ class Description:
         What the solid is made of (see :meth:`vhks.voxelize.Solid.summary`).
     truncation_error : float
         Estimated relative heat-trace truncation error at the smallest time.
+    time_stretch : float
+        Factor by which the time unit was stretched (1: not at all).
     solver : str
         Eigen-solver back end used.
     timings : dict of str to float
@@ -230,6 +247,7 @@ class Description:
     n_components: int
     solid: dict
     truncation_error: float
+    time_stretch: float
     solver: str
     timings: dict[str, float]
     config: DescribeConfig
@@ -254,6 +272,7 @@ class Description:
             "solid": dict(self.solid),
             "eigenpairs": len(self.eigenvalues),
             "truncation_error": self.truncation_error,
+            "time_stretch": self.time_stretch,
             "solver": self.solver,
             "signature": self.config.signature,
             "times": self.times.tolist(),
@@ -343,9 +362,16 @@ def describe(
     lap("operator")
     unit = _time_unit(solid, config)
     times = np.asarray(config.time_scales, dtype=np.float64)
-    spectrum = _spectrum(
-        solid, laplacian, float(unit.to_mesh_time(times[:1])[0]), config, float(surface.area)
-    )
+    t_min = float(unit.to_mesh_time(times[:1])[0])
+    spectrum = _spectrum(solid, laplacian, t_min, config, float(surface.area))
+    stretch = 1.0
+    capped = spectrum.truncation_error > config.truncation_tol
+    if config.stretch_times and config.eigenpair_count is None and capped:
+        stretch = stretch_for_tolerance(spectrum.eigenvalues, t_min, config.truncation_tol)
+    if stretch > 1:
+        unit = unit.stretched(stretch)
+        error = relative_truncation_error(spectrum.eigenvalues, stretch * t_min)
+        spectrum = replace(spectrum, truncation_error=error)
     lap("spectrum")
     if config.signature == "si-vhks":
         descriptor = si_vhks(spectrum, times, unit, config.n_frequencies)
@@ -372,6 +398,7 @@ def describe(
         n_components=solid.n_components,
         solid=solid.summary(),
         truncation_error=spectrum.truncation_error,
+        time_stretch=stretch,
         solver=spectrum.solver,
         timings=timings,
         config=config,
@@ -407,4 +434,4 @@ def _spectrum(
 def _time_unit(solid: Solid, config: DescribeConfig) -> TimeUnit:
     if config.pitch is not None:
         return TimeUnit.pitch(solid.pitch)
-    return TimeUnit.volume_normalized(solid.volume, solid.reference_volume(config.min_compactness))
+    return TimeUnit.volume_normalized(solid.volume)

@@ -1,13 +1,21 @@
-"""Rays: the inside test by signed ray crossings along the grid's three axes.
+"""Rays: the inside test by ray crossings along the grid's three axes.
 
 One ray runs along every grid column of each axis. Every triangle whose
-projection contains the column centre is a crossing, counted +1 or −1 by the
-side it faces; the winding number of a voxel centre is the sum of the
-crossings before it, and the centre is inside for that axis when it is not
-zero (the non-zero rule). The point-in-triangle test evaluates edge functions
-with the edge's end points in a canonical order and perturbs the ray
-symbolically (simulation of simplicity), so a ray through a shared edge or
-vertex of a closed mesh is counted exactly once, with no epsilon.
+projection contains the column centre is a crossing. The point-in-triangle
+test evaluates edge functions with the edge's end points in a canonical order
+and perturbs the ray symbolically (simulation of simplicity), so a ray through
+a shared edge or vertex of a closed mesh is counted exactly once, with no
+epsilon. Crossings are counted one of two ways:
+
+* by part (the default of the solids, ``part`` given): within each part, the
+  crossings along a column pair up in depth order into entry and exit, +1 and
+  −1; the count of a voxel centre is the number of parts whose parity puts it
+  inside, so the solid is the **union of the parts' parity solids**. Parts that
+  overlap (CAD assemblies) give their union whatever their orientation, while a
+  single part that passes through itself (a pose with self-contact) keeps ray
+  parity, which leaves the doubly covered region out and the limbs apart;
+* by orientation (``part`` omitted): +1 or −1 by the side the triangle faces,
+  the count being the winding number (the non-zero rule).
 
 The three axes then vote (:func:`vote`): a column whose crossings do not sum
 to zero went through a hole or crack and abstains; a centre is inside when
@@ -25,20 +33,26 @@ _MAX_CANDIDATES = 1_000_000  # (triangle, column) pairs tested at once: bounds m
 
 
 def winding_inside(
-    triangles: np.ndarray, origin: np.ndarray, shape: tuple[int, int, int], pitch: float
+    triangles: np.ndarray,
+    origin: np.ndarray,
+    shape: tuple[int, int, int],
+    pitch: float,
+    part: np.ndarray | None = None,
 ) -> np.ndarray:
     """The voted inside test at every voxel centre of a grid.
 
     Parameters
     ----------
     triangles : np.ndarray, shape (M, 3, 3)
-        Oriented triangles, mesh units.
+        Triangles, mesh units (oriented when ``part`` is omitted).
     origin : np.ndarray, shape (3,)
         Centre of voxel (0, 0, 0), mesh units.
     shape : tuple of int
         Grid size.
     pitch : float
         Voxel edge, mesh units.
+    part : np.ndarray of int, shape (M,), optional
+        Part of each triangle: count crossings by part (see the module notes).
 
     Returns
     -------
@@ -46,7 +60,7 @@ def winding_inside(
     """
     votes = []
     for axis in range(3):
-        inside, valid_columns = _axis_winding(triangles, origin, shape, pitch, axis)
+        inside, valid_columns = _axis_winding(triangles, origin, shape, pitch, axis, part)
         votes.append((inside, np.expand_dims(valid_columns, axis)))
     return vote(votes)
 
@@ -89,9 +103,11 @@ class GridRays:
     Parameters
     ----------
     triangles : np.ndarray, shape (M, 3, 3)
-        Oriented triangles, mesh units.
+        Triangles, mesh units (oriented when ``part`` is omitted).
     origin, shape, pitch
         The grid.
+    part : np.ndarray of int, shape (M,), optional
+        Part of each triangle (see :func:`winding_inside`).
     """
 
     def __init__(
@@ -100,11 +116,12 @@ class GridRays:
         origin: np.ndarray,
         shape: tuple[int, int, int],
         pitch: float,
+        part: np.ndarray | None = None,
     ) -> None:
         self.origin, self.shape, self.pitch = origin, shape, pitch
         self._axes = []
         for axis in range(3):
-            keys, signs = _crossing_keys(triangles, origin, shape, pitch, axis)
+            keys, signs = _crossing_keys(triangles, origin, shape, pitch, axis, part)
             order = np.argsort(keys, kind="stable")
             prefix = np.r_[0, np.cumsum(signs[order], dtype=np.int64)]
             self._axes.append((keys[order], prefix))
@@ -187,8 +204,9 @@ def _crossing_keys(
     shape: tuple[int, int, int],
     pitch: float,
     axis: int,
+    part: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Signed crossings of the grid columns along one axis, as flat toggle indices.
+    """Counted crossings of the grid columns along one axis, as flat toggle indices.
 
     Returns
     -------
@@ -198,14 +216,29 @@ def _crossing_keys(
         crossing along the ray (0 … nw): the crossing changes the winding
         number of voxels w … nw − 1.
     signs : np.ndarray of int8, shape (H,)
-        +1 or −1 by the side the triangle faces along the ray.
+        +1 or −1: entry or exit of the crossing's part in depth order when
+        ``part`` is given, else the side the triangle faces along the ray.
     """
     _, v_axis = (a for a in range(3) if a != axis)
     nv, nw = shape[v_axis], shape[axis]
-    iu, iv, depth, sign, _ = column_hits(triangles, origin, shape, pitch, axis)
+    iu, iv, depth, sign, tri = column_hits(triangles, origin, shape, pitch, axis)
+    column = iu * nv + iv
+    if part is not None:
+        sign = _entry_exit(column, np.asarray(part)[tri], depth)
     first_after = np.floor((depth - origin[axis]) / pitch).astype(np.int64) + 1
     np.clip(first_after, 0, nw, out=first_after)
-    return (iu * nv + iv) * (nw + 1) + first_after, sign
+    return column * (nw + 1) + first_after, sign
+
+
+def _entry_exit(column: np.ndarray, part: np.ndarray, depth: np.ndarray) -> np.ndarray:
+    """+1 for the 1st, 3rd, … crossing of each part along each column in depth order, else −1."""
+    order = np.lexsort((depth, part, column))
+    c, p = column[order], part[order]
+    new_group = np.r_[True, (c[1:] != c[:-1]) | (p[1:] != p[:-1])]
+    start = np.maximum.accumulate(np.where(new_group, np.arange(len(c)), 0))
+    signs = np.empty(len(c), dtype=np.int8)
+    signs[order] = np.where((np.arange(len(c)) - start) % 2 == 0, 1, -1)
+    return signs
 
 
 def _axis_winding(
@@ -214,8 +247,9 @@ def _axis_winding(
     shape: tuple[int, int, int],
     pitch: float,
     axis: int,
+    part: np.ndarray | None = None,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Non-zero winding number of every voxel centre for rays along one axis.
+    """Non-zero crossing count of every voxel centre for rays along one axis.
 
     Returns
     -------
@@ -226,7 +260,7 @@ def _axis_winding(
     """
     u_axis, v_axis = (a for a in range(3) if a != axis)
     nu, nv, nw = shape[u_axis], shape[v_axis], shape[axis]
-    keys, signs = _crossing_keys(triangles, origin, shape, pitch, axis)
+    keys, signs = _crossing_keys(triangles, origin, shape, pitch, axis, part)
     counts = np.bincount(keys, weights=signs, minlength=nu * nv * (nw + 1))
     toggles = np.rint(counts).astype(np.int32).reshape(nu, nv, nw + 1)
     winding = np.cumsum(toggles[:, :, :nw], axis=2, dtype=np.int32)

@@ -63,19 +63,13 @@ class TimeUnit:
     name: str
 
     @classmethod
-    def volume_normalized(cls, volume: float, reference_volume: float | None = None) -> TimeUnit:
-        """ℓ = (V_ref / 1e5)^(1/3) and K · V, for a solid of volume V (mesh units³).
+    def volume_normalized(cls, volume: float) -> TimeUnit:
+        """ℓ = (V / 1e5)^(1/3) and K · V, for a solid of volume V (mesh units³)."""
+        return cls((volume / REFERENCE_VOXELS) ** (1 / 3), volume, "l^2")
 
-        Parameters
-        ----------
-        volume : float
-            V, the solid's volume, mesh units³.
-        reference_volume : float, optional
-            V_ref, the volume that sets ℓ (V when omitted); see
-            :meth:`vhks.voxelize.Solid.reference_volume`.
-        """
-        length_volume = volume if reference_volume is None else max(volume, reference_volume)
-        return cls((length_volume / REFERENCE_VOXELS) ** (1 / 3), volume, "l^2")
+    def stretched(self, factor: float) -> TimeUnit:
+        """The same unit with times ``factor`` times longer (length × √factor), K's unchanged."""
+        return TimeUnit(self.length * factor**0.5, self.volume, self.name)
 
     @classmethod
     def pitch(cls, pitch: float) -> TimeUnit:

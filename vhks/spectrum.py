@@ -435,3 +435,41 @@ def component_spectrum(
     return Spectrum(
         eigenvalues[ascending], vectors[:, ascending], error, "+".join(sorted(used)), mass
     )
+
+
+def stretch_for_tolerance(eigenvalues: np.ndarray, t_min: float, tol: float) -> float:
+    """Smallest factor f ≥ 1 at which these eigenpairs meet the tolerance at f · t_min.
+
+    When the adaptive count is cut by ``k_max`` before the truncation error at
+    ``t_min`` falls below ``tol`` — thin shapes, whose eigenvalues crowd — the
+    time unit can be stretched instead, to the shortest time the computed
+    pairs still resolve: the descriptor then keeps its stated accuracy and the
+    cost stays bounded by ``k_max``.
+
+    Parameters
+    ----------
+    eigenvalues : np.ndarray, shape (k,)
+        Ascending, 1 / mesh-unit².
+    t_min : float
+        Smallest time asked for, mesh-unit².
+    tol : float
+        Relative heat-trace truncation tolerance.
+
+    Returns
+    -------
+    float
+        1 when the pairs already meet ``tol`` at ``t_min``; found to 0.1 %.
+    """
+    if relative_truncation_error(eigenvalues, t_min) <= tol:
+        return 1.0
+    lo, hi = 1.0, 2.0
+    while relative_truncation_error(eigenvalues, hi * t_min) > tol:
+        lo, hi = hi, 2 * hi
+        if hi > 1e12:
+            raise ConfigError("the spectrum cannot meet the truncation tolerance at any time")
+    while hi / lo > 1.001:
+        mid = math.sqrt(lo * hi)
+        lo, hi = (
+            (mid, hi) if relative_truncation_error(eigenvalues, mid * t_min) > tol else (lo, mid)
+        )
+    return hi

@@ -66,16 +66,15 @@ logger = logging.getLogger(__name__)
 _MAX_CANDIDATES = 1_000_000  # (triangle, column) pairs tested at once: bounds memory
 _MAX_FINE_VOXELS = 2**28
 
-MIN_COMPACTNESS = 0.02
-"""Floor of the compactness V / A^(3/2) used for the grid and the time unit.
+MIN_COMPACTNESS = 0.005
+"""Floor of the compactness V / A^(3/2) used to choose the grid.
 
-A solid of volume V and boundary area A is given the grid and the length unit ℓ
-of a solid of volume max(V, κ A^(3/2)). For compact shapes (a ball has
-1 / (6√π) ≈ 0.094) nothing changes; for plates, sheets and rods, whose volume
-says little about their size, the floor keeps the grid and the number of
-eigenpairs below the time scales bounded instead of growing with their
-aspect ratio (a plate of extent D and thickness τ would need ~ (D/τ)^(2/3)
-times more eigenpairs than a ball)."""
+The pitch of volume normalization is that of a solid of volume
+max(V, κ A^(3/2)), A the surface area less the faces buried inside other parts.
+For compact shapes (a ball has 1 / (6√π) ≈ 0.094, TOSCA and SHREC'07 shapes
+0.005–0.06) nothing changes; a model that encloses little or no volume (a
+sheet, an open shell) gets a grid sized by its area instead of a pitch that
+follows a near-zero volume."""
 
 
 @dataclass(frozen=True)
@@ -166,21 +165,6 @@ class Solid:
     def centers(self) -> np.ndarray:
         """Mesh-unit coordinates of the cell centres, shape (N, 3)."""
         return self.origin + self.voxels * self.pitch
-
-    def reference_volume(self, min_compactness: float = MIN_COMPACTNESS) -> float:
-        """max(V, κ A^(3/2)): the volume that sets the length unit (see :data:`MIN_COMPACTNESS`).
-
-        Parameters
-        ----------
-        min_compactness : float
-            κ; 0 gives the solid's own volume.
-
-        Returns
-        -------
-        float
-            Mesh units³.
-        """
-        return max(self.volume, min_compactness * self.boundary_area**1.5)
 
     def summary(self) -> dict:
         """JSON-ready description of what the solid is made of."""
@@ -401,7 +385,7 @@ def _outer_area(surface: OrientedSurface, pitch: float) -> float:
     if len(surface.closed) == 1:
         return float(areas.sum())
     origin, shape = grid_for_bounds(surface.bounds, pitch)
-    rays = GridRays(surface.triangles, origin, shape, pitch)
+    rays = GridRays(surface.triangles, origin, shape, pitch, surface.part)
     triangles = surface.triangles
     centroid = triangles.mean(axis=1)
     normal = np.cross(triangles[:, 1] - triangles[:, 0], triangles[:, 2] - triangles[:, 0])
@@ -444,7 +428,7 @@ def rasterize(
     shape: tuple[int, int, int],
     pitch: float,
 ) -> np.ndarray:
-    """Inside test at the centres of a grid, by three-axis ray winding numbers with a vote.
+    """Inside test at the centres of a grid: the union of the parts' ray parity, three axes voting.
 
     Parameters
     ----------
@@ -462,7 +446,8 @@ def rasterize(
     np.ndarray of bool, shape ``shape``
         True where the centre is inside.
     """
-    return winding_inside(oriented_surface(mesh).triangles, origin, shape, pitch)
+    surface = oriented_surface(mesh)
+    return winding_inside(surface.triangles, origin, shape, pitch, surface.part)
 
 
 def cut_cells(
@@ -507,7 +492,7 @@ def cut_cells(
     fine_pitch = pitch / r
     fine_origin = origin - (r - 1) / 2 * fine_pitch
     fine_shape = (shape[0] * r, shape[1] * r, shape[2] * r)
-    fine_rays = GridRays(triangles, fine_origin, fine_shape, fine_pitch)
+    fine_rays = GridRays(triangles, fine_origin, fine_shape, fine_pitch, surface.part)
     areas = surface.areas
     # binary voxels (r = 1) stay the paper's rasterization: no slabs
     sheet = find_sheets(triangles, fine_rays) if sheets and r > 1 else None

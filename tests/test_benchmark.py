@@ -160,3 +160,38 @@ def test_boundary_weighting_counts_cut_cells_only(data, tmp_path):
     assert both.method == "vhks+both" and (tmp_path / "vhks+both.md").exists()
     assert (tmp_path / "vhks.md").read_text().startswith("| vhks |")
     assert not np.allclose(both.distances, volume.distances)
+
+
+def test_soups_suite_reports_every_method_and_the_cost(data, tmp_path, capsys):
+    # a folder of class sub-folders, as a user's collection would be
+    soups = tmp_path / "soups"
+    for name in ("bar", "blob"):
+        (soups / name).mkdir(parents=True)
+        for path in sorted((data / "shrec07_watertight" / name).glob("*.ply")):
+            mesh = trimesh.load(path, process=False)
+            (soups / name / f"{path.stem}.obj").write_text(mesh.export(file_type="obj"))
+    status = main(
+        ["benchmark", "--suite", "soups", "--data", str(soups), "--out", str(tmp_path / "out")]
+        + ["--method", "all", "--target-voxels", "1200"]
+    )
+    assert status == 0
+    report = (tmp_path / "out" / "soups.md").read_text()
+    header = report.splitlines()[0]
+    assert all(f"{m} mAP" in header for m in ("vhks", "hks", "shapedna", "d2"))
+    assert "| bar |" in report and "| **all** |" in report
+    assert "| vhks |" in report and "shapes at k_max" in report
+    assert report.strip() in capsys.readouterr().out
+
+
+def test_d2_is_a_scale_free_distribution_that_tells_shapes_apart():
+    from vhks.shape_distribution import d2_histogram
+
+    blob = make_blob(3)
+    histogram = d2_histogram(blob)
+    assert histogram.shape == (64,) and histogram.sum() == pytest.approx(1.0)
+    np.testing.assert_array_equal(d2_histogram(blob), histogram)  # seeded
+    scaled = d2_histogram(blob.copy().apply_scale(37.0))
+    np.testing.assert_allclose(scaled, histogram, atol=1e-12)
+    other_sample = d2_histogram(blob, seed=1)
+    bar = d2_histogram(trimesh.creation.box(extents=(6.0, 1.0, 1.0)))
+    assert np.abs(bar - histogram).sum() > 4 * np.abs(other_sample - histogram).sum()

@@ -170,10 +170,9 @@ def test_soups_suite_reports_every_method_and_the_cost(data, tmp_path, capsys):
         for path in sorted((data / "shrec07_watertight" / name).glob("*.ply")):
             mesh = trimesh.load(path, process=False)
             (soups / name / f"{path.stem}.obj").write_text(mesh.export(file_type="obj"))
-    status = main(
-        ["benchmark", "--suite", "soups", "--data", str(soups), "--out", str(tmp_path / "out")]
-        + ["--method", "all", "--target-voxels", "1200"]
-    )
+    out = str(tmp_path / "out")
+    arguments = ["--suite", "soups", "--data", str(soups), "--out", out, "--method", "all"]
+    status = main(["benchmark", *arguments, "--target-voxels", "1200"])
     assert status == 0
     report = (tmp_path / "out" / "soups.md").read_text()
     header = report.splitlines()[0]

@@ -106,10 +106,20 @@ def test_a_thin_slab_top_overlapping_the_legs_is_one_solid():
     assert solid.volume > 0.1 + 0.9 * 4 * 0.01
 
 
-def test_a_torus_thinner_than_the_grid_becomes_a_thin_ring():
+def test_an_open_tube_thinner_than_the_grid_becomes_a_thin_ring():
     ring = trimesh.creation.torus(major_radius=1.0, minor_radius=0.03)
+    ring.update_faces(np.arange(len(ring.faces)) != 0)  # open: a sheet, not a solid
     solid = voxelize(ring, pitch=0.3, supersampling=3)
     assert solid.n_components == 1 and solid.summary()["shell"]
+    # the slab runs all the way round
+    angles = np.arctan2(solid.centers()[:, 1], solid.centers()[:, 0])
+    assert np.histogram(angles, bins=12, range=(-np.pi, np.pi))[0].min() > 0
+
+
+def test_a_closed_part_gets_no_slab():
+    box = trimesh.creation.box(extents=(2.0, 1.0, 0.05))
+    solid = voxelize(box, pitch=0.1)
+    assert not solid.summary()["shell"] and solid.volume == pytest.approx(0.1, rel=0.35)
 
 
 def test_a_chain_of_overlapping_cubes_is_one_component():

@@ -61,15 +61,19 @@ class Sheets:
     thickness: float
 
 
-def find_sheets(triangles: np.ndarray, rays: GridRays) -> Sheets:
-    """Sheets of an oriented surface and their slab, on the grid of ``rays``.
+def find_sheets(
+    triangles: np.ndarray, rays: GridRays, eligible: np.ndarray | None = None
+) -> Sheets:
+    """Sheets of a surface and their slab, on the grid of ``rays``.
 
     Parameters
     ----------
     triangles : np.ndarray, shape (M, 3, 3)
-        Oriented triangles, mesh units.
+        Triangles, mesh units.
     rays : GridRays
         The inside test on the (fine) grid.
+    eligible : np.ndarray of bool, shape (M,), optional
+        Triangles that may be sheets (all when omitted).
 
     Returns
     -------
@@ -95,6 +99,8 @@ def find_sheets(triangles: np.ndarray, rays: GridRays) -> Sheets:
         inside_back = _inside_column(rays, axis, iu, iv, position - PROBE_DEPTH / cosine)
         area = rays.pitch**2 / cosine
         sheet = ~inside_front & ~inside_back
+        if eligible is not None:
+            sheet &= eligible[chosen[tri]]
         sheet_area += float(area[sheet].sum())
         boundary_area += float(area[inside_front != inside_back].sum())
         half = SHELL_THICKNESS / 2 / cosine[sheet]

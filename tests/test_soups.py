@@ -116,7 +116,7 @@ def test_an_open_tube_thinner_than_the_grid_becomes_a_thin_ring():
     assert np.histogram(angles, bins=12, range=(-np.pi, np.pi))[0].min() > 0
 
 
-def test_a_closed_part_gets_no_slab():
+def test_a_mesh_of_one_closed_part_gets_no_slab():
     box = trimesh.creation.box(extents=(2.0, 1.0, 0.05))
     solid = voxelize(box, pitch=0.1)
     assert not solid.summary()["shell"] and solid.volume == pytest.approx(0.1, rel=0.35)

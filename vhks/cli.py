@@ -359,13 +359,18 @@ def _print_summary(description: Description) -> None:
     s = description.summary()
     stages = "  ".join(f"{name} {seconds:.3f}s" for name, seconds in s["timings"].items())
     times = ", ".join(f"{t:g}" for t in s["times"])
+    solid = s["solid"]
+    slab = f"slab {solid['shell_thickness']:.3g} thick" if solid["shell"] else "no slab"
+    stretch = f", stretched x{s['time_stretch']:.3g}" if s["time_stretch"] > 1 else ""
     lines = [
         f"voxels        {s['voxels']}  ({s['components']} component(s), volume {s['volume']:.6g})",
         f"pitch         {s['pitch']:.6g}",
+        f"solid         {slab}; sheets {100 * solid['sheet_fraction']:.1f} % of the surface, "
+        f"open parts {100 * solid['open_fraction']:.1f} %",
         f"eigenpairs    {s['eigenpairs']}  (solver {s['solver']})",
         f"truncation    {s['truncation_error']:.2e}  (estimated relative heat-trace error)",
         f"signature     {s['signature']}, {s['descriptor_dim']} values per voxel",
-        f"times         {times}  ({s['time_unit']})",
+        f"times         {times}  ({s['time_unit']}{stretch})",
         f"time          {sum(s['timings'].values()):.3f}s  ({stages})",
     ]
     sys.stdout.write("\n".join(lines) + "\n")

@@ -473,9 +473,9 @@ def cut_cells(
     supersampling : int
         Fine voxels per cell edge, r.
     sheets : bool
-        Give the surfaces of open parts that enclose no volume a slab of √3
-        fine voxels (only with ``supersampling`` > 1: binary voxels are the
-        paper's).
+        Give surfaces that enclose no volume a slab of √3 fine voxels (only
+        with ``supersampling`` > 1 — binary voxels are the paper's — and not
+        on a mesh that is one closed part).
 
     Returns
     -------
@@ -496,9 +496,9 @@ def cut_cells(
     fine_rays = GridRays(triangles, fine_origin, fine_shape, fine_pitch, surface.part)
     areas = surface.areas
     # binary voxels (r = 1) stay the paper's rasterization: no slabs
-    open_triangles = ~surface.closed[surface.part]
-    wanted = sheets and r > 1 and open_triangles.any()
-    sheet = find_sheets(triangles, fine_rays, open_triangles) if wanted else None
+    # one closed part is a clean solid: its thin details are left as the cut cells see them
+    one_body = len(surface.closed) == 1 and bool(surface.closed[0])
+    sheet = find_sheets(triangles, fine_rays) if sheets and r > 1 and not one_body else None
     if sheet is not None and sheet.spills:
         # a sheet on the bounding box: one more cell on every side holds its slab
         # (the same cell centres, so nothing else changes)

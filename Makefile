@@ -22,6 +22,7 @@ test: install lint
 bench: install
 	$(BIN)/python benchmarks/bench_core.py
 	$(BIN)/python benchmarks/bench_isometry.py
+	$(BIN)/python benchmarks/bench_solids.py
 	$(BIN)/python benchmarks/bench_service.py
 
 migrate: install

@@ -1,10 +1,10 @@
-"""Orientation: make the faces of every part of a polygon soup agree, outward.
+"""Orientation: the parts of a polygon soup, with their faces made to agree, outward.
 
-The inside test of :mod:`vhks.voxelize` counts signed ray crossings (the
-winding number along a ray). That count is only meaningful when each part's
-faces are oriented consistently, and the union of overlapping parts is only
-right when every part winds the same way. Real models break both: faces
-flipped at random, whole parts inside out.
+The solids of :mod:`vhks.voxelize` take the union of the parts' ray parity
+(:mod:`vhks.rays`), so they need the parts: the sets of faces joined through
+manifold edges. The same graph orients each part, which the winding-number
+rule of :mod:`vhks.rays` (and any use of the normals) needs, since real models
+have faces flipped at random and whole parts inside out.
 
 :func:`orient_parts` repairs this with graph connectivity alone, no traversal
 in Python: two faces that share a manifold edge agree when they traverse it in

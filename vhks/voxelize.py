@@ -2,33 +2,24 @@
 
 Inside test
 -----------
-The faces are first oriented consistently and outward, part by part (see
-:mod:`vhks.orientation`). Occupancy is then decided at the centres of a fine
-grid by the winding number along rays of each of the three grid axes (the
-non-zero rule), and the three answers are combined by a vote:
+The faces are grouped into parts (faces joined by manifold edges, see
+:mod:`vhks.orientation`). Occupancy is decided at the centres of a fine grid by
+ray crossings along each of the three grid axes (see :mod:`vhks.rays`): within
+each part the crossings of a column pair up into entry and exit, and a centre
+is inside when some part's parity says so, so the solid is the union of the
+parts' parity solids. The three axes vote; a column whose parts are crossed an
+odd number of times (a ray through a hole or crack) abstains.
 
-* One ray per grid column and axis. Every triangle whose projection contains the
-  column centre is a crossing, counted +1 or −1 by the side it faces; the
-  winding number of a centre is the sum of the crossings before it, and the
-  centre is inside for that axis when it is not zero. The point-in-triangle test
-  evaluates edge functions with the edge's end points in a canonical order and
-  perturbs the ray symbolically (simulation of simplicity), so a ray through a
-  shared edge or vertex of a closed mesh is counted exactly once: the count is
-  exact for a closed surface, with no epsilon.
-* A column whose crossings do not sum to zero cannot be right (the ray went
-  through a hole or crack); it abstains from the vote.
-* A centre is inside when more valid axes say inside than outside; a tie is
-  broken by the raw answers of all three axes.
-
-Guarantees: for a closed, consistently oriented mesh the result equals the
-exact point-in-solid test at every fine centre (crossings exactly at a centre
-are resolved consistently); parts that overlap, and poses that pass through
-themselves, give the union (winding number 2 is inside). On a closed mesh that
-does not overlap itself this is the same set as ray parity. A hole or crack
+Guarantees: for a closed mesh the result equals the exact point-in-solid test
+at every fine centre (crossings exactly at a centre are resolved
+consistently); separate parts that overlap give their union, whatever their
+orientation; a single part that passes through itself keeps parity (the doubly
+covered region is left out, which keeps touching limbs apart). A hole or crack
 smaller than a few voxels only corrupts the columns through it, which the two
 other axes out-vote, so the interior is kept. Surfaces that enclose no volume
-(single-sided sheets, open shells, parts thinner than a fine voxel) are given a
-thin slab (see :mod:`vhks.sheets`), so they count and connect what they touch.
+(single-sided sheets, open shells, plates thinner than a fine voxel) are given
+a thin slab (see :mod:`vhks.sheets`), so they count and connect what they
+touch; a mesh that is one closed part is left as it is.
 
 Cells
 -----

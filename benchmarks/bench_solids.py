@@ -147,6 +147,7 @@ def main() -> int:
     if not files:
         sys.stdout.write(f"no meshes under {data}: nothing to measure\n")
         return 0
+    commit = _commit()  # the code measured, before anything is committed meanwhile
     limit_threads()
     config = DescribeConfig()
     vocabulary = Vocabulary.default()
@@ -157,7 +158,7 @@ def main() -> int:
         rows[str(path.relative_to(data))] = measure(path, vocabulary, config)
     sys.stdout.write(
         f"# Solids benchmark\n\n{date.today()}, {platform.machine()} {os.cpu_count()} cores, "
-        f"commit {_commit()}, `python benchmarks/bench_solids.py {' '.join(sys.argv[1:])}`\n\n"
+        f"commit {commit}, `python benchmarks/bench_solids.py {' '.join(sys.argv[1:])}`\n\n"
     )
     sys.stdout.write(table(rows, config.k_max) + "\n")
     if args.compare:

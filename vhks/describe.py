@@ -363,7 +363,7 @@ def describe(
     unit = _time_unit(solid, config)
     times = np.asarray(config.time_scales, dtype=np.float64)
     t_min = float(unit.to_mesh_time(times[:1])[0])
-    spectrum = _spectrum(solid, laplacian, t_min, config, float(surface.area))
+    spectrum = _spectrum(solid, laplacian, t_min, config)
     stretch = 1.0
     capped = spectrum.truncation_error > config.truncation_tol
     if config.stretch_times and config.eigenpair_count is None and capped:
@@ -405,9 +405,7 @@ def describe(
     )
 
 
-def _spectrum(
-    solid: Solid, laplacian, t_min: float, config: DescribeConfig, area: float
-) -> Spectrum:
+def _spectrum(solid: Solid, laplacian, t_min: float, config: DescribeConfig) -> Spectrum:
     """Adaptive pairs per component when there are several, else one solve."""
     if config.eigenpair_count is None and solid.n_components > 1 and solid.component is not None:
         return component_spectrum(
@@ -427,7 +425,7 @@ def _spectrum(
         k_max=config.k_max,
         k=config.eigenpair_count,
         solver=config.solver,
-        boundary_area=solid.boundary_area or area,
+        boundary_area=solid.boundary_area,
     )
 
 

@@ -44,15 +44,12 @@ class OrientedFaces:
         Number of parts (edge-connected face sets).
     closed : np.ndarray of bool, shape (n_parts,)
         True for parts without a boundary or non-manifold edge.
-    n_flipped : int
-        Faces whose orientation was changed.
     """
 
     faces: np.ndarray
     part: np.ndarray
     n_parts: int
     closed: np.ndarray
-    n_flipped: int
 
 
 def orient_parts(vertices: np.ndarray, faces: np.ndarray) -> OrientedFaces:
@@ -97,7 +94,6 @@ def orient_parts(vertices: np.ndarray, faces: np.ndarray) -> OrientedFaces:
         part=part,
         n_parts=int(n_parts),
         closed=closed,
-        n_flipped=int(np.count_nonzero(flip ^ outward)),
     )
 
 

@@ -95,8 +95,10 @@ def find_sheets(
         )
         cosine = np.abs(unit[chosen[tri], axis])
         position = (depth - rays.origin[axis]) / rays.pitch
-        inside_front = _inside_column(rays, axis, iu, iv, position + PROBE_DEPTH / cosine)
-        inside_back = _inside_column(rays, axis, iu, iv, position - PROBE_DEPTH / cosine)
+        # both probes in one inside test
+        probes = np.concatenate([position + PROBE_DEPTH / cosine, position - PROBE_DEPTH / cosine])
+        inside = _inside_column(rays, axis, np.tile(iu, 2), np.tile(iv, 2), probes)
+        inside_front, inside_back = inside[: len(position)], inside[len(position) :]
         area = rays.pitch**2 / cosine
         sheet = ~inside_front & ~inside_back
         if eligible is not None:

@@ -411,12 +411,15 @@ def component_spectrum(
     n = laplacian.shape[0]
     order = np.argsort(component, kind="stable")
     starts = np.searchsorted(component[order], np.arange(component.max() + 2))
+    # one permutation makes every component a contiguous diagonal block, so
+    # slicing a block costs its own entries, not the whole matrix's
+    permuted = sp.csr_array(laplacian[order][:, order])
     values, blocks, tails, kept, used = [], [], [], 0.0, set()
     for start, stop in itertools.pairwise(starts):
         cells = order[start:stop]
         if len(cells) == 0:
             continue
-        block = laplacian[cells][:, cells]
+        block = permuted[start:stop, start:stop]
         part = truncated_spectrum(block, mass[cells], t_min, tol, k_max, solver=solver)
         values.append(part.eigenvalues)
         blocks.append((cells, part.eigenvectors))

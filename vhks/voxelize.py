@@ -42,6 +42,7 @@ from __future__ import annotations
 import logging
 import math
 from dataclasses import dataclass, field, replace
+from functools import cached_property
 
 import numpy as np
 import scipy.sparse as sp
@@ -273,7 +274,7 @@ class OrientedSurface:
         corners = self.triangles.reshape(-1, 3)
         return np.stack([corners.min(axis=0), corners.max(axis=0)])
 
-    @property
+    @cached_property
     def areas(self) -> np.ndarray:
         """Triangle areas, shape (M,), mesh units²."""
         return triangle_areas(self.triangles)

@@ -1,4 +1,7 @@
-"""Command line: ``vhks describe | benchmark | vocabulary | serve | render``."""
+"""Command line: ``vhks describe | benchmark | vocabulary | render``, plus ``serve``.
+
+The service adds ``serve`` through the ``vhks.commands`` entry point.
+"""
 
 from __future__ import annotations
 
@@ -8,6 +11,7 @@ import logging
 import os
 import sys
 from collections.abc import Sequence
+from importlib.metadata import entry_points
 
 from vhks import __version__
 from vhks.describe import NORMALIZATIONS, SIGNATURES, DescribeConfig, Description, describe
@@ -17,6 +21,9 @@ from vhks.render import DEFAULT_VIEW, descriptor_colors, render, save_png
 from vhks.spectrum import SOLVERS
 
 logger = logging.getLogger("vhks")
+
+COMMANDS_GROUP = "vhks.commands"
+"""Entry-point group through which installed packages add ``vhks`` sub-commands."""
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -44,15 +51,6 @@ def build_parser() -> argparse.ArgumentParser:
             "built with the defaults of this command).",
         )
     )
-    _add_serve(
-        commands.add_parser(
-            "serve",
-            help="run the shape-search HTTP service",
-            description="Apply the database migrations and serve the HTTP API with uvicorn. "
-            "Settings come from VHKS_* environment variables; the options override them. "
-            "Needs the 'service' extra (pip install 'vhks[service]').",
-        )
-    )
     _add_describe(
         commands.add_parser(
             "describe",
@@ -69,7 +67,19 @@ def build_parser() -> argparse.ArgumentParser:
             "its normals and coloured by its first three VHKS values (as RGB) or plain.",
         )
     )
+    _add_plugin_commands(commands)
     return parser
+
+
+def _add_plugin_commands(commands: argparse._SubParsersAction) -> None:
+    """Let installed packages add sub-commands (the service adds ``vhks serve``).
+
+    Each entry point of the group ``vhks.commands`` names a callable that takes the
+    sub-parsers and adds its command, with ``set_defaults(run=...)``; the library itself
+    never imports the service.
+    """
+    for entry in sorted(entry_points(group=COMMANDS_GROUP), key=lambda e: e.name):
+        entry.load()(commands)
 
 
 def _add_render(sub: argparse.ArgumentParser) -> None:
@@ -246,30 +256,6 @@ def _add_vocabulary(sub: argparse.ArgumentParser) -> None:
     sub.add_argument("--seed", type=int, default=0)
 
 
-def _add_serve(sub: argparse.ArgumentParser) -> None:
-    sub.add_argument("--host", default="127.0.0.1", help="interface to listen on")
-    sub.add_argument("--port", type=int, default=8000, help="TCP port")
-    sub.add_argument("--workers", type=int, help="worker processes (default VHKS_WORKERS or 2)")
-    sub.add_argument("--data-dir", help="database and stored meshes (default VHKS_DATA_DIR or var)")
-    sub.add_argument("--log-level", default="info", help="uvicorn log level")
-
-
-def run_serve(args: argparse.Namespace) -> int:
-    """Run ``vhks serve``: the HTTP service in this process, its workers beside it."""
-    try:
-        import uvicorn
-
-        from service.app import create_app
-        from service.settings import Settings
-    except ImportError as exc:
-        hint = "pip install 'vhks[service]'"
-        raise VhksError(f"the service needs its extra: {hint} ({exc})") from exc
-    overrides = {"workers": args.workers, "data_dir": args.data_dir}
-    settings = Settings(**{k: v for k, v in overrides.items() if v is not None})
-    uvicorn.run(create_app(settings), host=args.host, port=args.port, log_level=args.log_level)
-    return 0
-
-
 def run_vocabulary(args: argparse.Namespace) -> int:
     """Run ``vhks vocabulary``: train words on synthetic shapes and save them."""
     from vhks.synthetic import synthetic_vocabulary
@@ -399,10 +385,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         runners = {
             "benchmark": run_benchmark,
             "vocabulary": run_vocabulary,
-            "serve": run_serve,
             "render": run_render,
         }
-        return runners.get(args.command, run_describe)(args)
+        run = getattr(args, "run", None) or runners.get(args.command, run_describe)
+        return run(args)
     except VhksError as exc:
         sys.stderr.write(f"vhks: error: {exc}\n")
         return 2

@@ -14,7 +14,10 @@ from vhks.evaluation.transformations import STRENGTHS
 
 
 def _pyplot():
-    import matplotlib
+    try:
+        import matplotlib
+    except ImportError as error:
+        raise ImportError("benchmark plots need matplotlib: pip install 'vhks[plots]'") from error
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

@@ -3,7 +3,7 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
-.PHONY: install test lint bench serve migrate static clean
+.PHONY: install test lint bench serve migrate static static-check clean
 
 install: $(STAMP)
 
@@ -35,6 +35,10 @@ serve: migrate
 # the search page's script: web/src + three.js bundled into service/static/app.js
 static:
 	cd web && npm ci --no-audit --no-fund && npm run build
+
+# CI: the committed bundle is what `make static` builds from web/src
+static-check: static
+	git diff --exit-code --stat -- service/static
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache .ruff_cache

@@ -9,37 +9,24 @@ from contextlib import asynccontextmanager
 from fastapi import FastAPI
 from fastapi.middleware.cors import CORSMiddleware
 from fastapi.staticfiles import StaticFiles
-from sqlalchemy import select
 
 from service.api import collections, health, jobs, page, search, shapes
+from service.api.handlers import install_handlers
 from service.blobs import BlobStore
 from service.catalog import Catalog
 from service.context import Services
 from service.db import migrate
-from service.db.models import Collection
-from service.db.session import make_engine, make_session_factory, transaction
-from service.errors import install_handlers
+from service.db.session import make_engine, make_session_factory
 from service.executor import ProcessExecutor
 from service.index import IndexRegistry
 from service.jobs import JobQueue
+from service.lifecycle import Lifecycle
 from service.metrics import Metrics
 from service.middleware import BodyLimit, RequestMetrics
 from service.settings import Settings
-from service.vocabularies import install_default_vocabulary
 from vhks import __version__
 
 logger = logging.getLogger(__name__)
-
-
-def _bootstrap(services: Services) -> None:
-    """Give collections created by a migration (``default``) their vocabulary."""
-    with transaction(services.sessions) as session:
-        for collection in session.scalars(
-            select(Collection).where(Collection.vocabulary.is_(None))
-        ):
-            if collection.config.get("vocabulary") == "default":
-                install_default_vocabulary(collection)
-    services.catalog.invalidate()
 
 
 def _start(settings: Settings, metrics: Metrics) -> Services:
@@ -50,10 +37,13 @@ def _start(settings: Settings, metrics: Metrics) -> Services:
     blobs = BlobStore(settings.blob_dir)
     indexes = IndexRegistry(settings.search_threads)
     catalog = Catalog(sessions)
+    lifecycle = Lifecycle(sessions, blobs, indexes, catalog)
     executor = ProcessExecutor(settings.workers, settings.job_memory_mb)
-    queue = JobQueue(sessions, executor, blobs, indexes, catalog, settings, metrics)
-    services = Services(settings, engine, sessions, blobs, indexes, catalog, queue, metrics)
-    _bootstrap(services)
+    queue = JobQueue(sessions, executor, lifecycle, settings, metrics)
+    services = Services(
+        settings, engine, sessions, blobs, indexes, catalog, lifecycle, queue, metrics
+    )
+    lifecycle.install_missing_vocabularies()
     with sessions() as session:
         indexes.load(session)
     queue.start()

@@ -15,27 +15,11 @@ import zlib
 from dataclasses import dataclass, field
 from pathlib import PurePosixPath
 
+from service.errors import ServiceError
+
 MANIFEST = "manifest.csv"
 COMPRESSED_MAGIC = (b"\x1f\x8b", b"BZh", b"\xfd7z")
 """Leading bytes of gzip, bzip2 and xz: such a file is a damaged archive, not another format."""
-
-
-class ArchiveError(Exception):
-    """An archive that cannot be accepted.
-
-    Parameters
-    ----------
-    status : int
-        HTTP status (400 unsafe or unreadable, 413 over a cap, 415 not an archive).
-    code : str
-        Error code.
-    message : str
-        What is wrong.
-    """
-
-    def __init__(self, status: int, code: str, message: str) -> None:
-        super().__init__(message)
-        self.status, self.code, self.message = status, code, message
 
 
 @dataclass(frozen=True)
@@ -71,8 +55,9 @@ def read_archive(data: bytes, limits: ArchiveLimits) -> ArchiveContent:
 
     Raises
     ------
-    ArchiveError
-        For an unsafe, unreadable or oversized archive.
+    ServiceError
+        ``unsafe_archive``, ``invalid_archive``, ``invalid_manifest`` (400),
+        ``archive_too_large`` (413) or ``unsupported_archive`` (415).
     """
     if zipfile.is_zipfile(io.BytesIO(data)):
         entries = _zip_entries(data, limits)
@@ -82,7 +67,7 @@ def read_archive(data: bytes, limits: ArchiveLimits) -> ArchiveContent:
     seen: set[str] = set()
     for name, payload in entries:
         if name in seen:
-            raise ArchiveError(400, "invalid_archive", f"entry {name!r} appears twice")
+            raise ServiceError("invalid_archive", f"entry {name!r} appears twice")
         seen.add(name)
         if PurePosixPath(name).name.lower() == MANIFEST and "/" not in name.strip("/"):
             content.manifest = _parse_manifest(payload)
@@ -97,7 +82,7 @@ def _safe_name(name: str) -> str | None:
     if not path.parts:
         return None
     if path.is_absolute() or ".." in path.parts or (path.parts and ":" in path.parts[0]):
-        raise ArchiveError(400, "unsafe_archive", f"entry {name!r} points outside the archive")
+        raise ServiceError("unsafe_archive", f"entry {name!r} points outside the archive")
     if any(part.startswith(".") or part == "__MACOSX" for part in path.parts):
         return None  # hidden files and macOS resource forks
     return path.as_posix()
@@ -111,12 +96,9 @@ class _Budget:
         self.entries += 1
         self.total += size
         if self.entries > self.limits.max_entries:
-            raise ArchiveError(
-                413, "archive_too_large", f"more than {self.limits.max_entries} files"
-            )
+            raise ServiceError("archive_too_large", f"more than {self.limits.max_entries} files")
         if self.total > self.limits.max_total_bytes:
-            raise ArchiveError(
-                413,
+            raise ServiceError(
                 "archive_too_large",
                 f"more than {self.limits.max_total_bytes} uncompressed bytes",
             )
@@ -133,8 +115,8 @@ def _zip_entries(data: bytes, limits: ArchiveLimits) -> list[tuple[str, bytes]]:
                     continue
                 mode = (info.external_attr >> 16) & 0o170000
                 if mode not in (0, 0o100000):  # symlinks and other non-regular entries
-                    raise ArchiveError(
-                        400, "unsafe_archive", f"entry {info.filename!r} is not a regular file"
+                    raise ServiceError(
+                        "unsafe_archive", f"entry {info.filename!r} is not a regular file"
                     )
                 name = _safe_name(info.filename)
                 if name is None:
@@ -142,12 +124,12 @@ def _zip_entries(data: bytes, limits: ArchiveLimits) -> list[tuple[str, bytes]]:
                 with archive.open(info) as handle:
                     payload = handle.read(info.file_size + 1)
                 if len(payload) != info.file_size:
-                    raise ArchiveError(400, "invalid_archive", f"entry {name!r} has a wrong size")
+                    raise ServiceError("invalid_archive", f"entry {name!r} has a wrong size")
                 entries.append((name, payload))
     except (zipfile.BadZipFile, zipfile.LargeZipFile, NotImplementedError, EOFError) as exc:
-        raise ArchiveError(400, "invalid_archive", f"cannot read the zip archive: {exc}") from exc
+        raise ServiceError("invalid_archive", f"cannot read the zip archive: {exc}") from exc
     except (zlib.error, RuntimeError, ValueError, OSError) as exc:  # corrupt or encrypted
-        raise ArchiveError(400, "invalid_archive", f"cannot read the zip archive: {exc}") from exc
+        raise ServiceError("invalid_archive", f"cannot read the zip archive: {exc}") from exc
     return entries
 
 
@@ -161,8 +143,8 @@ def _tar_entries(data: bytes, limits: ArchiveLimits) -> list[tuple[str, bytes]]:
                 if member.isdir():
                     continue
                 if not member.isfile():
-                    raise ArchiveError(
-                        400, "unsafe_archive", f"entry {member.name!r} is not a regular file"
+                    raise ServiceError(
+                        "unsafe_archive", f"entry {member.name!r} is not a regular file"
                     )
                 name = _safe_name(member.name)
                 if name is None:
@@ -171,12 +153,12 @@ def _tar_entries(data: bytes, limits: ArchiveLimits) -> list[tuple[str, bytes]]:
                 entries.append((name, handle.read() if handle is not None else b""))
     except tarfile.ReadError as exc:
         if data[:3] in COMPRESSED_MAGIC or data[:2] in COMPRESSED_MAGIC:
-            raise ArchiveError(400, "invalid_archive", f"cannot read the archive: {exc}") from exc
-        raise ArchiveError(
-            415, "unsupported_archive", "the file is neither a zip nor a tar archive"
+            raise ServiceError("invalid_archive", f"cannot read the archive: {exc}") from exc
+        raise ServiceError(
+            "unsupported_archive", "the file is neither a zip nor a tar archive"
         ) from exc
     except (tarfile.TarError, EOFError, OSError, zlib.error, ValueError) as exc:
-        raise ArchiveError(400, "invalid_archive", f"cannot read the tar archive: {exc}") from exc
+        raise ServiceError("invalid_archive", f"cannot read the tar archive: {exc}") from exc
     return entries
 
 
@@ -184,21 +166,21 @@ def _parse_manifest(payload: bytes) -> dict[str, dict[str, str]]:
     try:
         text = payload.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
-        raise ArchiveError(400, "invalid_manifest", "manifest.csv is not UTF-8 text") from exc
+        raise ServiceError("invalid_manifest", "manifest.csv is not UTF-8 text") from exc
     try:
         return _manifest_rows(csv.DictReader(io.StringIO(text)))
     except csv.Error as exc:
-        raise ArchiveError(400, "invalid_manifest", f"manifest.csv: {exc}") from exc
+        raise ServiceError("invalid_manifest", f"manifest.csv: {exc}") from exc
 
 
 def _manifest_rows(reader: csv.DictReader) -> dict[str, dict[str, str]]:
     if reader.fieldnames is None or "file" not in reader.fieldnames:
-        raise ArchiveError(400, "invalid_manifest", "manifest.csv needs a 'file' column")
+        raise ServiceError("invalid_manifest", "manifest.csv needs a 'file' column")
     rows: dict[str, dict[str, str]] = {}
     for line, row in enumerate(reader, start=2):
         name = (row.get("file") or "").strip()
         if not name:
-            raise ArchiveError(400, "invalid_manifest", f"manifest.csv line {line} has no file")
+            raise ServiceError("invalid_manifest", f"manifest.csv line {line} has no file")
         rows[PurePosixPath(name).as_posix()] = {
             key: value for key, value in row.items() if key and key != "file" and value
         }

@@ -36,7 +36,7 @@ class Catalog:
         self._by_name: dict[str, CollectionInfo] | None = None
 
     def get(self, name: str) -> CollectionInfo:
-        """The collection called ``name``, or a 404 :class:`~service.errors.ApiError`."""
+        """The collection called ``name``, or a 404 :class:`~service.errors.ServiceError`."""
         with self._lock:
             if self._by_name is None:
                 self._by_name = self._read()

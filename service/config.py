@@ -7,10 +7,13 @@ from typing import Literal
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
 from vhks import DescribeConfig
+from vhks.describe import NORMALIZATIONS, SIGNATURES
 from vhks.errors import ConfigError
 from vhks.signatures import DEFAULT_TIMES
 
 VocabularyKind = Literal["default", "synthetic"]
+DEFAULTS = DescribeConfig()
+"""The library's descriptor defaults: a collection's settings start from them."""
 
 
 class CollectionConfig(BaseModel):
@@ -24,14 +27,16 @@ class CollectionConfig(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
 
-    signature: Literal["vhks", "si-vhks"] = "vhks"
+    signature: Literal[SIGNATURES] = DEFAULTS.signature
     times: list[float] | None = Field(
         None, min_length=1, max_length=128, description="time scales in ℓ² (volume-normalized)"
     )
-    normalization: Literal["none", "trace"] = "none"
-    target_voxels: int = Field(10_000, ge=500, le=200_000, description="cells per solid")
-    k_max: int = Field(150, ge=10, le=500, description="largest eigenpair count")
-    truncation_tol: float = Field(0.01, gt=0, lt=1)
+    normalization: Literal[NORMALIZATIONS] = DEFAULTS.normalization
+    target_voxels: int = Field(
+        DEFAULTS.target_voxels, ge=500, le=200_000, description="cells per solid"
+    )
+    k_max: int = Field(DEFAULTS.k_max, ge=10, le=500, description="largest eigenpair count")
+    truncation_tol: float = Field(DEFAULTS.truncation_tol, gt=0, lt=1)
     sample_size: int = Field(
         2048, ge=64, le=65_536, description="descriptors kept per shape for re-encoding"
     )

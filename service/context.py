@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import hmac
 import threading
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Annotated
 
 from fastapi import Depends, Header, Request
@@ -13,9 +13,10 @@ from sqlalchemy.orm import Session, sessionmaker
 
 from service.blobs import BlobStore
 from service.catalog import Catalog
-from service.errors import ApiError
+from service.errors import ServiceError
 from service.index import IndexRegistry
 from service.jobs import JobQueue
+from service.lifecycle import Lifecycle
 from service.metrics import Metrics
 from service.settings import Settings
 
@@ -30,10 +31,9 @@ class Services:
     blobs: BlobStore
     indexes: IndexRegistry
     catalog: Catalog
+    lifecycle: Lifecycle
     queue: JobQueue
     metrics: Metrics
-    uploads: threading.Lock = field(default_factory=threading.Lock)
-    """Serializes the check-then-insert of uploads (idempotency by content)."""
     waiting: threading.BoundedSemaphore | None = None
     """Request threads allowed to block on a worker at once (``max_waiting``)."""
 
@@ -64,8 +64,8 @@ def require_api_key(
         given = authorization[7:].strip()
     secret = expected.get_secret_value().encode()
     if given is None or not hmac.compare_digest(given.encode("utf-8", "replace"), secret):
-        raise ApiError(
-            401, "unauthorized", "this endpoint needs 'Authorization: Bearer <VHKS_API_KEY>'"
+        raise ServiceError(
+            "unauthorized", "this endpoint needs 'Authorization: Bearer <VHKS_API_KEY>'"
         )
 
 

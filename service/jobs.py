@@ -2,10 +2,10 @@
 
 A job is a row of ``jobs`` written in the same transaction as the upload it
 serves, so an accepted upload survives a crash. One dispatcher thread claims
-queued jobs (``queued → running``), hands them to the :class:`Executor`, and
-records the outcome (``succeeded`` or ``failed``) with the shape's features in
-one transaction before it updates the in-memory index. At start, jobs left
-``running`` by a crash go back to ``queued``.
+queued jobs (``queued → running``), hands their tasks to the :class:`Executor`,
+and hands each outcome to the :class:`~service.lifecycle.Lifecycle`, which
+records it. This module keeps dispatch, deadlines and retries only. At start,
+jobs left ``running`` by a crash go back to ``queued``.
 """
 
 from __future__ import annotations
@@ -15,53 +15,41 @@ import threading
 import time
 from concurrent.futures import CancelledError, Future
 from concurrent.futures.process import BrokenProcessPool
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
-from sqlalchemy import select, update
 from sqlalchemy.orm import Session, sessionmaker
 
 from service import worker
-from service.blobs import BlobStore
-from service.catalog import Catalog
-from service.db.models import Collection, Feature, Job, Picture, Shape, utcnow
-from service.db.session import transaction
+from service.db.models import Job
+from service.errors import ServiceError
 from service.executor import Executor
-from service.index import IndexRegistry, ShapeCard
+from service.lifecycle import ClaimedJob, Lifecycle
 from service.metrics import Metrics
 from service.settings import Settings
+from service.states import JobKind, JobState
+from service.tasks import IngestResult, QueryTask, VocabularyResult
 from service.worker import JobError
 
 logger = logging.getLogger(__name__)
 
-FINISHED = ("succeeded", "failed")
 VOCABULARY_TIMEOUT_FACTOR = 10
 """A vocabulary job (24 synthetic shapes) may run this many times the job timeout."""
 
 
-class QueryError(Exception):
-    """A query mesh could not be described (bad mesh, timeout, busy workers)."""
-
-    def __init__(self, code: str, message: str) -> None:
-        super().__init__(message)
-        self.code = code
-
-
 @dataclass
 class _Running:
-    job_id: int
-    kind: str
-    collection_id: int
-    shape_id: int | None
+    claimed: ClaimedJob
     future: Future
     deadline: float
-    attempts: int
 
+    @property
+    def job_id(self) -> int:
+        return self.claimed.job_id
 
-@dataclass
-class _Claimed:
-    job: Job
-    args: tuple = field(default_factory=tuple)
+    @property
+    def kind(self) -> JobKind:
+        return self.claimed.kind
 
 
 class JobQueue:
@@ -70,15 +58,11 @@ class JobQueue:
     Parameters
     ----------
     sessions : sessionmaker
-        Database sessions.
+        Database sessions (read to learn when a job has finished).
     executor : Executor
         Where the work runs.
-    blobs : BlobStore
-        Stored mesh files.
-    indexes : IndexRegistry
-        Search indexes, updated when a job succeeds.
-    catalog : Catalog
-        Cached collections, invalidated when a vocabulary job ends.
+    lifecycle : Lifecycle
+        Records claims and outcomes.
     settings : Settings
         Timeouts and retry count.
     metrics : Metrics
@@ -89,17 +73,14 @@ class JobQueue:
         self,
         sessions: sessionmaker[Session],
         executor: Executor,
-        blobs: BlobStore,
-        indexes: IndexRegistry,
-        catalog: Catalog,
+        lifecycle: Lifecycle,
         settings: Settings,
         metrics: Metrics,
     ) -> None:
         self._sessions = sessions
         self._executor = executor
-        self._blobs = blobs
-        self._indexes = indexes
-        self._catalog = catalog
+        self._lifecycle = lifecycle
+        lifecycle.on_queued = self.wake
         self._settings = settings
         self._metrics = metrics
         self._running: dict[int, _Running] = {}
@@ -113,10 +94,7 @@ class JobQueue:
 
     def start(self) -> None:
         """Requeue jobs a crash left running, then start the dispatcher thread."""
-        with transaction(self._sessions) as session:
-            requeued = session.execute(
-                update(Job).where(Job.state == "running").values(state="queued", started_at=None)
-            ).rowcount
+        requeued = self._lifecycle.requeue_running()
         if requeued:
             logger.warning("requeued %d jobs left running by an earlier process", requeued)
         self._thread = threading.Thread(target=self._loop, name="vhks-dispatcher", daemon=True)
@@ -146,7 +124,7 @@ class JobQueue:
         try:
             with self._sessions() as session:
                 job = session.get(Job, job_id)
-                if job is None or job.state in FINISHED:
+                if job is None or JobState(job.state).finished:
                     return True
             return event.wait(timeout)
         finally:
@@ -160,24 +138,27 @@ class JobQueue:
 
         Raises
         ------
-        QueryError
-            For a mesh that cannot be described, or when the workers take longer
-            than the search timeout.
+        ServiceError
+            ``invalid_mesh``, ``memory_exceeded`` or ``internal_error`` for a mesh
+            that cannot be described; ``timeout`` when the workers take longer
+            than the search timeout; ``worker_died``.
         """
         limit = self._settings.search_timeout_s
-        future = self._executor.submit(worker.query_bag, data, file_type, config, vocabulary, limit)
+        future = self._executor.submit(
+            worker.run, QueryTask(data, file_type, config, vocabulary, limit)
+        )
         try:
-            blob = future.result(timeout=limit + 5)
+            result = future.result(timeout=limit + 5)
         except JobError as exc:
-            raise QueryError(exc.code, exc.message) from None
+            raise ServiceError(exc.code, exc.message) from None
         except TimeoutError:
             future.cancel()
-            raise QueryError(
+            raise ServiceError(
                 "timeout", f"describing the query took longer than {limit:g} s"
             ) from None
         except (BrokenProcessPool, CancelledError):
-            raise QueryError("worker_died", "the worker describing the query stopped") from None
-        return np.frombuffer(blob, dtype=np.float32)
+            raise ServiceError("worker_died", "the worker describing the query stopped") from None
+        return result.bag_array()
 
     # -- the dispatcher -----------------------------------------------------
 
@@ -197,61 +178,21 @@ class JobQueue:
         free = self._executor.capacity - len(self._running)
         if free <= 0 or self._stop.is_set():
             return
-        for claimed in self._claim(free):
-            job = claimed.job
-            function = worker.train_vocabulary if job.kind == "vocabulary" else worker.ingest
-            timeout = self._timeout(job.kind)
+        timeouts = {kind: self._timeout(kind) for kind in JobKind}
+        for claimed in self._lifecycle.claim(free, list(self._running), timeouts):
             try:
-                future = self._executor.submit(function, *claimed.args, timeout)
+                future = self._executor.submit(worker.run, claimed.task)
             except Exception:
-                logger.exception("could not start job %d; requeueing it", job.id)
-                self._requeue_id(job.id)
+                logger.exception("could not start job %d; requeueing it", claimed.job_id)
+                self._lifecycle.requeue(claimed.job_id)
                 continue
-            self._running[job.id] = _Running(
-                job.id,
-                job.kind,
-                job.collection_id,
-                job.shape_id,
-                future,
-                time.monotonic() + 2 * timeout + 30,
-                job.attempts,
-            )
+            deadline = time.monotonic() + 2 * claimed.task.timeout_s + 30
+            self._running[claimed.job_id] = _Running(claimed, future, deadline)
             future.add_done_callback(lambda _f: self._wake.set())
 
-    def _timeout(self, kind: str) -> float:
-        factor = VOCABULARY_TIMEOUT_FACTOR if kind == "vocabulary" else 1
+    def _timeout(self, kind: JobKind) -> float:
+        factor = VOCABULARY_TIMEOUT_FACTOR if kind == JobKind.VOCABULARY else 1
         return self._settings.job_timeout_s * factor
-
-    def _claim(self, limit: int) -> list[_Claimed]:
-        claimed: list[_Claimed] = []
-        with transaction(self._sessions) as session:
-            jobs = session.scalars(
-                select(Job)
-                .join(Collection, Collection.id == Job.collection_id)
-                .where(Job.state == "queued", Job.id.not_in(list(self._running)))
-                .where((Job.kind == "vocabulary") | (Collection.state == "ready"))
-                .order_by(Job.id)
-                .limit(limit)
-            ).all()
-            for job in jobs:
-                args = self._job_args(session, job)
-                if args is None:
-                    continue
-                job.state, job.attempts, job.started_at = "running", job.attempts + 1, utcnow()
-                claimed.append(_Claimed(job, args))
-        return claimed
-
-    def _job_args(self, session: Session, job: Job) -> tuple | None:
-        collection = session.get(Collection, job.collection_id)
-        if job.kind == "vocabulary":
-            return (collection.config,)
-        shape = session.get(Shape, job.shape_id) if job.shape_id is not None else None
-        if shape is None:
-            self._finish_job(job, "failed", {"code": "deleted", "message": "the shape was deleted"})
-            return None
-        path = str(self._blobs.path(shape.sha256))
-        config = collection.config
-        return (path, shape.format, config, collection.vocabulary, config["sample_size"])
 
     def _enforce_deadlines(self) -> None:
         now = time.monotonic()
@@ -265,7 +206,7 @@ class JobQueue:
         for entry in list(self._running.values()):
             del self._running[entry.job_id]
             if entry in overdue:
-                limit = self._timeout(entry.kind)
+                limit = entry.claimed.task.timeout_s
                 self._record_failure(entry, "timeout", f"the job ran past its limit of {limit:g} s")
             else:
                 self._requeue(entry)
@@ -289,16 +230,14 @@ class JobQueue:
         except BrokenProcessPool:
             self._on_worker_died(entry)
         else:
-            if entry.kind == "vocabulary":
-                self._record_vocabulary(entry, result)
-            else:
-                self._record_ingest(entry, result)
+            self._record_success(entry, result)
 
     # -- outcomes ---------------------------------------------------------------
 
     def _on_worker_died(self, entry: _Running) -> None:
-        if entry.attempts >= self._settings.job_max_attempts:
-            message = f"the worker process died on each of {entry.attempts} attempts"
+        attempts = entry.claimed.attempts
+        if attempts >= self._settings.job_max_attempts:
+            message = f"the worker process died on each of {attempts} attempts"
             if self._settings.job_memory_mb:
                 message += (
                     f"; native code may have run out of the {self._settings.job_memory_mb} MiB "
@@ -310,141 +249,26 @@ class JobQueue:
             self._requeue(entry)
 
     def _requeue(self, entry: _Running) -> None:
-        self._requeue_id(entry.job_id)
-
-    def _requeue_id(self, job_id: int) -> None:
-        with transaction(self._sessions) as session:
-            job = session.get(Job, job_id)
-            if job is not None and job.state == "running":
-                job.state, job.started_at = "queued", None
-        self._wake.set()
+        self._lifecycle.requeue(entry.job_id)
 
     def _record_failure(self, entry: _Running, code: str, message: str) -> None:
-        with transaction(self._sessions) as session:
-            job = session.get(Job, entry.job_id)
-            if job is None or job.state != "running":
-                return
-            self._finish_job(job, "failed", {"code": code, "message": message})
-            if entry.kind == "vocabulary":
-                self._fail_collection(session, entry.collection_id, message)
-            elif job.shape_id is not None:
-                shape = session.get(Shape, job.shape_id)
-                if shape is not None:
-                    shape.state, shape.error = "failed", message
-        if entry.kind == "vocabulary":
-            self._catalog.invalidate()
-        self._notify(entry.job_id, "failed", entry.kind)
+        state = self._lifecycle.record_failure(entry.job_id, code, message)
+        if state is not None:
+            self._notify(entry.job_id, state, entry.kind)
 
-    def _fail_collection(self, session: Session, collection_id: int, reason: str) -> None:
-        """A collection without words: its waiting uploads fail too (they could never run)."""
-        collection = session.get(Collection, collection_id)
-        if collection is None:
-            return
-        collection.state = "failed"
-        message = f"the collection's vocabulary could not be trained: {reason}"
-        waiting = session.scalars(
-            select(Job).where(Job.collection_id == collection_id, Job.state == "queued")
-        )
-        for job in waiting:
-            self._finish_job(job, "failed", {"code": "collection_failed", "message": message})
-            shape = session.get(Shape, job.shape_id) if job.shape_id is not None else None
-            if shape is not None:
-                shape.state, shape.error = "failed", message
+    def _record_success(self, entry: _Running, result: IngestResult | VocabularyResult) -> None:
+        if isinstance(result, VocabularyResult):
+            state = self._lifecycle.record_vocabulary(entry.job_id, result)
+        else:
+            state = self._lifecycle.record_ingest(entry.job_id, result)
+            if state == JobState.SUCCEEDED:
+                self._metrics.job_seconds.observe(result.seconds)
+        if state is not None:
+            self._notify(entry.job_id, state, entry.kind)
 
-    def _record_ingest(self, entry: _Running, result: dict) -> None:
-        bag = np.frombuffer(result["bag"], dtype=np.float32)
-        # one lock over "commit, then update the index", shared with the deletes, so a
-        # delete cannot fall between the two and leave a deleted shape in the index
-        with self._indexes.changes:
-            outcome = self._commit_ingest(entry, result)
-            if outcome is None:
-                return
-            state, shape_id, card, seconds = outcome
-            if state == "succeeded":
-                self._indexes.add(entry.collection_id, shape_id, bag, card)
-                self._metrics.job_seconds.observe(seconds)
-        self._notify(entry.job_id, state, entry.kind)
-
-    def _commit_ingest(self, entry: _Running, result: dict) -> tuple | None:
-        with transaction(self._sessions) as session:
-            job = session.get(Job, entry.job_id)
-            if job is None or job.state != "running":  # deleted meanwhile: drop the result
-                return None
-            # job.shape_id is NULL once the shape is deleted (ids of deleted rows are reused)
-            shape = session.get(Shape, job.shape_id) if job.shape_id is not None else None
-            if shape is None:
-                deleted = {"code": "deleted", "message": "the shape was deleted"}
-                self._finish_job(job, "failed", deleted)
-                return "failed", None, None, None
-            session.merge(_feature(shape, result))
-            picture = Picture(
-                shape_id=shape.id, thumbnail=result["thumbnail"], view_mesh=result["view_mesh"]
-            )
-            session.merge(picture)
-            shape.state, shape.error, shape.indexed_at = "indexed", None, utcnow()
-            shape.geometry, shape.description = result["geometry"], result["description"]
-            self._finish_job(job, "succeeded", None)
-            job.seconds = float(result["description"]["seconds"])
-            card = ShapeCard(shape.name, shape.external_id, shape.metadata_ or {})
-            return "succeeded", shape.id, card, job.seconds
-
-    def _record_vocabulary(self, entry: _Running, blob: bytes) -> None:
-        with transaction(self._sessions) as session:
-            job = session.get(Job, entry.job_id)
-            collection = session.get(Collection, entry.collection_id)
-            if job is None or collection is None:
-                return
-            if job.state != "running":
-                return
-            collection.vocabulary = blob
-            collection.vocabulary_info = vocabulary_info(blob, "synthetic")
-            collection.state = "ready"
-            self._finish_job(job, "succeeded", None)
-        self._catalog.invalidate()
-        self._notify(entry.job_id, "succeeded", entry.kind)
-        self._wake.set()  # the collection's uploads can run now
-
-    @staticmethod
-    def _finish_job(job: Job, state: str, error: dict | None) -> None:
-        job.state, job.error, job.finished_at = state, error, utcnow()
-        if job.started_at is not None and job.seconds is None:
-            started = job.started_at
-            if started.tzinfo is None:  # SQLite hands back naive UTC
-                started = started.replace(tzinfo=job.finished_at.tzinfo)
-            job.seconds = (job.finished_at - started).total_seconds()
-
-    def _notify(self, job_id: int, state: str, kind: str) -> None:
+    def _notify(self, job_id: int, state: JobState, kind: JobKind) -> None:
         self._metrics.jobs_finished.labels(kind=kind, state=state).inc()
         with self._waiters_lock:
             event = self._waiters.get(job_id)
         if event is not None:
             event.set()
-
-
-def _feature(shape: Shape, result: dict) -> Feature:
-    return Feature(
-        shape_id=shape.id,
-        collection_id=shape.collection_id,
-        bag=result["bag"],
-        dim=result["dim"],
-        sample_descriptors=result["sample_descriptors"],
-        sample_weights=result["sample_weights"],
-        sample_size=result["sample_size"],
-        descriptor_dim=result["descriptor_dim"],
-    )
-
-
-def vocabulary_info(blob: bytes, source: str) -> dict:
-    """JSON-ready description of a vocabulary's ``.npz`` bytes."""
-    import io
-
-    from vhks.bof import Vocabulary
-
-    words = Vocabulary.load(io.BytesIO(blob))
-    return {
-        "source": source,
-        "words": int(words.words_.shape[0]),
-        "descriptor_dim": int(words.words_.shape[1]),
-        "sigma": float(words.sigma_),
-        "log": bool(words.log),
-    }

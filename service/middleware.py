@@ -7,6 +7,7 @@ import time
 
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
+from service.errors import ERRORS
 from service.metrics import Metrics
 from service.settings import Settings
 
@@ -81,7 +82,8 @@ async def _too_large(send: Send, limit: int) -> None:
         }
     ).encode()
     headers = [(b"content-type", b"application/json"), (b"content-length", str(len(body)).encode())]
-    await send({"type": "http.response.start", "status": 413, "headers": headers})
+    status = ERRORS["payload_too_large"].status
+    await send({"type": "http.response.start", "status": status, "headers": headers})
     await send({"type": "http.response.body", "body": body})
 
 

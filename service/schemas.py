@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 from datetime import UTC, datetime
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any
 
 from pydantic import BaseModel, ConfigDict, Field
 
 from service.config import CollectionConfig
 from service.db.models import Collection, Job, Shape
+from service.states import CollectionState, JobKind, JobState, ShapeState
 
 MAX_K = 1000
 MAX_ID = 2**63 - 1
@@ -48,7 +49,7 @@ class CollectionCreate(BaseModel):
 
 class CollectionOut(BaseModel):
     name: str
-    state: Literal["ready", "preparing", "failed"]
+    state: CollectionState
     config: dict
     counts: dict[str, int]
     vocabulary: dict | None
@@ -56,7 +57,7 @@ class CollectionOut(BaseModel):
 
     @classmethod
     def build(cls, collection: Collection, counts: dict[str, int]) -> CollectionOut:
-        states = {"pending": 0, "indexed": 0, "failed": 0} | counts
+        states = {state.value: 0 for state in ShapeState} | counts
         states["total"] = sum(counts.values())
         return cls(
             name=collection.name,
@@ -74,8 +75,8 @@ class CollectionList(BaseModel):
 
 class JobOut(BaseModel):
     id: int
-    kind: str
-    state: Literal["queued", "running", "succeeded", "failed"]
+    kind: JobKind
+    state: JobState
     attempts: int
     error: dict | None
     shape_id: int | None
@@ -111,7 +112,7 @@ class ShapeOut(BaseModel):
     size_bytes: int
     sha256: str
     metadata: dict
-    state: Literal["pending", "indexed", "failed"]
+    state: ShapeState
     error: str | None
     voxels: int | None
     pitch: float | None

@@ -1,23 +1,33 @@
 """Work done in the worker processes: describe a mesh, encode its bag, train words.
 
-Everything here runs in a spawned child (see :mod:`service.jobs`) and returns
-plain picklable values; errors come back as :class:`JobError` so the parent
-can tell a bad mesh (final) from a crashed worker (retried).
+Everything here runs in a spawned child (see :mod:`service.executor`): :func:`run`
+takes a task of :mod:`service.tasks` and returns its result; errors come back as
+:class:`JobError` so the parent can tell a bad mesh (final) from a crashed worker
+(retried).
 """
 
 from __future__ import annotations
 
 import io
 import logging
-import os
 import signal
 import time
+from functools import singledispatch
 from pathlib import Path
 
 import numpy as np
 import trimesh
 
 from service.config import CollectionConfig
+from service.tasks import (
+    IngestResult,
+    IngestTask,
+    QueryResult,
+    QueryTask,
+    Task,
+    VocabularyResult,
+    VocabularyTask,
+)
 from vhks import DescribeConfig, describe, load_mesh
 from vhks.bof import Vocabulary, sample_descriptors
 from vhks.errors import VhksError
@@ -31,7 +41,7 @@ THUMBNAIL_SIZE = 192
 
 
 class JobError(Exception):
-    """A job's final error, with a machine-readable code (picklable across processes)."""
+    """A job's final error, with a code of :data:`service.errors.ERRORS` (picklable)."""
 
     def __init__(self, code: str, message: str) -> None:
         super().__init__(code, message)
@@ -125,30 +135,46 @@ def geometry_summary(mesh) -> dict:
     }
 
 
-def _ingest(path: str, file_type: str, config: dict, vocabulary: bytes, sample_size: int) -> dict:
-    describe_config = _describe_config(config)
+def run(task: Task) -> IngestResult | VocabularyResult | QueryResult:
+    """Run one task under its wall-clock limit.
+
+    Raises
+    ------
+    JobError
+        ``timeout``, ``memory_exceeded``, ``invalid_mesh`` or ``internal_error``.
+    """
+    return _guarded(task.timeout_s, _run, task)
+
+
+@singledispatch
+def _run(task: Task):
+    raise TypeError(f"not a task: {type(task).__name__}")
+
+
+@_run.register
+def _ingest(task: IngestTask) -> IngestResult:
+    describe_config = _describe_config(task.config)
     started = time.perf_counter()
-    mesh = load_mesh(Path(path), file_type)
+    mesh = load_mesh(Path(task.mesh_path), task.file_type)
     description = describe(mesh, describe_config)
-    words = _vocabulary(vocabulary)
+    words = _vocabulary(task.vocabulary)
     bag = words.encode(description.descriptor, description.weights)
-    sample = sample_descriptors(description.descriptor, description.weights, sample_size)
+    sample = sample_descriptors(description.descriptor, description.weights, task.sample_size)
     thumbnail, view_mesh = _pictures(mesh, description)
     summary = description.summary()
     summary["seconds"] = time.perf_counter() - started
-    return {
-        "thumbnail": thumbnail,
-        "view_mesh": view_mesh,
-        "bag": bag.astype(np.float32).tobytes(),
-        "dim": int(bag.shape[0]),
-        "sample_descriptors": sample.descriptors.astype(np.float32).tobytes(),
-        "sample_weights": sample.weights.astype(np.float32).tobytes(),
-        "sample_size": len(sample.weights),
-        "descriptor_dim": int(sample.descriptors.shape[1]),
-        "geometry": geometry_summary(mesh),
-        "description": summary,
-        "pid": os.getpid(),
-    }
+    return IngestResult(
+        bag=bag.astype(np.float32).tobytes(),
+        dim=int(bag.shape[0]),
+        sample_descriptors=sample.descriptors.astype(np.float32).tobytes(),
+        sample_weights=sample.weights.astype(np.float32).tobytes(),
+        sample_size=len(sample.weights),
+        descriptor_dim=int(sample.descriptors.shape[1]),
+        thumbnail=thumbnail,
+        view_mesh=view_mesh,
+        geometry=geometry_summary(mesh),
+        description=summary,
+    )
 
 
 def _pictures(mesh, description) -> tuple[bytes, bytes]:
@@ -163,65 +189,22 @@ def _pictures(mesh, description) -> tuple[bytes, bytes]:
     return thumbnail_png(mesh, THUMBNAIL_SIZE), coloured.export(file_type="ply")
 
 
-def ingest(
-    path: str,
-    file_type: str,
-    config: dict,
-    vocabulary: bytes,
-    sample_size: int,
-    timeout_s: float,
-) -> dict:
-    """Describe a stored mesh file and encode its bag.
-
-    Parameters
-    ----------
-    path : str
-        The stored mesh file.
-    file_type : str
-        Its format.
-    config : dict
-        Collection settings (:class:`service.config.CollectionConfig` as a dict).
-    vocabulary : bytes
-        The collection's vocabulary as ``.npz`` bytes.
-    sample_size : int
-        Descriptors kept for re-encoding.
-    timeout_s : float
-        Wall-clock limit.
-
-    Returns
-    -------
-    dict
-        ``bag`` (float32 bytes, V values), ``sample_descriptors`` (float32 bytes,
-        n × D), ``sample_weights`` (float32 bytes, n), sizes, ``geometry`` and
-        ``description`` summaries.
-    """
-    return _guarded(timeout_s, _ingest, path, file_type, config, vocabulary, sample_size)
+@_run.register
+def _query(task: QueryTask) -> QueryResult:
+    description = describe(task.data, _describe_config(task.config), task.file_type)
+    words = _vocabulary(task.vocabulary)
+    bag = words.encode(description.descriptor, description.weights)
+    return QueryResult(bag.astype(np.float32).tobytes())
 
 
-def _query_bag(data: bytes, file_type: str, config: dict, vocabulary: bytes) -> bytes:
-    description = describe(data, _describe_config(config), file_type)
-    return _vocabulary(vocabulary).encode(description.descriptor, description.weights).tobytes()
-
-
-def query_bag(
-    data: bytes, file_type: str, config: dict, vocabulary: bytes, timeout_s: float
-) -> bytes:
-    """The bag (float32 bytes) of a query mesh given as bytes; nothing is stored."""
-    return _guarded(timeout_s, _query_bag, data, file_type, config, vocabulary)
-
-
-def _train(config: dict) -> bytes:
+@_run.register
+def _train(task: VocabularyTask) -> VocabularyResult:
     from vhks.synthetic import synthetic_vocabulary
 
-    words = synthetic_vocabulary(config=_describe_config(config))
+    words = synthetic_vocabulary(config=_describe_config(task.config))
     buffer = io.BytesIO()
     words.save(buffer)
-    return buffer.getvalue()
-
-
-def train_vocabulary(config: dict, timeout_s: float) -> bytes:
-    """Words for a collection's settings, trained on synthetic shapes (``.npz`` bytes)."""
-    return _guarded(timeout_s, _train, config)
+    return VocabularyResult(buffer.getvalue())
 
 
 def _describe_config(config: dict) -> DescribeConfig:

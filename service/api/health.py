@@ -8,6 +8,7 @@ from sqlalchemy import func, select, text
 
 from service.context import ServicesDep
 from service.db.models import Collection, Job
+from service.states import JobState
 
 router = APIRouter(tags=["health"])
 
@@ -47,7 +48,7 @@ def metrics(services: ServicesDep) -> Response:
     with services.sessions() as session:
         jobs = dict(session.execute(select(Job.state, func.count()).group_by(Job.state)).all())
         names = dict(session.execute(select(Collection.id, Collection.name)).all())
-    for state in ("queued", "running", "succeeded", "failed"):
+    for state in JobState:
         metrics.jobs.labels(state=state).set(jobs.get(state, 0))
     metrics.indexed.clear()  # collections deleted since the last scrape drop out
     for collection_id, size in services.indexes.sizes().items():

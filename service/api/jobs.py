@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Annotated, Literal
+from typing import Annotated
 
 from fastapi import APIRouter, Path, Query
 from pydantic import BaseModel
@@ -12,6 +12,7 @@ from service.context import ServicesDep
 from service.db.models import Collection, Job
 from service.errors import not_found
 from service.schemas import MAX_ID, ErrorBody, JobOut
+from service.states import JobState
 
 router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
 
@@ -37,7 +38,7 @@ def get_job(job_id: Annotated[int, Path(ge=1, le=MAX_ID)], services: ServicesDep
 @router.get("", response_model=JobList)
 def list_jobs(
     services: ServicesDep,
-    state: Literal["queued", "running", "succeeded", "failed"] | None = None,
+    state: JobState | None = None,
     limit: Annotated[int, Query(ge=1, le=1000)] = 100,
 ) -> JobList:
     """The newest jobs, optionally of one state."""

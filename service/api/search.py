@@ -15,19 +15,19 @@ from pydantic import ValidationError
 from sqlalchemy import func, select
 from starlette.datastructures import UploadFile
 
+from service.api.handlers import validation_problems
 from service.catalog import CollectionInfo
 from service.context import Services, ServicesDep
 from service.db.models import Shape
-from service.errors import ApiError, not_found
+from service.errors import ServiceError, not_found, not_indexed
 from service.index import BagIndex
-from service.ingest import mesh_format
-from service.jobs import QueryError
 from service.schemas import MAX_ID, MAX_K, ErrorBody, SearchHit, SearchRequest, SearchResponse
+from service.states import CollectionState, ShapeState
+from service.uploads import check_size, mesh_format
 
 router = APIRouter(prefix="/v1/collections/{name}", tags=["search"])
 DEFAULT_K = 10
 FILTER_KEY = re.compile(r"^[A-Za-z0-9_.-]{1,64}$")
-QUERY_FAILURE_STATUS = {"timeout": 504, "worker_died": 503, "internal_error": 503}
 
 OPENAPI_BODY = {
     "requestBody": {
@@ -87,7 +87,7 @@ async def search(
 def _form_request(form) -> tuple[SearchRequest, UploadFile]:
     upload = form.get("file")
     if not isinstance(upload, UploadFile):
-        raise ApiError(400, "bad_request", "a multipart search needs a 'file' field")
+        raise ServiceError("bad_request", "a multipart search needs a 'file' field")
     fields = {}
     if _text_field(form, "k"):
         fields["k"] = _text_field(form, "k")
@@ -95,14 +95,14 @@ def _form_request(form) -> tuple[SearchRequest, UploadFile]:
         try:
             fields["filter"] = json.loads(_text_field(form, "filter"))
         except json.JSONDecodeError:
-            raise ApiError(400, "bad_request", "filter must be a JSON object") from None
+            raise ServiceError("bad_request", "filter must be a JSON object") from None
     return _validated(fields), upload
 
 
 def _text_field(form, name: str) -> str | None:
     value = form.get(name)
     if value is not None and not isinstance(value, str):
-        raise ApiError(400, "bad_request", f"the form field {name!r} must be text, not a file")
+        raise ServiceError("bad_request", f"the form field {name!r} must be text, not a file")
     return value
 
 
@@ -110,13 +110,13 @@ def _json_request(raw: bytes) -> SearchRequest:
     try:
         fields = json.loads(raw or b"{}")
     except (json.JSONDecodeError, UnicodeDecodeError):
-        raise ApiError(400, "bad_request", "the body is not valid JSON") from None
+        raise ServiceError("bad_request", "the body is not valid JSON") from None
     if not isinstance(fields, dict):
-        raise ApiError(400, "bad_request", "the body must be a JSON object")
+        raise ServiceError("bad_request", "the body must be a JSON object")
     body = _validated(fields)
     if (body.shape_id is None) == (body.vector is None):
-        raise ApiError(
-            422, "validation_error", "give exactly one of 'shape_id', 'vector' or a 'file' upload"
+        raise ServiceError(
+            "validation_error", "give exactly one of 'shape_id', 'vector' or a 'file' upload"
         )
     return body
 
@@ -125,14 +125,9 @@ def _validated(fields: dict) -> SearchRequest:
     try:
         return SearchRequest.model_validate(fields)
     except ValidationError as exc:
-        problems = [
-            {"location": list(e["loc"]), "message": e["msg"], "type": e["type"]}
-            for e in exc.errors(include_url=False, include_context=False)
-        ]
-        summary = "; ".join(
-            f"{'.'.join(map(str, p['location']))}: {p['message']}" for p in problems
-        )
-        raise ApiError(422, "validation_error", summary, problems) from None
+        errors = exc.errors(include_url=False, include_context=False)
+        summary, problems = validation_problems(errors)
+        raise ServiceError("validation_error", summary, problems) from None
 
 
 def _search(
@@ -144,8 +139,8 @@ def _search(
 ) -> SearchResponse:
     timings: dict[str, float] = {}
     collection = services.catalog.get(name)
-    if collection.state != "ready":
-        raise ApiError(409, "collection_not_ready", f"collection {name!r} is {collection.state}")
+    if collection.state != CollectionState.READY:
+        raise ServiceError("collection_not_ready", f"collection {name!r} is {collection.state}")
     allowed = None
     if body.filter:
         with services.sessions() as session:
@@ -159,8 +154,7 @@ def _search(
     hits: list[SearchHit] = []
     if index is not None and (allowed is None or len(allowed) > 0):
         if bag.shape[0] != index.dim:
-            raise ApiError(
-                422,
+            raise ServiceError(
                 "validation_error",
                 f"the vector has {bag.shape[0]} values; this collection's bags have {index.dim}",
             )
@@ -179,27 +173,22 @@ def _query_bag(
     if query is not None:
         data, filename, explicit = query
         file_type = mesh_format(filename, explicit)
-        limit = services.settings.max_upload_bytes
-        if len(data) > limit:
-            raise ApiError(413, "payload_too_large", f"the file is over the cap of {limit} bytes")
+        check_size(len(data), services.settings.max_upload_bytes)
         if not data:
-            raise ApiError(422, "invalid_mesh", "the mesh file is empty")
+            raise ServiceError("invalid_mesh", "the mesh file is empty")
         if not services.waiting.acquire(blocking=False):
-            raise ApiError(503, "busy", "too many queries are being described; try again shortly")
+            raise ServiceError("busy", "too many queries are being described; try again shortly")
         try:
             return services.queue.query_bag(
                 data, file_type, collection.config, collection.vocabulary
             )
-        except QueryError as exc:
-            status = QUERY_FAILURE_STATUS.get(exc.code, 422)
-            raise ApiError(status, exc.code, str(exc)) from None
         finally:
             services.waiting.release()
     if body.shape_id is not None:
         return _stored_bag(services, collection, body.shape_id)
     vector = np.asarray(body.vector, dtype=np.float64)
     if not all(math.isfinite(v) for v in body.vector):
-        raise ApiError(422, "validation_error", "the vector holds non-finite values")
+        raise ServiceError("validation_error", "the vector holds non-finite values")
     return vector.astype(np.float32)
 
 
@@ -212,7 +201,7 @@ def _stored_bag(services: Services, collection: CollectionInfo, shape_id: int) -
         shape = session.get(Shape, shape_id)
         if shape is None or shape.collection_id != collection.id:
             raise not_found("shape", shape_id)
-    raise ApiError(409, "shape_not_indexed", f"shape {shape_id} is {shape.state}")
+    raise not_indexed(shape_id, shape.state)
 
 
 def _filtered_ids(
@@ -220,13 +209,15 @@ def _filtered_ids(
 ) -> np.ndarray | None:
     if not conditions:
         return None
-    query = select(Shape.id).where(Shape.collection_id == collection.id, Shape.state == "indexed")
+    query = select(Shape.id).where(
+        Shape.collection_id == collection.id, Shape.state == ShapeState.INDEXED
+    )
     for key, value in conditions.items():
         if not FILTER_KEY.match(key):
-            raise ApiError(422, "validation_error", f"filter key {key!r} is not a plain name")
+            raise ServiceError("validation_error", f"filter key {key!r} is not a plain name")
         extracted = func.json_extract(Shape.metadata_, f'$."{key}"')
         if isinstance(value, int) and not isinstance(value, bool) and abs(value) > MAX_ID:
-            raise ApiError(422, "validation_error", f"filter value of {key!r} is out of range")
+            raise ServiceError("validation_error", f"filter value of {key!r} is out of range")
         if value is None:
             query = query.where(extracted.is_(None))
         elif isinstance(value, bool):

@@ -5,29 +5,22 @@ from __future__ import annotations
 import base64
 import binascii
 from pathlib import PurePosixPath
-from typing import Annotated, Literal
+from typing import Annotated
 from urllib.parse import quote
 
 import numpy as np
 from fastapi import APIRouter, File, Form, Query, Response, UploadFile
 from fastapi import Path as FastApiPath
 from fastapi.responses import JSONResponse
-from sqlalchemy import select, update
+from sqlalchemy import select
 
-from service.archives import ArchiveError, ArchiveLimits, read_archive
+from service.api.handlers import error_response
+from service.archives import ArchiveLimits, read_archive
 from service.context import Services, ServicesDep, WriteAccess
-from service.db.models import Feature, Job, Picture, Shape, utcnow
-from service.db.session import transaction
-from service.errors import ApiError, error_response, not_found
-from service.ingest import (
-    Accepted,
-    accept_mesh,
-    find_collection,
-    latest_job,
-    mesh_format,
-    parse_metadata,
-    validate_mesh,
-)
+from service.db.models import Feature, Picture, Shape
+from service.errors import ServiceError, job_failure_status, not_indexed
+from service.lifecycle import Accepted
+from service.queries import find_collection, find_shape, latest_job
 from service.schemas import (
     MAX_ID,
     ArchiveAccepted,
@@ -41,6 +34,8 @@ from service.schemas import (
     ShapeOut,
     ShapePage,
 )
+from service.states import JobState, ShapeState
+from service.uploads import check_size, parse_metadata, read_upload
 
 router = APIRouter(prefix="/v1/collections/{name}", tags=["shapes"])
 ERRORS = {code: {"model": ErrorBody} for code in (400, 401, 404, 409, 413, 415, 422)}
@@ -54,8 +49,6 @@ MEDIA_TYPES = {
 }
 IMMUTABLE = {"Cache-Control": "public, max-age=86400"}
 """A shape's pictures never change (a shape is immutable)."""
-JOB_FAILURE_STATUS = {"internal_error": 503}
-"""HTTP status of a waited-for upload whose job failed, by error code (default 422)."""
 
 
 def _accepted_body(accepted: Accepted, collection: str) -> dict:
@@ -96,13 +89,10 @@ def upload_shape(
     """
     with services.sessions() as session:
         find_collection(session, name)
-    file_type = mesh_format(file.filename, format)
-    data = file.file.read(services.settings.max_upload_bytes + 1)
-    validate_mesh(data, file_type, services.settings.max_upload_bytes)
-    shape_name = PurePosixPath(file.filename or f"upload.{file_type}").name
-    accepted = accept_mesh(
-        services, name, data, shape_name, file_type, external_id, parse_metadata(metadata)
-    )
+    limit = services.settings.max_upload_bytes
+    data = file.file.read(limit + 1)
+    upload = read_upload(data, file.filename, format, limit, external_id, parse_metadata(metadata))
+    accepted = services.lifecycle.accept(name, upload)
     if wait and accepted.outcome != "existing" and accepted.job is not None:
         # a bounded number of request threads may block; beyond, answer 202 at once
         if services.waiting.acquire(blocking=False):
@@ -124,11 +114,11 @@ def _wait_limit(services: Services) -> float:
 def _waited(accepted: Accepted, collection: str) -> JSONResponse:
     body = _accepted_body(accepted, collection)
     job = accepted.job
-    if job is not None and job.state == "failed":
+    if job is not None and job.state == JobState.FAILED:
         error = job.error or {"code": "job_failed", "message": "the job failed"}
-        status = JOB_FAILURE_STATUS.get(error.get("code"), 422)
-        return error_response(status, error.get("code", "job_failed"), error["message"], body)
-    status = 201 if accepted.shape.state == "indexed" else 202
+        code = error.get("code", "job_failed")
+        return error_response(job_failure_status(code), code, error["message"], body)
+    status = 201 if accepted.shape.state == ShapeState.INDEXED else 202
     headers = {"Location": f"/v1/jobs/{job.id}"} if job is not None else None
     return JSONResponse(body, status_code=status, headers=headers)
 
@@ -154,32 +144,19 @@ def upload_archive(
     with services.sessions() as session:
         find_collection(session, name)
     data = file.file.read(settings.max_archive_bytes + 1)
-    if len(data) > settings.max_archive_bytes:
-        raise ApiError(
-            413, "payload_too_large", f"the archive is over the cap of {settings.max_archive_bytes}"
-        )
+    check_size(len(data), settings.max_archive_bytes, "the archive")
     limits = ArchiveLimits(settings.max_archive_entries, settings.max_archive_uncompressed_bytes)
-    try:
-        content = read_archive(data, limits)
-    except ArchiveError as exc:
-        raise ApiError(exc.status, exc.code, exc.message) from None
+    content = read_archive(data, limits)
     items, rejected = [], []
     for path, payload in sorted(content.files.items()):
         row = content.manifest.get(path) or content.manifest.get(PurePosixPath(path).name) or {}
+        metadata = {k: v for k, v in row.items() if k != "external_id"}
         try:
-            file_type = mesh_format(path, None)
-            validate_mesh(payload, file_type, settings.max_upload_bytes)
-            metadata = {k: v for k, v in row.items() if k != "external_id"}
-            accepted = accept_mesh(
-                services,
-                name,
-                payload,
-                PurePosixPath(path).name,
-                file_type,
-                row.get("external_id"),
-                metadata,
+            upload = read_upload(
+                payload, path, None, settings.max_upload_bytes, row.get("external_id"), metadata
             )
-        except ApiError as exc:
+            accepted = services.lifecycle.accept(name, upload)
+        except ServiceError as exc:
             detail = ErrorDetail(code=exc.code, message=exc.message, details=exc.details)
             rejected.append(ArchiveRejected(file=path, error=detail))
             continue
@@ -193,14 +170,13 @@ def upload_archive(
             )
         )
     if not items and rejected:
-        raise ApiError(
-            422,
+        raise ServiceError(
             "no_valid_mesh",
             "the archive holds no mesh that could be accepted",
             [r.model_dump() for r in rejected],
         )
     if not items:
-        raise ApiError(422, "empty_archive", "the archive holds no files")
+        raise ServiceError("empty_archive", "the archive holds no files")
     reply = ArchiveAccepted(items=items, rejected=rejected)
     return JSONResponse(reply.model_dump(mode="json"), status_code=202)
 
@@ -213,7 +189,7 @@ def _decode_cursor(cursor: str | None) -> int:
     except (ValueError, binascii.Error, UnicodeDecodeError):
         after = -1
     if not 0 <= after <= MAX_ID:
-        raise ApiError(400, "invalid_cursor", "the cursor is not one this API returned")
+        raise ServiceError("invalid_cursor", "the cursor is not one this API returned")
     return after
 
 
@@ -227,7 +203,7 @@ def list_shapes(
     services: ServicesDep,
     limit: Annotated[int, Query(ge=1, le=1000)] = 100,
     cursor: str | None = None,
-    state: Literal["pending", "indexed", "failed"] | None = None,
+    state: ShapeState | None = None,
 ) -> ShapePage:
     """Shapes in upload order, a page at a time (pass ``next_cursor`` back as ``cursor``)."""
     after = _decode_cursor(cursor)
@@ -255,11 +231,7 @@ def _attachment(filename: str) -> str:
 
 def _find_shape(services: Services, name: str, shape_id: int) -> Shape:
     with services.sessions() as session:
-        collection = find_collection(session, name)
-        shape = session.get(Shape, shape_id)
-        if shape is None or shape.collection_id != collection.id:
-            raise not_found("shape", shape_id)
-        return shape
+        return find_shape(session, name, shape_id)
 
 
 @router.get("/shapes/{shape_id}", response_model=ShapeOut, responses=ERRORS)
@@ -286,7 +258,7 @@ def get_shape_features(name: str, shape_id: ShapeId, services: ServicesDep) -> F
     with services.sessions() as session:
         feature = session.get(Feature, shape.id)
     if feature is None:
-        raise ApiError(409, "shape_not_indexed", f"shape {shape_id} is {shape.state}")
+        raise not_indexed(shape_id, shape.state)
     return FeaturesOut(
         shape_id=shape.id,
         dim=feature.dim,
@@ -301,7 +273,7 @@ def _picture(services: Services, name: str, shape_id: int) -> Picture:
     with services.sessions() as session:
         picture = session.get(Picture, shape.id)
     if picture is None:
-        raise ApiError(409, "shape_not_indexed", f"shape {shape_id} is {shape.state}")
+        raise not_indexed(shape_id, shape.state)
     return picture
 
 
@@ -332,31 +304,5 @@ def delete_shape(
     name: str, shape_id: ShapeId, services: ServicesDep, _auth: None = WriteAccess
 ) -> Response:
     """Delete a shape; it leaves the search index at once."""
-    shape = _find_shape(services, name, shape_id)
-    # uploads: a concurrent upload of the same bytes must not lose the file;
-    # changes: a job finishing meanwhile must not put the bag back into the index
-    with services.uploads, services.indexes.changes:
-        _delete_shape(services, shape)
+    services.lifecycle.delete_shape(name, shape_id)
     return Response(status_code=204)
-
-
-def _delete_shape(services: Services, shape: Shape) -> None:
-    with transaction(services.sessions) as session:
-        row = session.get(Shape, shape.id)
-        if row is None:  # deleted by a concurrent request
-            raise not_found("shape", shape.id)
-        session.execute(
-            update(Job)
-            .where(Job.shape_id == shape.id, Job.state.in_(("queued", "running")))
-            .values(
-                state="failed",
-                finished_at=utcnow(),
-                error={"code": "deleted", "message": "the shape was deleted"},
-            )
-        )
-        session.delete(row)
-        session.flush()
-        shared = session.scalars(select(Shape.id).where(Shape.sha256 == shape.sha256)).first()
-    services.indexes.remove(shape.collection_id, [shape.id])
-    if shared is None:
-        services.blobs.delete(shape.sha256)

@@ -22,6 +22,8 @@ from sqlalchemy import (
 )
 from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column, relationship
 
+from service.states import CollectionState, JobKind, JobState, ShapeState
+
 
 def utcnow() -> datetime:
     """Timezone-aware current time (stored as UTC)."""
@@ -42,7 +44,7 @@ class Collection(Base):
     config: Mapped[dict] = mapped_column(JSON)
     vocabulary: Mapped[bytes | None] = mapped_column(LargeBinary)
     vocabulary_info: Mapped[dict | None] = mapped_column(JSON)
-    state: Mapped[str] = mapped_column(String(16), default="ready")
+    state: Mapped[str] = mapped_column(String(16), default=CollectionState.READY)
     created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
 
     shapes: Mapped[list[Shape]] = relationship(
@@ -70,7 +72,7 @@ class Shape(Base):
     format: Mapped[str] = mapped_column(String(8))
     size_bytes: Mapped[int] = mapped_column(Integer)
     metadata_: Mapped[dict] = mapped_column("metadata", JSON, default=dict)
-    state: Mapped[str] = mapped_column(String(16), default="pending")
+    state: Mapped[str] = mapped_column(String(16), default=ShapeState.PENDING)
     error: Mapped[str | None] = mapped_column(Text)
     geometry: Mapped[dict | None] = mapped_column(JSON)
     description: Mapped[dict | None] = mapped_column(JSON)
@@ -121,14 +123,14 @@ class Job(Base):
     __table_args__ = (Index("ix_jobs_state_id", "state", "id"),)
 
     id: Mapped[int] = mapped_column(Integer, primary_key=True)
-    kind: Mapped[str] = mapped_column(String(16), default="ingest")
+    kind: Mapped[str] = mapped_column(String(16), default=JobKind.INGEST)
     collection_id: Mapped[int] = mapped_column(
         ForeignKey("collections.id", ondelete="CASCADE"), index=True
     )
     shape_id: Mapped[int | None] = mapped_column(
         ForeignKey("shapes.id", ondelete="SET NULL"), index=True
     )
-    state: Mapped[str] = mapped_column(String(16), default="queued")
+    state: Mapped[str] = mapped_column(String(16), default=JobState.QUEUED)
     attempts: Mapped[int] = mapped_column(Integer, default=0)
     error: Mapped[dict | None] = mapped_column(JSON)
     seconds: Mapped[float | None] = mapped_column(Float)

@@ -1,0 +1,468 @@
+"""The lifecycle of collections, shapes and jobs: every write, and the locks that keep them whole.
+
+Routes and the dispatcher change stored state only through :class:`Lifecycle`.
+Two locks, always taken in this order, make its writes safe against each other:
+
+``uploads``
+    Serializes "look for these bytes, then insert them" (an upload is idempotent
+    by content) with the deletes that may remove a mesh file two shapes share.
+``indexes.changes``
+    Held across "commit a change of indexed shapes, then apply it to the
+    in-memory index", so a delete and a finishing job cannot interleave and
+    leave a deleted shape searchable.
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from typing import Literal
+
+from sqlalchemy import select, update
+from sqlalchemy.exc import IntegrityError
+from sqlalchemy.orm import Session, sessionmaker
+
+from service.blobs import BlobStore, sha256_hex
+from service.catalog import Catalog
+from service.config import CollectionConfig
+from service.db.models import Collection, Feature, Job, Picture, Shape, utcnow
+from service.db.session import transaction
+from service.errors import ServiceError, not_found
+from service.index import IndexRegistry, ShapeCard
+from service.queries import find_collection, latest_job, shape_counts
+from service.states import CollectionState, JobKind, JobState, ShapeState
+from service.tasks import IngestResult, IngestTask, Task, VocabularyResult, VocabularyTask
+from service.uploads import Upload
+from service.vocabularies import install_default_vocabulary, install_vocabulary
+
+logger = logging.getLogger(__name__)
+
+Outcome = Literal["created", "existing", "requeued"]
+DELETED = {"code": "deleted", "message": "the shape was deleted"}
+"""The error of a job whose shape was deleted before it finished."""
+
+
+@dataclass
+class Accepted:
+    """An accepted upload: the shape, its latest job and what happened."""
+
+    shape: Shape
+    job: Job | None
+    outcome: Outcome
+
+
+@dataclass
+class CreatedCollection:
+    """A new collection and its shape counts by state."""
+
+    collection: Collection
+    counts: dict[str, int]
+
+
+@dataclass(frozen=True)
+class ClaimedJob:
+    """A job moved to ``running``, with the task a worker runs for it."""
+
+    job_id: int
+    kind: JobKind
+    collection_id: int
+    attempts: int
+    task: Task
+
+
+class Lifecycle:
+    """Creates and deletes collections, accepts and deletes shapes, records job outcomes.
+
+    Parameters
+    ----------
+    sessions : sessionmaker
+        Database sessions.
+    blobs : BlobStore
+        Stored mesh files.
+    indexes : IndexRegistry
+        Search indexes, kept equal to the indexed shapes.
+    catalog : Catalog
+        Cached collections, invalidated on every change of one.
+    """
+
+    def __init__(
+        self,
+        sessions: sessionmaker[Session],
+        blobs: BlobStore,
+        indexes: IndexRegistry,
+        catalog: Catalog,
+    ) -> None:
+        self._sessions = sessions
+        self._blobs = blobs
+        self._indexes = indexes
+        self._catalog = catalog
+        self._uploads = threading.Lock()
+        self.on_queued: Callable[[], None] = lambda: None
+        """Called after a commit that queued jobs (the dispatcher sets it to its wake-up)."""
+
+    # -- collections ----------------------------------------------------------
+
+    def create_collection(self, name: str, config: CollectionConfig) -> CreatedCollection:
+        """Create a collection: ready at once with the default words, else preparing.
+
+        Raises
+        ------
+        ServiceError
+            ``collection_exists``.
+        """
+        exists = ServiceError("collection_exists", f"collection {name!r} exists")
+        try:
+            with transaction(self._sessions) as session:
+                if session.scalars(select(Collection.id).where(Collection.name == name)).first():
+                    raise exists
+                collection = Collection(
+                    name=name, config=config.model_dump(), state=CollectionState.PREPARING
+                )
+                session.add(collection)
+                session.flush()
+                if config.vocabulary == "default":
+                    install_default_vocabulary(collection)
+                else:
+                    session.add(
+                        Job(
+                            kind=JobKind.VOCABULARY,
+                            collection_id=collection.id,
+                            state=JobState.QUEUED,
+                        )
+                    )
+                counts = shape_counts(session, [collection.id])[collection.id]
+        except IntegrityError:  # created by a concurrent request
+            raise exists from None
+        self._catalog.invalidate()
+        self.on_queued()
+        return CreatedCollection(collection, counts)
+
+    def install_missing_vocabularies(self) -> None:
+        """Give collections created by a migration (``default``) the shipped words."""
+        with transaction(self._sessions) as session:
+            for collection in session.scalars(
+                select(Collection).where(Collection.vocabulary.is_(None))
+            ):
+                if collection.config.get("vocabulary") == "default":
+                    install_default_vocabulary(collection)
+        self._catalog.invalidate()
+
+    def delete_collection(self, name: str) -> None:
+        """Delete a collection with its shapes, features, jobs and unshared mesh files.
+
+        Raises
+        ------
+        ServiceError
+            ``collection_not_found``.
+        """
+        with self._uploads, self._indexes.changes:
+            with transaction(self._sessions) as session:
+                collection = find_collection(session, name)
+                digests = set(
+                    session.scalars(
+                        select(Shape.sha256).where(Shape.collection_id == collection.id)
+                    )
+                )
+                collection_id = collection.id
+                session.delete(collection)
+                session.flush()
+                shared = set(session.scalars(select(Shape.sha256).where(Shape.sha256.in_(digests))))
+            self._catalog.invalidate()
+            self._indexes.drop(collection_id)
+            for digest in digests - shared:
+                self._blobs.delete(digest)
+
+    # -- shapes -----------------------------------------------------------------
+
+    def accept(self, collection_name: str, upload: Upload) -> Accepted:
+        """Store a validated upload and queue its job, unless the collection has the bytes.
+
+        Identical bytes already in the collection give back the existing shape
+        (its failed job, if any, is queued again). The file is written before
+        the database commit, so a recorded shape always has its file.
+
+        Raises
+        ------
+        ServiceError
+            ``collection_not_found``, ``collection_failed`` or ``external_id_exists``.
+        """
+        with self._uploads, transaction(self._sessions) as session:
+            collection = find_collection(session, collection_name)
+            if collection.state == CollectionState.FAILED:
+                raise ServiceError(
+                    "collection_failed", f"collection {collection_name!r} has no vocabulary"
+                )
+            digest = sha256_hex(upload.data)
+            existing = session.scalars(
+                select(Shape).where(Shape.collection_id == collection.id, Shape.sha256 == digest)
+            ).first()
+            if existing is not None:
+                accepted = _existing(session, existing)
+            else:
+                if upload.external_id is not None:
+                    _check_external_id(session, collection, upload.external_id)
+                self._blobs.put(upload.data)
+                accepted = _insert(session, collection, digest, upload)
+        if accepted.outcome != "existing":
+            self.on_queued()
+        return accepted
+
+    def delete_shape(self, collection_name: str, shape_id: int) -> None:
+        """Delete a shape; it leaves the index at once and its jobs fail as ``deleted``.
+
+        Raises
+        ------
+        ServiceError
+            ``collection_not_found`` or ``shape_not_found``.
+        """
+        with self._uploads, self._indexes.changes:
+            with transaction(self._sessions) as session:
+                collection = find_collection(session, collection_name)
+                shape = session.get(Shape, shape_id)
+                if shape is None or shape.collection_id != collection.id:
+                    raise not_found("shape", shape_id)
+                session.execute(
+                    update(Job)
+                    .where(
+                        Job.shape_id == shape.id,
+                        Job.state.in_((JobState.QUEUED, JobState.RUNNING)),
+                    )
+                    .values(state=JobState.FAILED, finished_at=utcnow(), error=DELETED)
+                )
+                digest, collection_id = shape.sha256, shape.collection_id
+                session.delete(shape)
+                session.flush()
+                shared = session.scalars(select(Shape.id).where(Shape.sha256 == digest)).first()
+            self._indexes.remove(collection_id, [shape_id])
+            if shared is None:
+                self._blobs.delete(digest)
+
+    # -- jobs ---------------------------------------------------------------------
+
+    def requeue_running(self) -> int:
+        """Put jobs a crash left ``running`` back in the queue; returns how many."""
+        with transaction(self._sessions) as session:
+            return session.execute(
+                update(Job)
+                .where(Job.state == JobState.RUNNING)
+                .values(state=JobState.QUEUED, started_at=None)
+            ).rowcount
+
+    def claim(
+        self, limit: int, running: list[int], timeouts: Mapping[JobKind, float]
+    ) -> list[ClaimedJob]:
+        """Move up to ``limit`` queued jobs to ``running`` and build their tasks.
+
+        Uploads wait while their collection is preparing; a job whose shape is
+        gone fails as ``deleted``.
+        """
+        claimed: list[ClaimedJob] = []
+        with transaction(self._sessions) as session:
+            jobs = session.scalars(
+                select(Job)
+                .join(Collection, Collection.id == Job.collection_id)
+                .where(Job.state == JobState.QUEUED, Job.id.not_in(running))
+                .where(
+                    (Job.kind == JobKind.VOCABULARY) | (Collection.state == CollectionState.READY)
+                )
+                .order_by(Job.id)
+                .limit(limit)
+            ).all()
+            for job in jobs:
+                kind = JobKind(job.kind)
+                task = self._task(session, job, kind, timeouts[kind])
+                if task is None:
+                    _finish(job, JobState.FAILED, DELETED)
+                    continue
+                job.state, job.attempts, job.started_at = (
+                    JobState.RUNNING,
+                    job.attempts + 1,
+                    utcnow(),
+                )
+                claimed.append(ClaimedJob(job.id, kind, job.collection_id, job.attempts, task))
+        return claimed
+
+    def _task(self, session: Session, job: Job, kind: JobKind, timeout_s: float) -> Task | None:
+        collection = session.get(Collection, job.collection_id)
+        if kind == JobKind.VOCABULARY:
+            return VocabularyTask(collection.config, timeout_s)
+        shape = session.get(Shape, job.shape_id) if job.shape_id is not None else None
+        if shape is None:
+            return None
+        return IngestTask(
+            mesh_path=str(self._blobs.path(shape.sha256)),
+            file_type=shape.format,
+            config=collection.config,
+            vocabulary=collection.vocabulary,
+            sample_size=collection.config["sample_size"],
+            timeout_s=timeout_s,
+        )
+
+    def requeue(self, job_id: int) -> None:
+        """Put a running job back in the queue (its worker died or it was interrupted)."""
+        with transaction(self._sessions) as session:
+            job = session.get(Job, job_id)
+            if job is not None and job.state == JobState.RUNNING:
+                job.state, job.started_at = JobState.QUEUED, None
+        self.on_queued()
+
+    def record_ingest(self, job_id: int, result: IngestResult) -> JobState | None:
+        """Store a shape's bag, sample and pictures, mark it indexed and add it to the index.
+
+        Returns
+        -------
+        JobState or None
+            How the job ended; None when it had already ended (deleted meanwhile).
+        """
+        with self._indexes.changes:
+            with transaction(self._sessions) as session:
+                job = session.get(Job, job_id)
+                if job is None or job.state != JobState.RUNNING:
+                    return None
+                # NULL once the shape is deleted
+                shape = session.get(Shape, job.shape_id) if job.shape_id is not None else None
+                if shape is None:
+                    _finish(job, JobState.FAILED, DELETED)
+                    return JobState.FAILED
+                _store_result(session, shape, result)
+                _finish(job, JobState.SUCCEEDED, None)
+                job.seconds = result.seconds
+                card = ShapeCard(shape.name, shape.external_id, shape.metadata_ or {})
+                collection_id, shape_id = shape.collection_id, shape.id
+            bag = result.bag_array()
+            self._indexes.add(collection_id, shape_id, bag, card)
+        return JobState.SUCCEEDED
+
+    def record_vocabulary(self, job_id: int, result: VocabularyResult) -> JobState | None:
+        """Store a collection's trained words and mark it ready (its uploads can run)."""
+        with transaction(self._sessions) as session:
+            job = session.get(Job, job_id)
+            collection = session.get(Collection, job.collection_id) if job is not None else None
+            if collection is None or job.state != JobState.RUNNING:
+                return None
+            install_vocabulary(collection, result.vocabulary, "synthetic")
+            _finish(job, JobState.SUCCEEDED, None)
+        self._catalog.invalidate()
+        self.on_queued()
+        return JobState.SUCCEEDED
+
+    def record_failure(self, job_id: int, code: str, message: str) -> JobState | None:
+        """Mark a running job failed with an error code; its shape or collection fails too.
+
+        A collection whose words could not be trained fails, and so do the
+        uploads waiting for it (they could never run).
+        """
+        with transaction(self._sessions) as session:
+            job = session.get(Job, job_id)
+            if job is None or job.state != JobState.RUNNING:
+                return None
+            _finish(job, JobState.FAILED, {"code": code, "message": message})
+            if job.kind == JobKind.VOCABULARY:
+                _fail_collection(session, job.collection_id, message)
+            elif job.shape_id is not None:
+                shape = session.get(Shape, job.shape_id)
+                if shape is not None:
+                    shape.state, shape.error = ShapeState.FAILED, message
+            vocabulary = job.kind == JobKind.VOCABULARY
+        if vocabulary:
+            self._catalog.invalidate()
+        return JobState.FAILED
+
+
+def _insert(session: Session, collection: Collection, digest: str, upload: Upload) -> Accepted:
+    shape = Shape(
+        collection_id=collection.id,
+        sha256=digest,
+        name=upload.name,
+        external_id=upload.external_id,
+        format=upload.file_type,
+        size_bytes=len(upload.data),
+        metadata_=upload.metadata,
+        state=ShapeState.PENDING,
+    )
+    session.add(shape)
+    session.flush()
+    return Accepted(shape, _queue_ingest(session, shape), "created")
+
+
+def _queue_ingest(session: Session, shape: Shape) -> Job:
+    job = Job(
+        kind=JobKind.INGEST,
+        collection_id=shape.collection_id,
+        shape_id=shape.id,
+        state=JobState.QUEUED,
+    )
+    session.add(job)
+    session.flush()
+    return job
+
+
+def _existing(session: Session, shape: Shape) -> Accepted:
+    if shape.state != ShapeState.FAILED:
+        return Accepted(shape, latest_job(session, shape.id), "existing")
+    shape.state, shape.error = ShapeState.PENDING, None
+    return Accepted(shape, _queue_ingest(session, shape), "requeued")
+
+
+def _check_external_id(session: Session, collection: Collection, external_id: str) -> None:
+    clash = session.scalars(
+        select(Shape.id).where(
+            Shape.collection_id == collection.id, Shape.external_id == external_id
+        )
+    ).first()
+    if clash is not None:
+        raise ServiceError(
+            "external_id_exists",
+            f"shape {clash} of collection {collection.name!r} has external_id {external_id!r}",
+            {"shape_id": clash},
+        )
+
+
+def _store_result(session: Session, shape: Shape, result: IngestResult) -> None:
+    session.merge(
+        Feature(
+            shape_id=shape.id,
+            collection_id=shape.collection_id,
+            bag=result.bag,
+            dim=result.dim,
+            sample_descriptors=result.sample_descriptors,
+            sample_weights=result.sample_weights,
+            sample_size=result.sample_size,
+            descriptor_dim=result.descriptor_dim,
+        )
+    )
+    session.merge(
+        Picture(shape_id=shape.id, thumbnail=result.thumbnail, view_mesh=result.view_mesh)
+    )
+    shape.state, shape.error, shape.indexed_at = ShapeState.INDEXED, None, utcnow()
+    shape.geometry, shape.description = result.geometry, result.description
+
+
+def _fail_collection(session: Session, collection_id: int, reason: str) -> None:
+    collection = session.get(Collection, collection_id)
+    if collection is None:
+        return
+    collection.state = CollectionState.FAILED
+    error = {
+        "code": "collection_failed",
+        "message": f"the collection's vocabulary could not be trained: {reason}",
+    }
+    waiting = session.scalars(
+        select(Job).where(Job.collection_id == collection_id, Job.state == JobState.QUEUED)
+    )
+    for job in waiting:
+        _finish(job, JobState.FAILED, error)
+        shape = session.get(Shape, job.shape_id) if job.shape_id is not None else None
+        if shape is not None:
+            shape.state, shape.error = ShapeState.FAILED, error["message"]
+
+
+def _finish(job: Job, state: JobState, error: dict | None) -> None:
+    job.state, job.error, job.finished_at = state, error, utcnow()
+    if job.started_at is not None and job.seconds is None:
+        started = job.started_at
+        if started.tzinfo is None:  # SQLite hands back naive UTC
+            started = started.replace(tzinfo=job.finished_at.tzinfo)
+        job.seconds = (job.finished_at - started).total_seconds()

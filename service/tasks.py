@@ -1,0 +1,154 @@
+"""What goes to a worker and what comes back: the job contract, as picklable dataclasses.
+
+The dispatcher (:mod:`service.jobs`) builds a task from the database, an
+:class:`~service.executor.Executor` runs :func:`service.worker.run` on it in
+another process, and the result comes back whole or as a
+:class:`~service.worker.JobError`. Nothing here touches the database.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class IngestTask:
+    """Describe a stored mesh and encode its bag.
+
+    Parameters
+    ----------
+    mesh_path : str
+        The stored mesh file.
+    file_type : str
+        Its format (``off``, ``obj``, ``ply``, ``stl``, ``glb``).
+    config : dict
+        The collection's settings (:class:`service.config.CollectionConfig` as a dict).
+    vocabulary : bytes
+        The collection's words as ``.npz`` bytes.
+    sample_size : int
+        Descriptors kept for re-encoding.
+    timeout_s : float
+        Wall-clock limit in seconds.
+    """
+
+    mesh_path: str
+    file_type: str
+    config: dict
+    vocabulary: bytes
+    sample_size: int
+    timeout_s: float
+
+
+@dataclass(frozen=True)
+class IngestResult:
+    """What an ingest task computed.
+
+    Parameters
+    ----------
+    bag : bytes
+        The bag, float32, ``dim`` values summing to 1.
+    dim : int
+        Bag length V.
+    sample_descriptors : bytes
+        float32, ``sample_size`` × ``descriptor_dim`` descriptors kept for re-encoding.
+    sample_weights : bytes
+        float32, ``sample_size`` volume weights.
+    sample_size : int
+        Rows of the sample.
+    descriptor_dim : int
+        Descriptor length D.
+    thumbnail : bytes
+        PNG picture.
+    view_mesh : bytes
+        The boundary as a binary PLY coloured by its first three VHKS values.
+    geometry : dict
+        JSON-ready mesh figures (counts, bounding box, area, closedness).
+    description : dict
+        JSON-ready summary of the description (:meth:`vhks.Description.summary`
+        plus ``seconds``).
+    """
+
+    bag: bytes
+    dim: int
+    sample_descriptors: bytes
+    sample_weights: bytes
+    sample_size: int
+    descriptor_dim: int
+    thumbnail: bytes
+    view_mesh: bytes
+    geometry: dict
+    description: dict
+
+    @property
+    def seconds(self) -> float:
+        """Wall-clock time of the description, bytes to bag."""
+        return float(self.description["seconds"])
+
+    def bag_array(self) -> np.ndarray:
+        """The bag as an array, shape (V,), float32."""
+        return np.frombuffer(self.bag, dtype=np.float32)
+
+
+@dataclass(frozen=True)
+class VocabularyTask:
+    """Train the words of a collection on synthetic shapes described with its settings.
+
+    Parameters
+    ----------
+    config : dict
+        The collection's settings.
+    timeout_s : float
+        Wall-clock limit in seconds.
+    """
+
+    config: dict
+    timeout_s: float
+
+
+@dataclass(frozen=True)
+class VocabularyResult:
+    """The trained words as ``.npz`` bytes."""
+
+    vocabulary: bytes
+
+
+@dataclass(frozen=True)
+class QueryTask:
+    """Describe a query mesh given as bytes and encode its bag; nothing is stored.
+
+    Parameters
+    ----------
+    data : bytes
+        The mesh file.
+    file_type : str
+        Its format.
+    config : dict
+        The collection's settings.
+    vocabulary : bytes
+        The collection's words as ``.npz`` bytes.
+    timeout_s : float
+        Wall-clock limit in seconds.
+    """
+
+    data: bytes
+    file_type: str
+    config: dict
+    vocabulary: bytes
+    timeout_s: float
+
+
+@dataclass(frozen=True)
+class QueryResult:
+    """The query's bag: float32 bytes, V values."""
+
+    bag: bytes
+
+    def bag_array(self) -> np.ndarray:
+        """The bag as an array, shape (V,), float32."""
+        return np.frombuffer(self.bag, dtype=np.float32)
+
+
+Task = IngestTask | VocabularyTask | QueryTask
+"""Anything a worker runs."""

@@ -1,0 +1,106 @@
+"""Reading an upload before anything is stored: its format, its mesh, its metadata."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import PurePosixPath
+
+from service.errors import ServiceError
+from vhks.errors import MeshError
+from vhks.mesh import SUPPORTED_FORMATS, MeshLimits, load_mesh_bytes, normalize_format
+
+
+@dataclass(frozen=True)
+class Upload:
+    """A mesh file that passed validation, with what the client said about it.
+
+    Parameters
+    ----------
+    data : bytes
+        The file.
+    name : str
+        Its file name (no folders).
+    file_type : str
+        Its format.
+    external_id : str or None
+        The client's key for it.
+    metadata : dict
+        JSON object stored with the shape.
+    """
+
+    data: bytes
+    name: str
+    file_type: str
+    external_id: str | None = None
+    metadata: dict = field(default_factory=dict)
+
+
+def read_upload(
+    data: bytes,
+    filename: str | None,
+    explicit_format: str | None,
+    max_bytes: int,
+    external_id: str | None = None,
+    metadata: dict | None = None,
+) -> Upload:
+    """Check an uploaded file as the worker will read it.
+
+    Raises
+    ------
+    ServiceError
+        ``unsupported_format``, ``payload_too_large`` or ``invalid_mesh``.
+    """
+    file_type = mesh_format(filename, explicit_format)
+    validate_mesh(data, file_type, max_bytes)
+    name = PurePosixPath(filename or f"upload.{file_type}").name
+    return Upload(data, name, file_type, external_id, metadata or {})
+
+
+def mesh_format(filename: str | None, explicit: str | None) -> str:
+    """The format of an upload from ``format`` or the file name's extension."""
+    candidate = explicit or PurePosixPath(filename or "").suffix
+    if not candidate:
+        raise ServiceError(
+            "unsupported_format",
+            "the file name has no extension; give the 'format' field "
+            f"({', '.join(SUPPORTED_FORMATS)})",
+        )
+    try:
+        return normalize_format(candidate)
+    except MeshError as exc:
+        raise ServiceError(
+            "unsupported_format", str(exc), {"supported": SUPPORTED_FORMATS}
+        ) from None
+
+
+def check_size(size: int, max_bytes: int, what: str = "the file") -> None:
+    """``payload_too_large`` for a body over its cap."""
+    if size > max_bytes:
+        raise ServiceError("payload_too_large", f"{what} is {size} bytes; the cap is {max_bytes}")
+
+
+def validate_mesh(data: bytes, file_type: str, max_bytes: int) -> None:
+    """Parse the bytes as the worker will: over the cap or not a mesh is an error."""
+    check_size(len(data), max_bytes)
+    try:
+        load_mesh_bytes(data, file_type, MeshLimits(max_bytes=max_bytes))
+    except MeshError as exc:
+        raise ServiceError("invalid_mesh", str(exc)) from None
+
+
+def parse_metadata(text: str | None) -> dict:
+    """The ``metadata`` form field: a JSON object (``invalid_metadata`` otherwise)."""
+    if text is None or text.strip() == "":
+        return {}
+    try:
+        value = json.loads(text, parse_constant=_reject_constant)
+    except (json.JSONDecodeError, ValueError) as exc:
+        raise ServiceError("invalid_metadata", f"metadata is not valid JSON: {exc}") from None
+    if not isinstance(value, dict):
+        raise ServiceError("invalid_metadata", "metadata must be a JSON object")
+    return value
+
+
+def _reject_constant(name: str) -> None:
+    raise ValueError(f"{name} is not a JSON number")

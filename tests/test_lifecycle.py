@@ -1,0 +1,253 @@
+"""The service's domain layer in-process: lifecycle writes, the job contract, the error table."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import trimesh
+
+from service.blobs import BlobStore
+from service.catalog import Catalog
+from service.config import CollectionConfig
+from service.db.migrate import upgrade
+from service.db.models import Collection, Job, Shape
+from service.db.session import make_engine, make_session_factory
+from service.errors import ERRORS, ServiceError, job_failure_status
+from service.index import IndexRegistry
+from service.lifecycle import Lifecycle
+from service.states import CollectionState, JobKind, JobState, ShapeState
+from service.tasks import IngestResult, IngestTask, VocabularyResult
+from service.uploads import read_upload
+from service.vocabularies import default_vocabulary_bytes
+from service.worker import JobError, run
+
+SMALL = CollectionConfig(target_voxels=600, k_max=40)
+TIMEOUTS = {JobKind.INGEST: 60.0, JobKind.VOCABULARY: 600.0}
+DIM = 64
+
+
+class Domain:
+    """A lifecycle over a fresh SQLite database and blob folder, and what it changed."""
+
+    def __init__(self, folder) -> None:
+        url = f"sqlite:///{folder / 'vhks.db'}"
+        upgrade(url)
+        self.sessions = make_session_factory(make_engine(url))
+        self.blobs = BlobStore(folder / "blobs")
+        self.indexes = IndexRegistry()
+        self.lifecycle = Lifecycle(self.sessions, self.blobs, self.indexes, Catalog(self.sessions))
+        self.wakes = 0
+        self.lifecycle.on_queued = self._woken
+
+    def _woken(self) -> None:
+        self.wakes += 1
+
+    def get(self, model, key):
+        with self.sessions() as session:
+            return session.get(model, key)
+
+    def claim(self, limit: int = 10):
+        return self.lifecycle.claim(limit, [], TIMEOUTS)
+
+
+@pytest.fixture
+def domain(tmp_path) -> Domain:
+    return Domain(tmp_path)
+
+
+def _stl(mesh: trimesh.Trimesh) -> bytes:
+    return mesh.export(file_type="stl")
+
+
+def _upload(mesh: trimesh.Trimesh, name: str = "box.stl", **fields):
+    return read_upload(_stl(mesh), name, None, 2**20, **fields)
+
+
+def _result(bag: np.ndarray) -> IngestResult:
+    sample = np.ones((4, 6), dtype=np.float32)
+    return IngestResult(
+        bag=bag.astype(np.float32).tobytes(),
+        dim=bag.shape[0],
+        sample_descriptors=sample.tobytes(),
+        sample_weights=np.full(4, 0.25, np.float32).tobytes(),
+        sample_size=4,
+        descriptor_dim=6,
+        thumbnail=b"png",
+        view_mesh=b"ply",
+        geometry={"faces": 12},
+        description={"seconds": 0.5, "voxels": 600},
+    )
+
+
+def _bag(seed: int) -> np.ndarray:
+    bag = np.random.default_rng(seed).random(DIM)
+    return bag / bag.sum()
+
+
+def test_a_collection_is_created_once_and_ready_with_the_default_words(domain) -> None:
+    created = domain.lifecycle.create_collection("parts", SMALL)
+    assert created.collection.state == CollectionState.READY
+    assert created.counts == {}
+    assert created.collection.vocabulary_info["words"] == DIM
+    with pytest.raises(ServiceError) as clash:
+        domain.lifecycle.create_collection("parts", SMALL)
+    assert (clash.value.code, clash.value.status) == ("collection_exists", 409)
+
+
+def test_an_upload_is_stored_queued_indexed_then_deleted(domain) -> None:
+    domain.lifecycle.create_collection("parts", SMALL)
+    box = trimesh.creation.box((1.0, 2.0, 3.0))
+    accepted = domain.lifecycle.accept("parts", _upload(box, external_id="sku-1"))
+    assert accepted.outcome == "created" and domain.wakes == 2
+    assert accepted.shape.state == ShapeState.PENDING
+    assert accepted.job.state == JobState.QUEUED
+    assert domain.blobs.path(accepted.shape.sha256).exists()
+
+    again = domain.lifecycle.accept("parts", _upload(box, name="copy.stl"))
+    assert again.outcome == "existing" and again.shape.id == accepted.shape.id
+    with pytest.raises(ServiceError) as clash:
+        other = trimesh.creation.box((1.0, 1.0, 1.0))
+        domain.lifecycle.accept("parts", _upload(other, external_id="sku-1"))
+    assert clash.value.code == "external_id_exists"
+
+    (claimed,) = domain.claim()
+    assert claimed.kind == JobKind.INGEST and claimed.attempts == 1
+    assert isinstance(claimed.task, IngestTask) and claimed.task.timeout_s == 60.0
+    assert domain.get(Job, claimed.job_id).state == JobState.RUNNING
+    assert domain.claim() == []  # nothing else is queued
+
+    bag = _bag(0)
+    assert domain.lifecycle.record_ingest(claimed.job_id, _result(bag)) == JobState.SUCCEEDED
+    shape = domain.get(Shape, accepted.shape.id)
+    assert shape.state == ShapeState.INDEXED and shape.description["voxels"] == 600
+    index = domain.indexes.get(shape.collection_id)
+    np.testing.assert_array_equal(index.vector(shape.id), bag.astype(np.float32))
+
+    domain.lifecycle.delete_shape("parts", shape.id)
+    assert domain.get(Shape, shape.id) is None
+    assert index.vector(shape.id) is None and len(index) == 0
+    assert not domain.blobs.path(shape.sha256).exists()
+    with pytest.raises(ServiceError) as missing:
+        domain.lifecycle.delete_shape("parts", shape.id)
+    assert (missing.value.code, missing.value.status) == ("shape_not_found", 404)
+
+
+def test_a_shape_deleted_while_its_job_runs_never_reaches_the_index(domain) -> None:
+    domain.lifecycle.create_collection("parts", SMALL)
+    accepted = domain.lifecycle.accept("parts", _upload(trimesh.creation.box((1.0, 2.0, 3.0))))
+    (claimed,) = domain.claim()
+    domain.lifecycle.delete_shape("parts", accepted.shape.id)
+    job = domain.get(Job, claimed.job_id)
+    assert job.state == JobState.FAILED and job.error["code"] == "deleted"
+    assert domain.lifecycle.record_ingest(claimed.job_id, _result(_bag(1))) is None
+    assert domain.indexes.get(accepted.shape.collection_id) is None
+
+
+def test_a_failed_shape_is_queued_again_when_its_bytes_come_back(domain) -> None:
+    domain.lifecycle.create_collection("parts", SMALL)
+    upload = _upload(trimesh.creation.box((1.0, 2.0, 3.0)))
+    accepted = domain.lifecycle.accept("parts", upload)
+    (claimed,) = domain.claim()
+    state = domain.lifecycle.record_failure(claimed.job_id, "invalid_mesh", "no solid")
+    assert state == JobState.FAILED
+    shape = domain.get(Shape, accepted.shape.id)
+    assert shape.state == ShapeState.FAILED and shape.error == "no solid"
+    assert domain.lifecycle.record_failure(claimed.job_id, "timeout", "late") is None
+
+    again = domain.lifecycle.accept("parts", upload)
+    assert again.outcome == "requeued" and again.job.id != claimed.job_id
+    assert domain.get(Shape, accepted.shape.id).state == ShapeState.PENDING
+
+
+def test_a_requeued_job_runs_again_with_one_more_attempt(domain) -> None:
+    domain.lifecycle.create_collection("parts", SMALL)
+    domain.lifecycle.accept("parts", _upload(trimesh.creation.box((1.0, 2.0, 3.0))))
+    (first,) = domain.claim()
+    domain.lifecycle.requeue(first.job_id)
+    (second,) = domain.claim()
+    assert second.job_id == first.job_id and second.attempts == 2
+    assert domain.lifecycle.requeue_running() == 1
+    assert domain.get(Job, first.job_id).state == JobState.QUEUED
+
+
+def test_uploads_wait_for_the_words_and_fail_with_a_collection_whose_words_failed(domain) -> None:
+    synthetic = SMALL.model_copy(update={"vocabulary": "synthetic"})
+    created = domain.lifecycle.create_collection("trained", synthetic)
+    assert created.collection.state == CollectionState.PREPARING
+    waiting = domain.lifecycle.accept("trained", _upload(trimesh.creation.box((1.0, 2.0, 3.0))))
+    (vocabulary,) = domain.claim()  # the upload waits for the words
+    assert vocabulary.kind == JobKind.VOCABULARY and vocabulary.task.timeout_s == 600.0
+
+    domain.lifecycle.record_failure(vocabulary.job_id, "timeout", "too slow")
+    assert domain.get(Collection, created.collection.id).state == CollectionState.FAILED
+    job = domain.get(Job, waiting.job.id)
+    assert job.state == JobState.FAILED and job.error["code"] == "collection_failed"
+    assert domain.get(Shape, waiting.shape.id).state == ShapeState.FAILED
+    with pytest.raises(ServiceError) as refused:
+        domain.lifecycle.accept("trained", _upload(trimesh.creation.icosphere()))
+    assert (refused.value.code, refused.value.status) == ("collection_failed", 409)
+
+
+def test_trained_words_make_the_collection_ready_and_release_its_uploads(domain) -> None:
+    synthetic = SMALL.model_copy(update={"vocabulary": "synthetic"})
+    created = domain.lifecycle.create_collection("trained", synthetic)
+    domain.lifecycle.accept("trained", _upload(trimesh.creation.box((1.0, 2.0, 3.0))))
+    (vocabulary,) = domain.claim()
+    result = VocabularyResult(default_vocabulary_bytes())
+    assert domain.lifecycle.record_vocabulary(vocabulary.job_id, result) == JobState.SUCCEEDED
+    collection = domain.get(Collection, created.collection.id)
+    assert collection.state == CollectionState.READY
+    assert collection.vocabulary_info["source"] == "synthetic"
+    (ingest,) = domain.claim()
+    assert ingest.kind == JobKind.INGEST
+
+
+def test_deleting_a_collection_drops_its_index_and_unshared_files(domain) -> None:
+    for name in ("a", "b"):
+        domain.lifecycle.create_collection(name, SMALL)
+    shared = _upload(trimesh.creation.box((1.0, 2.0, 3.0)))
+    only_a = _upload(trimesh.creation.icosphere(), name="ball.stl")
+    in_a = domain.lifecycle.accept("a", shared)
+    domain.lifecycle.accept("b", shared)
+    ball = domain.lifecycle.accept("a", only_a)
+    for claimed in domain.claim():
+        domain.lifecycle.record_ingest(claimed.job_id, _result(_bag(claimed.job_id)))
+    collection_a = in_a.shape.collection_id
+    assert len(domain.indexes.get(collection_a)) == 2
+
+    domain.lifecycle.delete_collection("a")
+    assert domain.indexes.get(collection_a) is None
+    assert domain.blobs.path(in_a.shape.sha256).exists()  # b still holds it
+    assert not domain.blobs.path(ball.shape.sha256).exists()
+    with pytest.raises(ServiceError) as missing:
+        domain.lifecycle.delete_collection("a")
+    assert missing.value.code == "collection_not_found"
+
+
+def test_the_worker_runs_an_ingest_task_and_reports_a_bad_mesh_by_code(tmp_path) -> None:
+    path = tmp_path / "box.stl"
+    path.write_bytes(_stl(trimesh.creation.box((1.0, 2.0, 3.0))))
+    task = IngestTask(
+        str(path), "stl", SMALL.model_dump(), default_vocabulary_bytes(), 64, timeout_s=60.0
+    )
+    result = run(task)
+    assert isinstance(result, IngestResult) and result.dim == DIM
+    assert result.bag_array().sum() == pytest.approx(1.0, rel=1e-5)
+    assert result.sample_size == 64 and result.seconds > 0
+    assert result.thumbnail.startswith(b"\x89PNG")
+
+    path.write_bytes(b"solid nothing\nendsolid nothing\n")
+    with pytest.raises(JobError) as bad:
+        run(task)
+    assert bad.value.code == "invalid_mesh"
+
+
+def test_every_error_code_has_one_status_and_waited_uploads_keep_theirs() -> None:
+    assert ServiceError("shape_not_indexed", "pending").status == 409
+    assert ServiceError("timeout", "late").status == 504
+    assert job_failure_status("timeout") == 422
+    assert job_failure_status("internal_error") == 503
+    assert job_failure_status(None) == 422
+    assert all(400 <= spec.status < 600 for spec in ERRORS.values())
+    with pytest.raises(KeyError):
+        ServiceError("no_such_code", "?")

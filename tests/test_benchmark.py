@@ -90,6 +90,8 @@ def test_cli_benchmark(data, tmp_path, capsys):
             "holes",
             "--target-voxels",
             "1200",
+            "--report",
+            str(tmp_path / "report.md"),
         ]
     )
     assert status == 0
@@ -135,6 +137,8 @@ def test_all_methods_in_one_run(data, tmp_path, capsys):
             "scale",
             "--target-voxels",
             "1200",
+            "--report",
+            str(tmp_path / "report.md"),
         ]
     )
     assert status == 0
@@ -172,6 +176,7 @@ def test_soups_suite_reports_every_method_and_the_cost(data, tmp_path, capsys):
             (soups / name / f"{path.stem}.obj").write_text(mesh.export(file_type="obj"))
     out = str(tmp_path / "out")
     arguments = ["--suite", "soups", "--data", str(soups), "--out", out, "--method", "all"]
+    arguments += ["--report", str(tmp_path / "report.md")]
     status = main(["benchmark", *arguments, "--target-voxels", "1200"])
     assert status == 0
     report = (tmp_path / "out" / "soups.md").read_text()

@@ -5,8 +5,9 @@ The pipeline, one module per step::
     bytes ──mesh.load_mesh──▶ Trimesh ──voxelize──▶ Solid
           ──laplacian──▶ L ──spectrum──▶ Spectrum ──signatures──▶ descriptors
 
-:func:`describe` runs it with one frozen :class:`DescribeConfig`;
-:mod:`vhks.render` draws meshes offscreen (PNG thumbnails, descriptor colours).
+[`describe`][vhks.describe.describe] runs it with one frozen
+[`DescribeConfig`][vhks.describe.DescribeConfig]; [`vhks.render`][vhks.render] draws meshes
+offscreen (PNG thumbnails, descriptor colours).
 """
 
 from vhks.describe import DescribeConfig, Description, describe

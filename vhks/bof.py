@@ -1,7 +1,7 @@
 """Bags of features (ShapeGoogle): a vocabulary of descriptor words, soft bags, L1 ranking.
 
 A shape's local descriptors h(x) are soft-assigned to the words h_k of a
-:class:`Vocabulary`,
+[`Vocabulary`][vhks.bof.Vocabulary],
 
     θ_k(x) = exp(−|h_k − h(x)|² / 2σ²) / Σ_j exp(−|h_j − h(x)|² / 2σ²),
 
@@ -30,13 +30,15 @@ from vhks.errors import ConfigError
 logger = logging.getLogger(__name__)
 
 DEFAULT_VOCABULARY = "data/default_vocabulary.npz"
-BAG_WEIGHTINGS: tuple[str, ...] = ("volume", "boundary")
-"""Cell weights a bag can integrate with (see :func:`bag_weights`)."""
-DEFAULT_SIGMA_SCALE = 0.7
-"""Measured on the robust benchmark (596 shapes, strength ≤ 5, 64 words): against 1.0,
-no row lower, noise 95.2 → 96.1, mixed 94.9 → 96.1, local scale 82.9 → 84.3, isometry
-95.9 → 96.5; SHREC'07 classes unchanged (mAP 59.9, NN 80.0)."""
 """Package-relative path of the shipped vocabulary."""
+BAG_WEIGHTINGS: tuple[str, ...] = ("volume", "boundary")
+"""Cell weights a bag can integrate with (see [`bag_weights`][vhks.bof.bag_weights])."""
+DEFAULT_SIGMA_SCALE = 0.7
+"""Default soft-assignment width σ, in units of the median nearest-word distance.
+
+Chosen on the robust retrieval benchmark against wider and narrower widths: it
+lowered no row against 1.0 and left class retrieval unchanged (the figures are in
+the benchmark reports, ``docs/results/``)."""
 
 
 class Vocabulary:
@@ -48,7 +50,7 @@ class Vocabulary:
         Number of words V.
     sigma_scale : float
         Soft-assignment width σ in units of the median nearest-word distance
-        (default :data:`DEFAULT_SIGMA_SCALE`).
+        (default [`DEFAULT_SIGMA_SCALE`][vhks.bof.DEFAULT_SIGMA_SCALE]).
     log : bool
         Cluster and assign log descriptors.
     n_init : int
@@ -177,9 +179,9 @@ class Vocabulary:
     def default(cls) -> Vocabulary:
         """The vocabulary shipped with the package.
 
-        64 words for the default VHKS settings, trained on shapes the package
-        builds itself (``vhks vocabulary --out vhks/data/default_vocabulary.npz``
-        rebuilds it; see :func:`vhks.synthetic.synthetic_vocabulary`).
+        64 words for the default VHKS settings, trained on shapes the package builds
+        itself (``vhks vocabulary --out vhks/data/default_vocabulary.npz`` rebuilds it;
+        see [`vhks.synthetic.synthetic_vocabulary`][vhks.synthetic.synthetic_vocabulary]).
         """
         from importlib import resources
 
@@ -188,7 +190,7 @@ class Vocabulary:
 
     @classmethod
     def load(cls, path: str | Path) -> Vocabulary:
-        """Read a vocabulary written by :meth:`save`."""
+        """Read a vocabulary written by [`save`][vhks.bof.Vocabulary.save]."""
         with np.load(path) as data:
             settings = json.loads(str(data["settings"]))
             words = np.array(data["words"])

@@ -202,6 +202,11 @@ def _add_benchmark(sub: argparse.ArgumentParser) -> None:
         "run and writes a side-by-side table (all.md, all-map.png)",
     )
     sub.add_argument("--out", default="benchmark-results", help="tables and descriptor cache")
+    sub.add_argument(
+        "--report",
+        help="markdown report of the run (header with date, machine, commit and command; "
+        "tables; pictures next to it); default docs/results/SUITE-METHOD.md",
+    )
     sub.add_argument("--workers", type=int, default=1, help="processes computing descriptors")
     sub.add_argument("--seed", type=int, default=0, help="seed of transformations and words")
     sub.add_argument(
@@ -272,7 +277,9 @@ def run_vocabulary(args: argparse.Namespace) -> int:
 def run_benchmark(args: argparse.Namespace) -> int:
     """Run ``vhks benchmark``; returns the exit status."""
     from pathlib import Path
+    from shutil import copyfile
 
+    import numpy as np
     from tqdm import tqdm
 
     from vhks.evaluation.benchmark import (
@@ -280,13 +287,15 @@ def run_benchmark(args: argparse.Namespace) -> int:
         SOUP_METHODS,
         run_all,
         run_class_benchmark,
+        run_name,
         run_soups_benchmark,
         side_by_side,
         soups_report,
     )
     from vhks.evaluation.benchmark import run_benchmark as run
+    from vhks.evaluation.report import Report, default_report_path
 
-    data = Path(args.data)
+    data, out = Path(args.data), Path(args.out)
     if not data.is_dir():
         raise VhksError(f"no data folder at {data}")
     if args.workers < 1:
@@ -300,29 +309,64 @@ def run_benchmark(args: argparse.Namespace) -> int:
     options = {"seed": args.seed, "config": config, "workers": args.workers}
     options |= {"progress": progress, "vocabulary": vocabulary, "weighting": args.weighting}
     methods = METHODS if args.method == "all" else (args.method,)
+    name = run_name(args.method, args.weighting)
+    report = Report(
+        f"Retrieval benchmark: {args.suite} suite, {name}",
+        args.report or default_report_path(f"{args.suite}-{name}"),
+        ["vhks", *args.argv],
+    )
+    report.add(
+        f"Data `{data}`; descriptor cache `{out / 'cache'}`; "
+        f"target_voxels {config.target_voxels}, k_max {config.k_max}, "
+        f"truncation_tol {config.truncation_tol}; bags: vocabulary `{args.vocabulary}`, "
+        f"weighting {args.weighting}; seed {args.seed}; {args.workers} worker(s)."
+    )
     if args.suite == "soups":
         methods = SOUP_METHODS if args.method == "all" else methods
-        results = run_soups_benchmark(data, Path(args.out), methods, **options)
-        sys.stdout.write(soups_report(results, config.k_max) + "\n")
-        sys.stdout.write(f"\nreport written to {Path(args.out) / 'soups.md'}\n")
-        return 0
-    if args.suite == "classes":
+        results = run_soups_benchmark(data, out, methods, **options)
+        table = soups_report(results, config.k_max)
+        report.add(f"{len(results[0].names)} shapes, leave-one-out by class.")
+        report.add(table)
+        sys.stdout.write(table + "\n")
+    elif args.suite == "classes":
         for method in methods:
-            classes = run_class_benchmark(data, method, Path(args.out), **options)
+            classes = run_class_benchmark(data, method, out, **options)
+            median = float(np.median(classes.seconds)) if len(classes.seconds) else float("nan")
+            report.add(
+                f"{classes.method}: {len(classes.names)} shapes, leave-one-out by class; "
+                f"median {median:.2f} s per shape."
+            )
+            report.add(classes.markdown())
             sys.stdout.write(classes.markdown() + "\n\n")
-        return 0
-    options["transformations"] = args.transformations
-    if args.method == "all":
-        results = run_all(data, Path(args.out), methods, **options)
-        sys.stdout.write(side_by_side(results) + "\n")
-        sys.stdout.write(f"\ntables written to {Path(args.out)} (all.md and one per method)\n")
-        return 0
-    result = run(data, args.method, Path(args.out), **options)
-    sys.stdout.write(result.markdown() + "\n")
-    sys.stdout.write(
-        f"\n{len(result.queries)} shapes, {result.seconds:.2f} s per shape; "
-        f"table written to {Path(args.out) / (args.method + '.md')}\n"
-    )
+    else:
+        options["transformations"] = args.transformations
+        if args.method == "all":
+            results = run_all(data, out, methods, **options)
+            table = side_by_side(results)
+            report.add(f"{len(results[0].queries)} shapes; mAP % at strength ≤ 5.")
+            report.add(table)
+            copyfile(
+                out / "all-map.png", report.picture("map", "mAP against strength, every method")
+            )
+            for result in results:
+                report.add(result.markdown())
+            sys.stdout.write(table + "\n")
+            sys.stdout.write(f"\ntables written to {out} (all.md and one per method)\n")
+        else:
+            result = run(data, args.method, out, **options)
+            report.add(
+                f"{len(result.queries)} shapes, {result.seconds:.2f} s per shape; "
+                "mAP % for strength ≤ n."
+            )
+            report.add(result.markdown())
+            for picture, caption in (("distances", "Query × null distances"), ("map", "mAP")):
+                copyfile(out / f"{result.method}-{picture}.png", report.picture(picture, caption))
+            sys.stdout.write(result.markdown() + "\n")
+            sys.stdout.write(
+                f"\n{len(result.queries)} shapes, {result.seconds:.2f} s per shape; "
+                f"table written to {out / (result.method + '.md')}\n"
+            )
+    sys.stdout.write(f"report written to {report.write()}\n")
     return 0
 
 
@@ -377,6 +421,7 @@ def run_describe(args: argparse.Namespace) -> int:
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``vhks`` command."""
     args = build_parser().parse_args(argv)
+    args.argv = list(sys.argv[1:] if argv is None else argv)
     logging.basicConfig(
         level=logging.INFO if args.verbose else logging.WARNING,
         format="%(levelname)s %(name)s: %(message)s",

@@ -1,7 +1,7 @@
-"""The one call from a mesh to its descriptors: :func:`describe`.
+"""The one call from a mesh to its descriptors: [`describe`][vhks.describe.describe].
 
-The CLI and the service both go through :func:`describe` with a frozen,
-validated :class:`DescribeConfig`, so a setting means the same everywhere.
+The CLI and the service both go through [`describe`][vhks.describe.describe] with a frozen,
+validated [`DescribeConfig`][vhks.describe.DescribeConfig], so a setting means the same everywhere.
 """
 
 from __future__ import annotations
@@ -46,7 +46,7 @@ NORMALIZATIONS: tuple[str, ...] = ("none", "trace")
 
 @dataclass(frozen=True)
 class DescribeConfig:
-    """Settings of :func:`describe`; validated on construction.
+    """Settings of [`describe`][vhks.describe.describe]; validated on construction.
 
     Attributes
     ----------
@@ -59,21 +59,20 @@ class DescribeConfig:
     supersampling : int
         Fine voxels per cell edge for fill and conductance (1: binary voxels).
     times : tuple of float, optional
-        Time scales; None gives :data:`~vhks.signatures.DEFAULT_TIMES` for
-        ``vhks`` and :data:`~vhks.signatures.DEFAULT_SI_TIMES` for ``si-vhks``.
+        Time scales; None gives [`DEFAULT_TIMES`][vhks.signatures.DEFAULT_TIMES] for
+        ``vhks`` and [`DEFAULT_SI_TIMES`][vhks.signatures.DEFAULT_SI_TIMES] for ``si-vhks``.
     k : int, optional
         Compute exactly this many eigenpairs (no adaptive truncation). For
         ``si-vhks`` the default is ``k_max``: its window reaches below the
         truncated spectrum's shortest time by design (see
-        :data:`~vhks.signatures.DEFAULT_SI_TIMES`).
+        [`DEFAULT_SI_TIMES`][vhks.signatures.DEFAULT_SI_TIMES]).
     k_max : int
         Cap on the adaptive eigenpair count.
     stretch_times : bool
-        When the cap cuts the spectrum before the tolerance is met (thin
-        shapes), stretch the time unit to the shortest time the kept pairs
-        resolve (see :func:`vhks.spectrum.stretch_for_tolerance`) rather than
-        keep a larger truncation error; ``time_stretch`` in the summary says
-        by how much.
+        When the cap cuts the spectrum before the tolerance is met (thin shapes), stretch the time
+        unit to the shortest time the kept pairs resolve (see
+        [`vhks.spectrum.stretch_for_tolerance`][vhks.spectrum.stretch_for_tolerance]) rather than
+        keep a larger truncation error; ``time_stretch`` in the summary says by how much.
     truncation_tol : float
         Largest estimated relative heat-trace truncation error at the smallest time.
     signature : {"vhks", "si-vhks"}
@@ -86,11 +85,12 @@ class DescribeConfig:
         Components below this fraction of the largest one's volume are dropped.
     min_compactness : float
         Floor κ of V / A^(3/2) for the grid (see
-        :data:`vhks.voxelize.MIN_COMPACTNESS`); 0 follows the volume alone.
+        [`vhks.voxelize.MIN_COMPACTNESS`][vhks.voxelize.MIN_COMPACTNESS]); 0 follows the volume
+        alone.
     sheets : bool
-        Give surfaces that enclose no volume a thin slab (see :mod:`vhks.sheets`).
+        Give surfaces that enclose no volume a thin slab (see [`vhks.sheets`][vhks.sheets]).
     solver : str
-        Eigen-solver back end (see :data:`vhks.spectrum.SOLVERS`).
+        Eigen-solver back end (see [`vhks.spectrum.SOLVERS`][vhks.spectrum.SOLVERS]).
     limits : MeshLimits
         Caps on the input mesh.
     """
@@ -222,7 +222,8 @@ class Description:
     n_components : int
         Connected components of the solid.
     solid : dict
-        What the solid is made of (see :meth:`vhks.voxelize.Solid.summary`).
+        What the solid is made of (see
+        [`vhks.voxelize.Solid.summary`][vhks.voxelize.Solid.summary]).
     truncation_error : float
         Estimated relative heat-trace truncation error at the smallest time.
     time_stretch : float
@@ -328,7 +329,7 @@ def describe(
     Raises
     ------
     MeshError
-        For an unusable mesh (see :func:`vhks.mesh.load_mesh`).
+        For an unusable mesh (see [`vhks.mesh.load_mesh`][vhks.mesh.load_mesh]).
     ConfigError
         For settings that cannot be applied to this mesh.
     """

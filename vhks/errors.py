@@ -1,7 +1,7 @@
 """Exception types raised by the library.
 
 Every error that a caller can cause (a bad mesh, a bad setting) derives from
-:class:`VhksError`, so a front end can catch one type and report its message.
+[`VhksError`][vhks.errors.VhksError], so a front end can catch one type and report its message.
 """
 
 

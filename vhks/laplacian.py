@@ -7,7 +7,7 @@ operator is the graph Laplacian of the 6-connected voxels scaled by 1/h²,
 
     L = (D − A) / h²,
 
-with mass h³ per voxel. On cut cells (see :mod:`vhks.voxelize`) the same
+with mass h³ per voxel. On cut cells (see [`vhks.voxelize`][vhks.voxelize]) the same
 finite-volume scheme weighs each face by its open fraction c_ij and each cell by
 its fill f_i: the stiffness S = h Σ_ij c_ij (e_i − e_j)(e_i − e_j)ᵀ and the mass
 M = diag(f h³) define S φ = λ M φ. For binary voxels M⁻¹S is exactly (D − A)/h².

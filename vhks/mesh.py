@@ -20,7 +20,7 @@ from vhks.errors import MeshError
 logger = logging.getLogger(__name__)
 
 SUPPORTED_FORMATS: tuple[str, ...] = ("off", "obj", "ply", "stl", "glb")
-"""File formats accepted by :func:`load_mesh` (lower-case extensions)."""
+"""File formats accepted by [`load_mesh`][vhks.mesh.load_mesh] (lower-case extensions)."""
 
 
 @dataclass(frozen=True)
@@ -43,7 +43,7 @@ class MeshLimits:
 
 
 def normalize_format(file_type: str) -> str:
-    """Return the canonical lower-case format name, or raise :class:`MeshError`.
+    """Return the canonical lower-case format name, or raise [`MeshError`][vhks.errors.MeshError].
 
     Parameters
     ----------
@@ -53,7 +53,7 @@ def normalize_format(file_type: str) -> str:
     Returns
     -------
     str
-        One of :data:`SUPPORTED_FORMATS`.
+        One of [`SUPPORTED_FORMATS`][vhks.mesh.SUPPORTED_FORMATS].
     """
     name = file_type.strip().lower().lstrip(".")
     if name not in SUPPORTED_FORMATS:
@@ -74,10 +74,10 @@ def load_mesh(
     source : str, Path or bytes
         A file path, or the file's content.
     file_type : str, optional
-        Format name (see :data:`SUPPORTED_FORMATS`). Required for bytes; for a
-        path it defaults to the file's extension.
+        Format name (see [`SUPPORTED_FORMATS`][vhks.mesh.SUPPORTED_FORMATS]). Required for bytes;
+        for a path it defaults to the file's extension.
     limits : MeshLimits, optional
-        Size caps; the defaults of :class:`MeshLimits` when omitted.
+        Size caps; the defaults of [`MeshLimits`][vhks.mesh.MeshLimits] when omitted.
 
     Returns
     -------
@@ -122,7 +122,7 @@ def load_mesh_bytes(
     data : bytes
         File content.
     file_type : str
-        Format name (see :data:`SUPPORTED_FORMATS`).
+        Format name (see [`SUPPORTED_FORMATS`][vhks.mesh.SUPPORTED_FORMATS]).
     limits : MeshLimits, optional
         Size caps.
 
@@ -134,7 +134,7 @@ def load_mesh_bytes(
     Raises
     ------
     MeshError
-        See :func:`load_mesh`.
+        See [`load_mesh`][vhks.mesh.load_mesh].
     """
     limits = limits or MeshLimits()
     fmt = normalize_format(file_type)

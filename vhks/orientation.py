@@ -1,20 +1,19 @@
 """Orientation: the parts of a polygon soup, with their faces made to agree, outward.
 
-The solids of :mod:`vhks.voxelize` take the union of the parts' ray parity
-(:mod:`vhks.rays`), so they need the parts: the sets of faces joined through
+The solids of [`vhks.voxelize`][vhks.voxelize] take the union of the parts' ray parity
+([`vhks.rays`][vhks.rays]), so they need the parts: the sets of faces joined through
 manifold edges. The same graph orients each part, which the winding-number
-rule of :mod:`vhks.rays` (and any use of the normals) needs, since real models
+rule of [`vhks.rays`][vhks.rays] (and any use of the normals) needs, since real models
 have faces flipped at random and whole parts inside out.
 
-:func:`orient_parts` repairs this with graph connectivity alone, no traversal
-in Python: two faces that share a manifold edge agree when they traverse it in
-opposite directions. On the *double cover* of the face graph (each face once
-as given, once flipped), an agreeing pair links the same copies and a
-disagreeing pair links opposite copies; the connected components of the cover
-then split every orientable part into its two consistent orientations, and a
-face is flipped when its flipped copy lies in the lower-numbered one. Finally a
-part whose signed volume is negative is turned inside out as a whole, so that
-every closed part encloses its solid with winding number +1.
+[`orient_parts`][vhks.orientation.orient_parts] repairs this with graph connectivity alone, no
+traversal in Python: two faces that share a manifold edge agree when they traverse it in opposite
+directions. On the *double cover* of the face graph (each face once as given, once flipped), an
+agreeing pair links the same copies and a disagreeing pair links opposite copies; the connected
+components of the cover then split every orientable part into its two consistent orientations, and a
+face is flipped when its flipped copy lies in the lower-numbered one. Finally a part whose signed
+volume is negative is turned inside out as a whole, so that every closed part encloses its solid
+with winding number +1.
 
 A part is a set of faces connected through manifold edges (shared by exactly
 two faces). Consequence: a sealed cavity (a closed inner surface facing

@@ -17,7 +17,7 @@ epsilon. Crossings are counted one of two ways:
 * by orientation (``part`` omitted): +1 or −1 by the side the triangle faces,
   the count being the winding number (the non-zero rule).
 
-The three axes then vote (:func:`vote`): a column whose crossings do not sum
+The three axes then vote ([`vote`][vhks.rays.vote]): a column whose crossings do not sum
 to zero went through a hole or crack and abstains; a centre is inside when
 more valid axes say inside than outside, a tie being broken by the raw answers
 of all three.
@@ -95,7 +95,9 @@ def vote(votes: list[tuple[np.ndarray, np.ndarray]]) -> np.ndarray:
 
 
 class GridRays:
-    """The voted inside test of :func:`winding_inside`, at chosen voxels of one grid.
+    """The voted inside test at chosen voxels of one grid.
+
+    The test is that of [`winding_inside`][vhks.rays.winding_inside].
 
     The signed crossings of every column are computed once per axis and kept
     sorted, so any set of voxels is then tested by binary search.
@@ -107,7 +109,7 @@ class GridRays:
     origin, shape, pitch
         The grid.
     part : np.ndarray of int, shape (M,), optional
-        Part of each triangle (see :func:`winding_inside`).
+        Part of each triangle (see [`winding_inside`][vhks.rays.winding_inside]).
     """
 
     def __init__(

@@ -1,4 +1,4 @@
-"""Offscreen pictures of triangle meshes: :func:`render` and PNG helpers.
+"""Offscreen pictures of triangle meshes: [`render`][vhks.render.render] and PNG helpers.
 
 A small software rasterizer in numpy, for thumbnails and figures without a
 display or an OpenGL context. The camera is orthographic and fitted to the
@@ -13,7 +13,7 @@ with l pointing at the viewer and a the ambient share, times the
 interpolated per-vertex colour. Normals are smooth across gentle edges and
 flat across creases, so both a sphere and a box read correctly.
 
-:func:`descriptor_colors` paints the boundary with the first three
+[`descriptor_colors`][vhks.render.descriptor_colors] paints the boundary with the first three
 descriptor components as RGB, as Figure 3 of the VHKS paper does.
 """
 
@@ -50,7 +50,7 @@ DEFAULT_GREY = 0.8
 """Grey level of a mesh drawn without colours."""
 
 THUMBNAIL_COLOR: tuple[float, float, float] = (0.62, 0.70, 0.84)
-"""Grey-blue of :func:`thumbnail_png`."""
+"""Grey-blue of [`thumbnail_png`][vhks.render.thumbnail_png]."""
 
 AMBIENT = 0.25
 """Share of the light that does not depend on the normal."""
@@ -242,7 +242,7 @@ def rasterize(screen: np.ndarray, faces: np.ndarray, size: int) -> Fragments:
     ----------
     screen : np.ndarray, shape (V, 3)
         Vertex column, row (pixels) and depth (smaller nearer), from
-        :meth:`Camera.project`.
+        [`Camera.project`][vhks.render.Camera.project].
     faces : np.ndarray of int, shape (F, 3)
         Vertex indices of the triangles.
     size : int
@@ -377,7 +377,7 @@ def _pixel_span(coordinate: np.ndarray, size: int) -> tuple[np.ndarray, np.ndarr
 
 
 def _batches(counts: np.ndarray) -> list[tuple[int, slice]]:
-    """Runs of triangles of about :data:`_BATCH_CANDIDATES` candidate pixels each.
+    """Runs of triangles of about `_BATCH_CANDIDATES` candidate pixels each.
 
     Each run comes with the id of its first candidate, so that ids are unique
     and ascending over the runs.
@@ -556,7 +556,7 @@ def to_png(image: np.ndarray) -> bytes:
 
     A minimal encoder (8-bit colour, the "Up" filter on every row, zlib level
     6; a 192² thumbnail comes out smaller than Pillow's): loading an imaging
-    library for this cost a worker's first thumbnail about 0.6 s.
+    library for this would dominate the cost of a worker's first thumbnail.
 
     Parameters
     ----------
@@ -596,7 +596,7 @@ def to_png(image: np.ndarray) -> bytes:
 _PNG_COLOR_TYPE = {3: 2, 4: 6}
 """PNG colour type of RGB and RGBA."""
 _PNG_FILTER_UP = 2
-"""Each byte minus the one above it: smooth renders compress 26 % better than unfiltered."""
+"""Each byte minus the one above it: smooth renders compress better than unfiltered."""
 
 
 def _png_chunk(kind: bytes, data: bytes) -> bytes:
@@ -605,7 +605,7 @@ def _png_chunk(kind: bytes, data: bytes) -> bytes:
 
 
 def save_png(image: np.ndarray, path: str | Path) -> None:
-    """Write an image (see :func:`to_png`) to a PNG file; OSError when it cannot."""
+    """Write an image (see [`to_png`][vhks.render.to_png]) to a PNG file; OSError when it cannot."""
     Path(path).write_bytes(to_png(image))
 
 

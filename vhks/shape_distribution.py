@@ -36,7 +36,7 @@ def d2_histogram(
     n_pairs : int
         Random point pairs.
     bins : int
-        Histogram bins over [0, :data:`D2_RANGE`) mean distances.
+        Histogram bins over [0, [`D2_RANGE`][vhks.shape_distribution.D2_RANGE]) mean distances.
     seed : int
         Seed of the point sampling: the same seed gives the same histogram.
 

@@ -13,7 +13,7 @@ flows along a sheet whatever its direction.
 
 Both the test and the slab work on the fine grid's columns along each
 triangle's dominant normal axis: where a column crosses the triangle, the
-probes are the column's voxels at :data:`PROBE_DEPTH` fine voxels (measured
+probes are the column's voxels at [`PROBE_DEPTH`][vhks.sheets.PROBE_DEPTH] fine voxels (measured
 along the normal) in front and behind, and the slab is the run of the
 column's voxels whose centres lie within τ / 2 of the triangle's plane. The
 cost follows the surface's area in fine voxels; no triangle is split.

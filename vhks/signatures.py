@@ -4,7 +4,7 @@ Units
 -----
 The heat kernel diagonal K_t(x, x) = Σ_l exp(−λ_l t) φ_l(x)² is computed in
 mesh units (t in mesh-unit², K in 1 / mesh-unit³). Descriptors are made
-dimensionless by a :class:`TimeUnit`:
+dimensionless by a [`TimeUnit`][vhks.signatures.TimeUnit]:
 
 * volume-normalized (the default): t in units of ℓ², ℓ = (V / 1e5)^(1/3) — the
   voxel edge when the solid holds 1e5 voxels, about the paper's scale — and K in
@@ -31,8 +31,11 @@ PAPER_TIMES: tuple[float, ...] = (1024.0, 1351.0, 1783.0, 2353.0, 3104.0, 4096.0
 
 DEFAULT_TIMES: tuple[float, ...] = tuple(round(t / 16, 3) for t in PAPER_TIMES)
 """Default VHKS time scales, ℓ²: the paper's log-spaced set divided by 16,
-64 … 256 ℓ², which retrieved best of the sets measured (isometry mAP 0.99
-against 0.945 for the paper's values read as ℓ²)."""
+64 … 256 ℓ².
+
+Of the time sets compared on TOSCA isometry retrieval, this one retrieved best,
+better than the paper's values read as ℓ² (the figures are in the benchmark
+reports, ``docs/results/``)."""
 
 DEFAULT_SI_TIMES: tuple[float, ...] = tuple(2.0 ** (i / 4) for i in range(-8, 65))
 """Default SI-VHKS sampling: t = 2^(τ/4), τ = −8 … 64 (1/4 … 65536, in ℓ² or voxel²).
@@ -40,8 +43,9 @@ DEFAULT_SI_TIMES: tuple[float, ...] = tuple(2.0 ** (i / 4) for i in range(-8, 65
 The window must reach the flat ends of log K on both sides — below the
 truncated spectrum's shortest time and past the slowest mode's — so that a
 change of scale is a shift of a signal that vanishes at the window's ends, which
-|FFT| ignores. Measured: with an exactly rescaled spectrum (×2), SI-VHKS moved by
-1 % on this window, and by 15 % on 1 … 65536."""
+|FFT| ignores. A window that starts at t = 1 cuts the short-time end and makes
+SI-VHKS of an exactly rescaled spectrum move several times more (the figures are
+in the benchmark reports, ``docs/results/``)."""
 
 
 @dataclass(frozen=True)

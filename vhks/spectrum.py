@@ -1,9 +1,9 @@
 """Spectrum: the smallest eigenpairs of the Neumann Laplacian, truncated adaptively.
 
-At the time scales used, exp(−λ_l t) dies fast, so only the first few dozen
-eigenpairs matter. :func:`truncated_spectrum` computes eigenpairs until the
-estimated truncation error of the heat trace at the smallest time is below a
-tolerance, and reports that estimate.
+At the time scales used, exp(−λ_l t) dies fast, so only the first few dozen eigenpairs matter.
+[`truncated_spectrum`][vhks.spectrum.truncated_spectrum] computes eigenpairs until the estimated
+truncation error of the heat trace at the smallest time is below a tolerance, and reports that
+estimate.
 
 The truncation estimate extrapolates the eigenvalue count beyond the last
 computed eigenvalue λ_k by Weyl's law fitted through it, N(λ) = k (λ / λ_k)^(3/2),
@@ -44,7 +44,7 @@ DENSE_MAX_SIZE = 1500
 """Problems up to this size are solved densely by ``auto``."""
 
 _GROUP_GAP = 1e-6  # relative gap below which two eigenvalues form one group
-_ARPACK_TOL = 1e-8  # eigenvalues agree with tol=0 to ~1e-14 at half the cost
+_ARPACK_TOL = 1e-8  # eigenvalues agree with tol=0 far below any truncation tolerance, for less work
 
 
 @dataclass(frozen=True)
@@ -97,13 +97,14 @@ def eigenpairs(
     Parameters
     ----------
     laplacian : scipy.sparse array, shape (N, N)
-        Symmetric form M^(−1/2) S M^(−1/2) (see :func:`vhks.laplacian.neumann_laplacian`).
+        Symmetric form M^(−1/2) S M^(−1/2) (see
+        [`vhks.laplacian.neumann_laplacian`][vhks.laplacian.neumann_laplacian]).
     mass : np.ndarray, shape (N,)
         Cell masses m_x.
     k : int
         Number of pairs, 1 ≤ k ≤ N.
     solver : str
-        One of :data:`SOLVERS`.
+        One of [`SOLVERS`][vhks.spectrum.SOLVERS].
     guard : int, optional
         Extra pairs computed by Lanczos and dropped, so that a repeated
         eigenvalue at the edge is complete (Lanczos finds its copies late);
@@ -248,7 +249,7 @@ def truncated_spectrum(
     k : int, optional
         Compute exactly this many pairs (no adaptation).
     solver : str
-        One of :data:`SOLVERS`.
+        One of [`SOLVERS`][vhks.spectrum.SOLVERS].
     boundary_area : float, optional
         Area of the solid's boundary, mesh-unit²: sharpens the first guess of
         the count, which saves a second solve.
@@ -303,11 +304,11 @@ def _error(values: np.ndarray, t_min: float) -> float:
 def initial_count(volume: float, area: float | None, t_min: float, tol: float) -> int:
     """First guess of the eigenpair count, from Weyl's law for the Neumann problem.
 
-    N(λ) ≈ V λ^(3/2) / (6π²) + A λ / (16π) at λ = Q⁻¹(3/2, tol) / t_min, where the
-    fitted tail of :func:`heat_trace_tail` is near ``tol``; scaled by 1.15, since
-    the two-term law undercounts voxel spectra (measured on 24 TOSCA and SHREC'07
-    solids at 1e4 voxels: the kept count was 69-100, 1.1-1.3x the law's), and
-    a second, larger solve is the fallback when the guess falls short.
+    N(λ) ≈ V λ^(3/2) / (6π²) + A λ / (16π) at λ = Q⁻¹(3/2, tol) / t_min, where the fitted tail of
+    [`heat_trace_tail`][vhks.spectrum.heat_trace_tail] is near ``tol``; scaled by 1.15, since the
+    two-term law undercounts voxel spectra (the kept counts of benchmark solids are above the
+    law's; the figures are in the benchmark reports), and a second, larger solve is the
+    fallback when the guess falls short.
 
     Parameters
     ----------
@@ -398,8 +399,8 @@ def component_spectrum(
     component : np.ndarray of int, shape (N,)
         Component of each cell, 0 … C − 1.
     t_min, tol, k_max, solver
-        As for :func:`truncated_spectrum`, applied to each component (``k_max``
-        caps each component's count).
+        As for [`truncated_spectrum`][vhks.spectrum.truncated_spectrum], applied to each component
+        (``k_max`` caps each component's count).
 
     Returns
     -------

@@ -6,7 +6,7 @@ the benchmarks may not be redistributed), and they serve as test solids.
 A figure is a union of axis-aligned boxes that meet face to face: a torso, a
 head, four limbs and an optional tail, with random proportions. Where two boxes
 touch, their coincident faces are crossed twice at the same depth by every ray,
-which leaves the parity of :mod:`vhks.voxelize` unchanged — the union is exact
+which leaves the parity of [`vhks.voxelize`][vhks.voxelize] unchanged — the union is exact
 with no Boolean operation. A blob is a ball with smooth random radial bumps.
 """
 
@@ -105,7 +105,9 @@ def synthetic_vocabulary(
     samples_per_shape: int = 2000,
     config=None,
 ):
-    """Train a vocabulary on :func:`training_shapes`: the recipe of the shipped default.
+    """Train a vocabulary on synthetic shapes: the recipe of the shipped default.
+
+    The shapes are those of [`training_shapes`][vhks.synthetic.training_shapes].
 
     Parameters
     ----------

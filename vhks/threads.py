@@ -2,8 +2,9 @@
 
 Several worker processes on few cores must run one BLAS/OpenMP thread each;
 otherwise every process starts a thread per core and they slow each other
-down (measured: two concurrent describe() processes took 4.0 s per TOSCA mesh
-instead of 1.4 s). The libraries read their thread count when they load, so
+down (concurrent describe() processes with a thread per core each take
+several times longer per mesh than with one; the figures are in the
+benchmark reports). The libraries read their thread count when they load, so
 the count must be in the environment that a spawned child starts with.
 """
 
@@ -17,14 +18,15 @@ THREAD_VARIABLES: tuple[str, ...] = (
     "MKL_NUM_THREADS",
     "BLIS_NUM_THREADS",
 )
+"""Environment variables through which BLAS and OpenMP libraries read their thread count."""
 
 
 def single_threaded_children() -> None:
     """Make processes started from now on load their numeric libraries with one thread.
 
-    Sets the thread variables of :data:`THREAD_VARIABLES` in this process's
-    environment where they are unset (libraries already loaded here keep their
-    own thread counts); a value the user set is kept.
+    Sets the thread variables of [`THREAD_VARIABLES`][vhks.threads.THREAD_VARIABLES] in this
+    process's environment where they are unset (libraries already loaded here keep their own thread
+    counts); a value the user set is kept.
     """
     for name in THREAD_VARIABLES:
         os.environ.setdefault(name, "1")

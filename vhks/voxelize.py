@@ -3,8 +3,8 @@
 Inside test
 -----------
 The faces are grouped into parts (faces joined by manifold edges, see
-:mod:`vhks.orientation`). Occupancy is decided at the centres of a fine grid by
-ray crossings along each of the three grid axes (see :mod:`vhks.rays`): within
+[`vhks.orientation`][vhks.orientation]). Occupancy is decided at the centres of a fine grid by
+ray crossings along each of the three grid axes (see [`vhks.rays`][vhks.rays]): within
 each part the crossings of a column pair up into entry and exit, and a centre
 is inside when some part's parity says so, so the solid is the union of the
 parts' parity solids. The three axes vote; a column whose parts are crossed an
@@ -18,7 +18,7 @@ covered region is left out, which keeps touching limbs apart). A hole or crack
 smaller than a few voxels only corrupts the columns through it, which the two
 other axes out-vote, so the interior is kept. Surfaces that enclose no volume
 (single-sided sheets, open shells, plates thinner than a fine voxel) are given
-a thin slab (see :mod:`vhks.sheets`), so they count and connect what they
+a thin slab (see [`vhks.sheets`][vhks.sheets]), so they count and connect what they
 touch; a mesh that is one closed part is left as it is.
 
 Cells
@@ -27,7 +27,7 @@ The solid is described on cells of edge ``pitch``; each cell is split into
 ``supersampling``³ fine voxels. A cell's ``fill`` is the fraction of its fine
 voxels inside, and the ``conductance`` between two face-adjacent cells is the
 fraction of their shared face crossed by inside fine-voxel pairs, but at least
-the harmonic mean of the two fills (see :func:`_aggregate`). This is a
+the harmonic mean of the two fills (see `_aggregate`). This is a
 cut-cell finite-volume description: thin parts keep their mass and
 connectivity, and the heat kernel converges much faster with resolution than
 on binary voxels. With ``supersampling=1`` it is exactly the paper's binary
@@ -63,8 +63,8 @@ MIN_COMPACTNESS = 0.005
 
 The pitch of volume normalization is that of a solid of volume
 max(V, κ A^(3/2)), A the surface area less the faces buried inside other parts.
-For compact shapes (a ball has 1 / (6√π) ≈ 0.094, TOSCA and SHREC'07 shapes
-0.005–0.06) nothing changes; a model that encloses little or no volume (a
+For compact shapes (a ball has 1 / (6√π) ≈ 0.094; the clean benchmark shapes
+lie above the floor) nothing changes; a model that encloses little or no volume (a
 sheet, an open shell) gets a grid sized by its area instead of a pitch that
 follows a near-zero volume."""
 
@@ -204,10 +204,10 @@ def voxelize(
         cut by the grid), whose heat kernel would be a large constant. Use 0 to
         keep every component.
     min_compactness : float
-        κ of :data:`MIN_COMPACTNESS`: the pitch never falls below that of a
-        solid of volume κ A^(3/2), A the surface area.
+        κ of [`MIN_COMPACTNESS`][vhks.voxelize.MIN_COMPACTNESS]: the pitch never falls below that of
+        a solid of volume κ A^(3/2), A the surface area.
     sheets : bool
-        Give surfaces that enclose no volume a slab (see :mod:`vhks.sheets`);
+        Give surfaces that enclose no volume a slab (see [`vhks.sheets`][vhks.sheets]);
         only with ``supersampling`` > 1.
 
     Returns
@@ -252,7 +252,9 @@ def voxelize(
 
 @dataclass(frozen=True)
 class OrientedSurface:
-    """Triangles of a mesh, oriented outward part by part (see :mod:`vhks.orientation`).
+    """Triangles of a mesh, oriented outward part by part.
+
+    See [`vhks.orientation`][vhks.orientation].
 
     Attributes
     ----------
@@ -298,7 +300,7 @@ def oriented_surface(mesh: trimesh.Trimesh | OrientedSurface) -> OrientedSurface
     Parameters
     ----------
     mesh : trimesh.Trimesh or OrientedSurface
-        The surface (an :class:`OrientedSurface` is returned as it is).
+        The surface (an [`OrientedSurface`][vhks.voxelize.OrientedSurface] is returned as it is).
 
     Returns
     -------
@@ -339,7 +341,7 @@ def volume_normalized_pitch(
     target_voxels : int
         Aimed-at volume in cells.
     min_compactness : float
-        κ, see :data:`MIN_COMPACTNESS`.
+        κ, see [`MIN_COMPACTNESS`][vhks.voxelize.MIN_COMPACTNESS].
 
     Returns
     -------
@@ -461,7 +463,7 @@ def cut_cells(
     mesh : trimesh.Trimesh or OrientedSurface
         The surface.
     origin, shape, pitch
-        The cell grid (see :func:`grid_for_bounds`).
+        The cell grid (see [`grid_for_bounds`][vhks.voxelize.grid_for_bounds]).
     supersampling : int
         Fine voxels per cell edge, r.
     sheets : bool
@@ -565,8 +567,8 @@ def _cell_links(
         linked = count > 0
         a, b, count = a[linked], b[linked], count[linked]
         # Fine sampling misses necks thinner than a fine voxel and would trap
-        # heat in the tips beyond them (ear and finger tips: 10x the heat
-        # kernel of a 1e5-voxel reference). The harmonic mean of the two
+        # heat in the tips beyond them (ear and finger tips, far above the heat
+        # kernel of a fine reference grid). The harmonic mean of the two
         # fills, the face coefficient of a diffusion whose conductivity is the
         # fill, bounds the conductance from below.
         harmonic = 2 * fill[a] * fill[b] / (fill[a] + fill[b])

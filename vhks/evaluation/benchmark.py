@@ -39,6 +39,8 @@ from vhks.threads import limit_threads, single_threaded_children
 logger = logging.getLogger(__name__)
 
 METHODS: tuple[str, ...] = ("vhks", "si-vhks", "hks", "shapedna", "d2")
+"""Descriptors the benchmark evaluates: volumetric (``vhks``, ``si-vhks``, ``shapedna``),
+the surface HKS baseline (``hks``) and the D2 shape distribution (``d2``)."""
 WEIGHTINGS: tuple[str, ...] = (*BAG_WEIGHTINGS, "both")
 ISOMETRY_COLLECTIONS: tuple[str, ...] = ("tosca_5k", "sumner")
 SHAPEDNA_LENGTH = 40  # normalized eigenvalues compared by ShapeDNA
@@ -55,7 +57,8 @@ class Query:
     path : Path
         Mesh file the shape comes from.
     transformation : str
-        ``"null"``, ``"isometry"`` or a key of :data:`TRANSFORMATIONS`.
+        ``"null"``, ``"isometry"`` or a key of
+        [`TRANSFORMATIONS`][vhks.evaluation.transformations.TRANSFORMATIONS].
     strength : int
         0 for nulls, 1 … 5 otherwise.
     """
@@ -190,7 +193,7 @@ def ensure_features(
     Parameters
     ----------
     method : str
-        One of :data:`METHODS`.
+        One of [`METHODS`][vhks.evaluation.benchmark.METHODS].
     queries : list of Query
         Shapes to describe.
     cache : Path
@@ -251,7 +254,11 @@ def _complete(path: Path, method: str) -> bool:
 
 
 def load_features(paths: list[Path]) -> list[dict]:
-    """Read cached features written by :func:`ensure_features`, in order."""
+    """Read cached features, in order.
+
+    The files are those written by
+    [`ensure_features`][vhks.evaluation.benchmark.ensure_features].
+    """
     features = []
     for path in paths:
         with np.load(path) as stored:
@@ -270,7 +277,7 @@ def _distances(
     """Query-to-null distances, shape (n_shapes, n_nulls).
 
     Bags use ``vocabulary`` when given, else one trained on the nulls' samples;
-    cells are weighted by :func:`bag_weights` (``"both"``: the volume bag and the
+    cells are weighted by [`bag_weights`][vhks.bof.bag_weights] (``"both"``: the volume bag and the
     boundary bag side by side, each half of the mass).
     """
     if method == "shapedna":
@@ -448,9 +455,9 @@ def run_benchmark(
     Parameters
     ----------
     data : Path
-        Data folder (see :func:`collect_queries`).
+        Data folder (see [`collect_queries`][vhks.evaluation.benchmark.collect_queries]).
     method : str
-        One of :data:`METHODS`.
+        One of [`METHODS`][vhks.evaluation.benchmark.METHODS].
     out : Path
         Output folder (tables and the descriptor cache).
     seed : int
@@ -462,11 +469,11 @@ def run_benchmark(
     transformations : sequence of str, optional
         Synthetic transformations (all when omitted).
     progress : callable, optional
-        Progress-bar wrapper (see :func:`ensure_features`).
+        Progress-bar wrapper (see [`ensure_features`][vhks.evaluation.benchmark.ensure_features]).
     vocabulary : Vocabulary, optional
         Words for the bags; by default 64 words trained on the nulls.
     weighting : {"volume", "boundary", "both"}
-        Cell weights of the bags (see :func:`bag_weights`).
+        Cell weights of the bags (see [`bag_weights`][vhks.bof.bag_weights]).
 
     Returns
     -------
@@ -525,12 +532,12 @@ def run_all(
     Parameters
     ----------
     data, out
-        As for :func:`run_benchmark`.
+        As for [`run_benchmark`][vhks.evaluation.benchmark.run_benchmark].
     methods : sequence of str
         Methods to run, in this order.
     **options
-        Passed to :func:`run_benchmark` (seed, config, workers, transformations,
-        progress, vocabulary).
+        Passed to [`run_benchmark`][vhks.evaluation.benchmark.run_benchmark] (seed, config, workers,
+        transformations, progress, vocabulary).
 
     Returns
     -------
@@ -700,8 +707,8 @@ def run_soups_benchmark(
     k_max : int, optional
         The cap to count against; the configuration's when omitted.
     **options
-        Passed to :func:`run_class_benchmark` (seed, config, workers, progress,
-        vocabulary, weighting).
+        Passed to [`run_class_benchmark`][vhks.evaluation.benchmark.run_class_benchmark] (seed,
+        config, workers, progress, vocabulary, weighting).
 
     Returns
     -------

@@ -1,9 +1,9 @@
 """Query transformations in the spirit of SHREC'10 robust retrieval.
 
 Each transformation takes a mesh and a strength 1 … 5 and returns a new mesh;
-:func:`transform` draws its randomness from a generator seeded by
-(seed, transformation, strength), so a query set is reproducible. Isometry is
-not synthesized: other poses of the same shape come from the data.
+[`transform`][vhks.evaluation.transformations.transform] draws its randomness from a generator
+seeded by (seed, transformation, strength), so a query set is reproducible. Isometry is not
+synthesized: other poses of the same shape come from the data.
 
 Lengths are relative to the mesh's bounding-box diagonal d.
 """
@@ -169,7 +169,7 @@ def transform(mesh: trimesh.Trimesh, name: str, strength: int, seed: int = 0) ->
     mesh : trimesh.Trimesh
         The null shape.
     name : str
-        A key of :data:`TRANSFORMATIONS`.
+        A key of [`TRANSFORMATIONS`][vhks.evaluation.transformations.TRANSFORMATIONS].
     strength : int
         1 (mild) … 5 (strong).
     seed : int

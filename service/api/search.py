@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import json
 import math
-import re
 import time
 from typing import Annotated
 
@@ -12,7 +11,6 @@ import numpy as np
 from fastapi import APIRouter, Query, Request
 from fastapi.concurrency import run_in_threadpool
 from pydantic import ValidationError
-from sqlalchemy import func, select
 from starlette.datastructures import UploadFile
 
 from service.api.handlers import validation_problems
@@ -21,13 +19,13 @@ from service.context import Services, ServicesDep
 from service.db.models import Shape
 from service.errors import ServiceError, not_found, not_indexed
 from service.index import BagIndex
-from service.schemas import MAX_ID, MAX_K, ErrorBody, SearchHit, SearchRequest, SearchResponse
-from service.states import CollectionState, ShapeState
+from service.queries import indexed_ids_matching
+from service.schemas import MAX_K, ErrorBody, SearchHit, SearchRequest, SearchResponse
+from service.states import CollectionState
 from service.uploads import check_size, mesh_format
 
 router = APIRouter(prefix="/v1/collections/{name}", tags=["search"])
 DEFAULT_K = 10
-FILTER_KEY = re.compile(r"^[A-Za-z0-9_.-]{1,64}$")
 
 OPENAPI_BODY = {
     "requestBody": {
@@ -144,7 +142,7 @@ def _search(
     allowed = None
     if body.filter:
         with services.sessions() as session:
-            allowed = _filtered_ids(session, collection, body.filter)
+            allowed = indexed_ids_matching(session, collection.id, body.filter)
     clock = time.perf_counter()
     bag = _query_bag(services, collection, body, query)
     stage = "describe_ms" if query is not None else "lookup_ms"
@@ -202,29 +200,6 @@ def _stored_bag(services: Services, collection: CollectionInfo, shape_id: int) -
         if shape is None or shape.collection_id != collection.id:
             raise not_found("shape", shape_id)
     raise not_indexed(shape_id, shape.state)
-
-
-def _filtered_ids(
-    session, collection: CollectionInfo, conditions: dict | None
-) -> np.ndarray | None:
-    if not conditions:
-        return None
-    query = select(Shape.id).where(
-        Shape.collection_id == collection.id, Shape.state == ShapeState.INDEXED
-    )
-    for key, value in conditions.items():
-        if not FILTER_KEY.match(key):
-            raise ServiceError("validation_error", f"filter key {key!r} is not a plain name")
-        extracted = func.json_extract(Shape.metadata_, f'$."{key}"')
-        if isinstance(value, int) and not isinstance(value, bool) and abs(value) > MAX_ID:
-            raise ServiceError("validation_error", f"filter value of {key!r} is out of range")
-        if value is None:
-            query = query.where(extracted.is_(None))
-        elif isinstance(value, bool):
-            query = query.where(func.json_type(Shape.metadata_, f'$."{key}"') == str(value).lower())
-        else:
-            query = query.where(extracted == value)
-    return np.fromiter(session.scalars(query), dtype=np.int64)
 
 
 def _hits(index: BagIndex, ids: np.ndarray, distances: np.ndarray) -> list[SearchHit]:

@@ -12,7 +12,6 @@ import numpy as np
 from fastapi import APIRouter, File, Form, Query, Response, UploadFile
 from fastapi import Path as FastApiPath
 from fastapi.responses import JSONResponse
-from sqlalchemy import select
 
 from service.api.handlers import error_response
 from service.archives import ArchiveLimits, read_archive
@@ -20,7 +19,7 @@ from service.context import Services, ServicesDep, WriteAccess
 from service.db.models import Feature, Picture, Shape
 from service.errors import ServiceError, job_failure_status, not_indexed
 from service.lifecycle import Accepted
-from service.queries import find_collection, find_shape, latest_job
+from service.queries import find_collection, find_shape, latest_job, shapes_after
 from service.schemas import (
     MAX_ID,
     ArchiveAccepted,
@@ -209,10 +208,7 @@ def list_shapes(
     after = _decode_cursor(cursor)
     with services.sessions() as session:
         collection = find_collection(session, name)
-        query = select(Shape).where(Shape.collection_id == collection.id, Shape.id > after)
-        if state is not None:
-            query = query.where(Shape.state == state)
-        shapes = session.scalars(query.order_by(Shape.id).limit(limit + 1)).all()
+        shapes = shapes_after(session, collection.id, after, state, limit + 1)
     more = len(shapes) > limit
     shapes = shapes[:limit]
     return ShapePage(

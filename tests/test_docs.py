@@ -1,0 +1,18 @@
+"""The documentation says what the code does: the error page lists the error table."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+from service.errors import ERRORS
+
+DOCS = Path(__file__).resolve().parents[1] / "docs"
+
+
+def test_the_error_page_lists_every_code_with_its_statuses() -> None:
+    page = (DOCS / "service" / "errors.md").read_text(encoding="utf-8")
+    rows = re.findall(r"^\| `([a-z_]+)` \| (\d{3}) \| (\d{3})? \|", page, flags=re.MULTILINE)
+    listed = {code: (int(status), int(job) if job else None) for code, status, job in rows}
+    expected = {code: (spec.status, spec.job_status) for code, spec in ERRORS.items()}
+    assert listed == expected

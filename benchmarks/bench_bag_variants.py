@@ -1,11 +1,12 @@
 """Bag variants on the robust-retrieval benchmark: cell weights, vocabulary size, combined bags.
 
-Run ``python benchmarks/bench_bag_variants.py [--data DIR] [--out DIR]`` after (or
+Run ``python benchmarks/bench_bag_variants.py [--data DIR] [--out DIR] [--report FILE]`` after (or
 instead of) ``vhks benchmark --method all``: it reuses the benchmark's descriptor
 cache under ``OUT/cache`` (computing what is missing), so only the bags change.
 Each variant trains its own 64-word vocabulary on the nulls (seed 0), like the
-benchmark. Prints mAP % at strength ≤ 5 per transformation as a markdown table;
-asserts nothing.
+benchmark. Prints mAP % at strength ≤ 5 per transformation as a markdown table
+and writes it as a report (date, machine, commit and command in its header) to
+``--report``, by default ``docs/results/bag-variants.md``; asserts nothing.
 
 Variants
 --------
@@ -22,6 +23,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import sys
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -37,6 +39,7 @@ from vhks.evaluation.benchmark import (
     load_features,
     strength_table,
 )
+from vhks.evaluation.report import Report, default_report_path, script_argv
 
 Weights = Callable[[dict], np.ndarray]
 """Cell weights of one shape's cached features, shape (N,)."""
@@ -58,7 +61,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--data", default=os.environ.get("VHKS_DATA", "../shared/data/meshes"))
     parser.add_argument("--out", default="benchmarks/results/retrieval")
     parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument(
+        "--report",
+        default=str(default_report_path("bag-variants")),
+        help="markdown report to write (default %(default)s)",
+    )
     args = parser.parse_args(argv)
+    report = Report("Bag variants on the robust benchmark", args.report, script_argv(argv))
     queries = collect_queries(Path(args.data))
     if not queries:
         print(f"(no benchmark meshes under {args.data}: skipped)")
@@ -96,11 +105,16 @@ def main(argv: list[str] | None = None) -> int:
     rows = {name: _row(queries, nulls, bags) for name, bags in bag.items()}
     names = list(next(iter(rows.values())))
     seconds = time.perf_counter() - start
-    print(f"{len(queries)} shapes, {len(nulls)} nulls; bags in {seconds:.0f} s\n")
-    print("| bag (mAP % at ≤ 5) | " + " | ".join(names) + " |")
-    print("|---|" + "---:|" * len(names))
+    report.add(
+        f"{len(queries)} shapes, {len(nulls)} nulls; descriptor cache `{cache}`; "
+        f"bags in {seconds:.0f} s."
+    )
+    lines = ["| bag (mAP % at ≤ 5) | " + " | ".join(names) + " |", "|---|" + "---:|" * len(names)]
     for variant, row in rows.items():
-        print(f"| {variant} | " + " | ".join(f"{row[n]:.2f}" for n in names) + " |")
+        lines.append(f"| {variant} | " + " | ".join(f"{row[n]:.2f}" for n in names) + " |")
+    report.add("\n".join(lines))
+    print(report.markdown())
+    print(f"report written to {report.write()}", file=sys.stderr)
     return 0
 
 

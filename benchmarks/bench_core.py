@@ -1,6 +1,6 @@
 """Benchmark of the VHKS core: time per stage, memory, eigenpairs, descriptor error.
 
-Run ``make bench`` or ``python benchmarks/bench_core.py [--data DIR] [--out FILE]``.
+Run ``make bench`` or ``python benchmarks/bench_core.py [--data DIR] [--report FILE]``.
 
 * Timing: every TOSCA-5k mesh of the data folder (and a synthetic blob) at the
   default setting; median and range per stage, peak memory of the process.
@@ -12,7 +12,9 @@ Run ``make bench`` or ``python benchmarks/bench_core.py [--data DIR] [--out FILE
   reference's voxel centres; the error is ‖D − D_ref‖_F / ‖D_ref‖_F over all
   voxels and times, and the median of the per-voxel relative error at t_min.
 
-Prints markdown tables; asserts nothing. The meshes are read from ``--data`` or
+Prints markdown tables and writes them as a report (date, machine, commit and
+command in its header) to ``--report``, by default ``docs/results/core.md``;
+asserts nothing. The meshes are read from ``--data`` or
 ``VHKS_DATA`` (default ``../shared/data/meshes``); without them only the
 synthetic shape is measured.
 """
@@ -33,6 +35,7 @@ from scipy import ndimage
 from scipy.interpolate import RegularGridInterpolator
 
 from vhks import DescribeConfig, Description, describe, load_mesh
+from vhks.evaluation.report import Report, default_report_path, script_argv
 
 REFERENCE_SHAPES = ("cat/cat0", "david/david0", "horse/horse0", "centaur/centaur0")
 
@@ -90,8 +93,9 @@ def timing_table(meshes: dict[str, trimesh.Trimesh | Path], config: DescribeConf
         print(f"  {name}: {total:.2f} s", file=sys.stderr, flush=True)
     stages = ["load", "voxelize", "operator", "spectrum", "signature"]
     totals = np.array([r[1] for r in rows])
+    shapes = rows[0][0] if len(rows) == 1 else f"{len(rows)} meshes"
     lines = [
-        f"### Default setting on {len(rows)} meshes "
+        f"## Default setting on {shapes} "
         f"(target_voxels={config.target_voxels}, supersampling={config.supersampling}, "
         f"tol={config.truncation_tol})",
         "",
@@ -153,7 +157,7 @@ def accuracy_table(meshes: dict[str, trimesh.Trimesh], default: DescribeConfig) 
             for ref_name, reference in references.items():
                 row.setdefault(ref_name, []).append(descriptor_error(description, reference))
     lines = [
-        f"### Accuracy on {', '.join(meshes)}",
+        f"## Accuracy on {', '.join(meshes)}",
         "",
         "Errors: relative Frobenius ‖D − D_ref‖/‖D_ref‖ / volume-weighted mean of the per-voxel",
         "relative error ‖D(x) − D_ref(x)‖/‖D_ref(x)‖ / its median; each averaged over the shapes.",
@@ -189,7 +193,11 @@ def accuracy_table(meshes: dict[str, trimesh.Trimesh], default: DescribeConfig) 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--data", default=os.environ.get("VHKS_DATA", "../shared/data/meshes"))
-    parser.add_argument("--out", help="also write the tables to this markdown file")
+    parser.add_argument(
+        "--report",
+        default=str(default_report_path("core")),
+        help="markdown report to write (default %(default)s)",
+    )
     parser.add_argument(
         "--reference-shapes",
         type=int,
@@ -198,8 +206,9 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument("--limit", type=int, help="time at most this many TOSCA meshes")
     args = parser.parse_args(argv)
+    report = Report("VHKS core benchmark", args.report, script_argv(argv))
     default = DescribeConfig()
-    lines = ["## VHKS core benchmark", ""]
+    lines = []
     lines += timing_table({"synthetic blob": synthetic_blob()}, default)
     tosca = Path(args.data) / "tosca_5k"
     if not tosca.is_dir():
@@ -212,10 +221,9 @@ def main(argv: list[str] | None = None) -> int:
         chosen = {n: meshes[n] for n in REFERENCE_SHAPES[: args.reference_shapes] if n in meshes}
         if chosen:
             lines += accuracy_table(chosen, default)
-    text = "\n".join(lines)
-    print(text)
-    if args.out:
-        Path(args.out).write_text(text + "\n")
+    report.add("\n".join(lines))
+    print(report.markdown())
+    print(f"report written to {report.write()}", file=sys.stderr)
     return 0
 
 

@@ -1,10 +1,12 @@
 """Isometry and class retrieval on TOSCA-5k with the default descriptor and bags of features.
 
-Run ``python benchmarks/bench_isometry.py [--data DIR]``. The null pose of each
+Run ``python benchmarks/bench_isometry.py [--data DIR] [--report FILE]``. The null pose of each
 class (lowest number) forms the database and the other poses are the queries
 (mAP = mean of 1 / rank of the right class); class mAP is leave-one-out over all
 shapes. Each figure is the mean over three vocabulary seeds, for log and raw
-descriptors. Prints a markdown table; asserts nothing.
+descriptors. Prints a markdown table and writes it as a report (date, machine,
+commit and command in its header) to ``--report``, by default
+``docs/results/isometry.md``; asserts nothing.
 """
 
 from __future__ import annotations
@@ -21,6 +23,7 @@ import numpy as np
 from vhks import describe
 from vhks.bof import Vocabulary, l1_distances, sample_descriptors
 from vhks.evaluation import average_precision, mean_average_precision
+from vhks.evaluation.report import Report, default_report_path, script_argv
 
 
 def _pose_number(path: Path) -> int:
@@ -31,7 +34,14 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--data", default=os.environ.get("VHKS_DATA", "../shared/data/meshes"))
     parser.add_argument("--words", type=int, default=64)
+    parser.add_argument(
+        "--report",
+        default=str(default_report_path("isometry")),
+        help="markdown report to write (default %(default)s)",
+    )
     args = parser.parse_args(argv)
+    command = script_argv(argv)
+    report = Report("Isometry and class retrieval on TOSCA-5k", args.report, command)
     files = sorted((Path(args.data) / "tosca_5k").glob("*/*.ply"))
     if not files:
         print(f"(no TOSCA meshes under {args.data}: skipped)")
@@ -55,7 +65,8 @@ def main(argv: list[str] | None = None) -> int:
         ]
     )
     lines = [
-        f"TOSCA-5k: {len(files)} shapes, {len(database)} nulls, described in {elapsed:.0f} s",
+        f"TOSCA-5k: {len(files)} shapes, {len(database)} nulls, described in {elapsed:.0f} s; "
+        f"{args.words} words trained on the nulls, mean of 3 vocabulary seeds.",
         "",
         "| descriptors | isometry mAP | class mAP |",
         "|---|---|---|",
@@ -84,7 +95,9 @@ def main(argv: list[str] | None = None) -> int:
             scores.append((isometry, float(np.mean(precisions))))
         iso, cls = np.mean(scores, axis=0)
         lines.append(f"| {'log' if log else 'raw'} | {iso:.3f} | {cls:.3f} |")
-    print("\n".join(lines))
+    report.add("\n".join(lines))
+    print(report.markdown())
+    print(f"report written to {report.write()}", file=sys.stderr)
     return 0
 
 

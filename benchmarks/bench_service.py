@@ -1,6 +1,6 @@
 """Benchmark of the service: ingestion throughput and search latency over real HTTP.
 
-Run ``make bench`` or ``python benchmarks/bench_service.py [--data DIR] [--out FILE]``.
+Run ``make bench`` or ``python benchmarks/bench_service.py [--data DIR] [--report FILE]``.
 
 * Ingestion: every TOSCA-5k mesh of the data folder uploaded to a fresh server
   with 2 worker processes; shapes per minute from the first upload to the last
@@ -11,7 +11,9 @@ Run ``make bench`` or ``python benchmarks/bench_service.py [--data DIR] [--out F
   own process (latency and requests per second). Client-side wall-clock times
   on localhost: the clients share the machine's cores with the server.
 
-Prints markdown tables; asserts nothing. Without the meshes (``--data`` or
+Prints markdown tables and writes them as a report (date, machine, commit and
+command in its header) to ``--report``, by default ``docs/results/service.md``;
+asserts nothing. Without the meshes (``--data`` or
 ``VHKS_DATA``, default ``../shared/data/meshes``) the ingestion part is skipped.
 """
 
@@ -33,6 +35,7 @@ from service.db.migrate import upgrade
 from service.db.models import Feature, Shape
 from service.db.session import make_engine
 from service.testing import LiveServer
+from vhks.evaluation.report import Report, default_report_path, script_argv
 
 WORDS = 64
 WARM_UP = 300
@@ -200,14 +203,19 @@ def _client_run(url: str, bodies: list[dict], start_at: float) -> tuple[float, l
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--data", default=os.environ.get("VHKS_DATA", "../shared/data/meshes"))
-    parser.add_argument("--out", help="also write the report to this markdown file")
+    parser.add_argument(
+        "--report",
+        default=str(default_report_path("service")),
+        help="markdown report to write (default %(default)s)",
+    )
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--sizes", default="1000,10000,100000")
     parser.add_argument("--requests", type=int, default=800, help="searches per measurement")
     parser.add_argument("--clients", type=int, default=16)
     parser.add_argument("--skip-ingestion", action="store_true")
     args = parser.parse_args(argv)
-    lines = ["# Service benchmark", ""]
+    report = Report("Service benchmark", args.report, script_argv(argv))
+    lines = []
     if not args.skip_ingestion:
         lines.append(ingestion(Path(args.data), args.workers))
     lines += [
@@ -218,10 +226,9 @@ def main(argv: list[str] | None = None) -> int:
     ]
     for size in (int(s) for s in args.sizes.split(",") if s):
         lines += search_latency(size, args.requests, args.clients)
-    report = "\n".join(lines) + "\n"
-    sys.stdout.write(report)
-    if args.out:
-        Path(args.out).write_text(report)
+    report.add("\n".join(lines))
+    sys.stdout.write(report.markdown())
+    sys.stdout.write(f"report written to {report.write()}\n")
     return 0
 
 

@@ -1,6 +1,7 @@
 """Benchmark of the solid on clean and real-world meshes: cost per shape, and drift of the bags.
 
-Run ``python benchmarks/bench_solids.py [--data DIR] [--out FILE] [--compare FILE]``.
+Run ``python benchmarks/bench_solids.py [--data DIR] [--out FILE] [--compare FILE]
+[--report FILE]``.
 
 * Every mesh of TOSCA-5k, Sumner, SHREC'07 watertight and psb_soups under the
   data folder is described at the default settings in this one process (one
@@ -14,7 +15,9 @@ Run ``python benchmarks/bench_solids.py [--data DIR] [--out FILE] [--compare FIL
   L1 distance between the two bags of each shape: how far a change of the
   solid moves the descriptor.
 
-Prints markdown; asserts nothing. Meshes are read from ``--data`` or
+Prints markdown and writes it as a report (date, machine, commit and command in
+its header) to ``--report``, by default ``docs/results/solids.md``; asserts
+nothing. Meshes are read from ``--data`` or
 ``VHKS_DATA`` (default ``../shared/data/meshes``); without them it says so
 and stops.
 """
@@ -24,17 +27,15 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import platform
-import subprocess
 import sys
 import time
-from datetime import date
 from pathlib import Path
 
 import numpy as np
 
 from vhks import DescribeConfig, describe
 from vhks.bof import Vocabulary
+from vhks.evaluation.report import Report, default_report_path, script_argv
 from vhks.mesh import SUPPORTED_FORMATS
 from vhks.threads import limit_threads
 
@@ -126,28 +127,26 @@ def drift(rows: dict[str, dict], reference: dict[str, dict]) -> str:
     return "\n".join(lines)
 
 
-def _commit() -> str:
-    try:
-        return subprocess.run(
-            ["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True, check=True
-        ).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown"
-
-
-def main() -> int:
+def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--data", default=os.environ.get("VHKS_DATA", "../shared/data/meshes"))
     parser.add_argument("--out", help="JSON file for every shape's bag and figures")
     parser.add_argument("--compare", help="JSON file of another run: print the bags' L1 drift")
     parser.add_argument("--limit", type=int, help="only the first N files (a quick look)")
-    args = parser.parse_args()
+    parser.add_argument(
+        "--report",
+        default=str(default_report_path("solids")),
+        help="markdown report to write (default %(default)s)",
+    )
+    args = parser.parse_args(argv)
     data = Path(args.data)
     files = mesh_files(data)[: args.limit]
     if not files:
         sys.stdout.write(f"no meshes under {data}: nothing to measure\n")
         return 0
-    commit = _commit()  # the code measured, before anything is committed meanwhile
+    command = script_argv(argv)
+    # the header is read now: the commit is the code measured, whatever is committed meanwhile
+    report = Report("Solids benchmark", args.report, command)
     limit_threads()
     config = DescribeConfig()
     vocabulary = Vocabulary.default()
@@ -156,15 +155,17 @@ def main() -> int:
 
     for path in tqdm(files, desc="describe"):
         rows[str(path.relative_to(data))] = measure(path, vocabulary, config)
-    sys.stdout.write(
-        f"# Solids benchmark\n\n{date.today()}, {platform.machine()} {os.cpu_count()} cores, "
-        f"commit {commit}, `python benchmarks/bench_solids.py {' '.join(sys.argv[1:])}`\n\n"
+    report.add(
+        f"{len(rows)} shapes from `{data}`, default settings, one process, one BLAS thread; "
+        "time from the file's bytes to the bag of the shipped vocabulary."
     )
-    sys.stdout.write(table(rows, config.k_max) + "\n")
+    report.add(table(rows, config.k_max))
     if args.compare:
         reference = json.loads(Path(args.compare).read_text())
-        sys.stdout.write("\nBag L1 against " + args.compare + ":\n\n")
-        sys.stdout.write(drift(rows, reference) + "\n")
+        report.add(f"Bag L1 against `{args.compare}`:")
+        report.add(drift(rows, reference))
+    sys.stdout.write(report.markdown())
+    sys.stdout.write(f"report written to {report.write()}\n")
     if args.out:
         Path(args.out).write_text(json.dumps(rows))
     return 0

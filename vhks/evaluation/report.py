@@ -132,6 +132,22 @@ def command_line(argv: Sequence[str] | None = None) -> str:
     return shlex.join(words)
 
 
+def script_argv(arguments: Sequence[str] | None = None) -> list[str]:
+    """The argv of a benchmark script whose ``main(argv)`` may be called with arguments.
+
+    Parameters
+    ----------
+    arguments : sequence of str, optional
+        The arguments ``main`` was called with; those of ``sys.argv`` when None.
+
+    Returns
+    -------
+    list of str
+        ``sys.argv[0]`` followed by the arguments.
+    """
+    return [sys.argv[0], *(sys.argv[1:] if arguments is None else arguments)]
+
+
 @dataclass(frozen=True)
 class RunInfo:
     """When, where, on what code and by which command a benchmark ran.

@@ -16,7 +16,11 @@ $(STAMP): pyproject.toml
 lint: install
 	$(BIN)/ruff check vhks service alembic tests benchmarks
 
-test: install lint
+# the documentation site: --strict fails on a broken link or docstring reference
+docs: install
+	$(BIN)/mkdocs build --strict --site-dir build/site
+
+test: install lint docs
 	$(BIN)/pytest -q
 
 bench: install

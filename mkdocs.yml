@@ -18,8 +18,6 @@ markdown_extensions:
   - toc:
       permalink: true
   - pymdownx.superfences
-  - pymdownx.arithmatex:
-      generic: true
 plugins:
   - search
   - mkdocstrings:

@@ -202,7 +202,7 @@ def main(argv: list[str] | None = None) -> int:
         "--reference-shapes",
         type=int,
         default=len(REFERENCE_SHAPES),
-        help="how many reference shapes to use (each costs ~2 minutes)",
+        help="how many reference shapes to use (each costs minutes: two 1e5-voxel references)",
     )
     parser.add_argument("--limit", type=int, help="time at most this many TOSCA meshes")
     args = parser.parse_args(argv)

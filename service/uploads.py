@@ -2,11 +2,11 @@
 
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass, field
 from pathlib import PurePosixPath
 
 from service.errors import ServiceError
+from service.json_input import check_metadata, check_value, loads
 from vhks.errors import MeshError
 from vhks.mesh import SUPPORTED_FORMATS, MeshLimits, load_mesh_bytes, normalize_format
 
@@ -49,12 +49,20 @@ def read_upload(
     Raises
     ------
     ServiceError
-        ``unsupported_format``, ``payload_too_large`` or ``invalid_mesh``.
+        ``unsupported_format``, ``payload_too_large``, ``invalid_mesh``,
+        ``invalid_metadata`` or ``validation_error``.
     """
     file_type = mesh_format(filename, explicit_format)
     validate_mesh(data, file_type, max_bytes)
     name = PurePosixPath(filename or f"upload.{file_type}").name
-    return Upload(data, name, file_type, external_id, metadata or {})
+    _check_text(name, "the file name")
+    if external_id is not None:
+        _check_text(external_id, "external_id")
+    return Upload(data, name, file_type, external_id, check_metadata(metadata or {}))
+
+
+def _check_text(text: str, what: str) -> None:
+    check_value(text, what, 1, "validation_error")
 
 
 def mesh_format(filename: str | None, explicit: str | None) -> str:
@@ -90,17 +98,7 @@ def validate_mesh(data: bytes, file_type: str, max_bytes: int) -> None:
 
 
 def parse_metadata(text: str | None) -> dict:
-    """The ``metadata`` form field: a JSON object (``invalid_metadata`` otherwise)."""
+    """The ``metadata`` form field: a JSON object within the caps (``invalid_metadata``)."""
     if text is None or text.strip() == "":
         return {}
-    try:
-        value = json.loads(text, parse_constant=_reject_constant)
-    except (json.JSONDecodeError, ValueError) as exc:
-        raise ServiceError("invalid_metadata", f"metadata is not valid JSON: {exc}") from None
-    if not isinstance(value, dict):
-        raise ServiceError("invalid_metadata", "metadata must be a JSON object")
-    return value
-
-
-def _reject_constant(name: str) -> None:
-    raise ValueError(f"{name} is not a JSON number")
+    return check_metadata(loads(text, "metadata", code="invalid_metadata"))

@@ -5,6 +5,7 @@ from __future__ import annotations
 import io
 import json
 import struct
+import sys
 
 import numpy as np
 import pytest
@@ -155,3 +156,48 @@ def test_glb_external_buffer_is_not_read(tmp_path, opened):
     with pytest.raises(MeshError):
         load_mesh_bytes(_glb_with_external_buffer(str(secret), len(payload)), "glb")
     assert str(secret) not in opened
+
+
+def test_text_meshes_that_are_not_utf8_are_read_as_latin1(monkeypatch, box_mesh):
+    # no encoding detector installed: the decoding must not depend on one
+    for module in ("charset_normalizer", "chardet"):
+        monkeypatch.setitem(sys.modules, module, None)
+    for fmt in ("off", "obj", "stl_ascii"):
+        text = box_mesh.export(file_type=fmt)
+        data = (
+            "# pièce café\n" + text
+            if fmt != "stl_ascii"
+            else text.replace("solid", "solid café", 1)
+        )
+        mesh = load_mesh_bytes(data.encode("latin-1"), "stl" if fmt == "stl_ascii" else fmt)
+        assert len(mesh.faces) == 12 and mesh.volume == pytest.approx(60.0)
+    with pytest.raises(MeshError, match=r"cannot parse|no triangle mesh"):
+        load_mesh_bytes(b"\xff\xfe\x00 not a mesh \x80\x81", "stl")
+
+
+@pytest.mark.parametrize("scale", [1e-99, 1e-20, 1e20, 1e99])
+def test_meshes_far_from_unit_size_keep_their_shape(box_mesh, scale):
+    scaled = box_mesh.copy()
+    scaled.apply_scale(scale)
+    corners = scaled.triangles.reshape(-1, 3)  # unmerged, as an STL stores them
+    mesh = load_mesh_bytes(_off(corners, np.arange(len(corners)).reshape(-1, 3)), "off")
+    assert len(mesh.vertices) == 8  # corners merged relative to the size, not to 1e-8
+    a, b, c = (mesh.vertices[mesh.faces[:, i]] for i in range(3))
+    volume = np.einsum("ij,ij->", a, np.cross(b, c)) / 6
+    assert volume == pytest.approx(60.0 * scale**3, rel=1e-9)
+
+
+@pytest.mark.parametrize("scale", [1e-150, 1e150])
+def test_meshes_beyond_the_supported_extent_are_refused(box_mesh, scale):
+    scaled = box_mesh.copy()
+    scaled.apply_scale(scale)
+    with pytest.raises(MeshError, match="units across are supported"):
+        load_mesh_bytes(_off(scaled.vertices, scaled.faces), "off")
+
+
+def _off(vertices: np.ndarray, faces: np.ndarray) -> bytes:
+    """OFF text with every float64 digit (trimesh's export rounds to 10 decimals)."""
+    lines = ["OFF", f"{len(vertices)} {len(faces)} 0"]
+    lines += [" ".join(repr(float(x)) for x in vertex) for vertex in vertices]
+    lines += ["3 " + " ".join(str(int(i)) for i in face) for face in faces]
+    return ("\n".join(lines) + "\n").encode()

@@ -165,3 +165,21 @@ def test_surface_sampling_equals_the_dense_fine_grid(blob_mesh):
     )
     x_links = solid.links[solid.voxels[solid.links[:, 1], 0] != solid.voxels[solid.links[:, 0], 0]]
     assert len(x_links) == np.count_nonzero(along_x)
+
+
+@pytest.mark.parametrize("scale", [2.0**-70, 1e-20, 1e20])
+def test_a_description_does_not_depend_on_the_mesh_units(box_mesh, scale):
+    from vhks import describe
+    from vhks.bof import Vocabulary
+
+    words = Vocabulary.default()
+    reference = describe(box_mesh)
+    scaled = box_mesh.copy()
+    scaled.apply_scale(scale)
+    description = describe(scaled)
+    assert description.pitch == pytest.approx(reference.pitch * scale, rel=1e-12)
+    assert description.volume == pytest.approx(reference.volume * scale**3, rel=1e-9)
+    np.testing.assert_allclose(description.eigenvalues * scale**2, reference.eigenvalues, rtol=1e-6)
+    np.testing.assert_allclose(description.origin, reference.origin * scale, rtol=1e-9)
+    bags = [words.encode(d.descriptor, d.weights) for d in (reference, description)]
+    assert np.abs(bags[0] - bags[1]).sum() < 1e-6

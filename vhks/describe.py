@@ -348,6 +348,11 @@ def describe(
         surface = source
     else:
         surface = mesh_io.load_mesh(source, file_type, config.limits)
+    scale = mesh_io.unit_scale(surface)
+    if scale != 1.0:
+        surface = trimesh.Trimesh(surface.vertices * scale, surface.faces, process=False)
+        if config.pitch is not None:
+            config = replace(config, pitch=config.pitch * scale)
     lap("load")
     solid = voxelize(
         surface,
@@ -386,7 +391,7 @@ def describe(
         spectrum.truncation_error,
         sum(timings.values()),
     )
-    return Description(
+    description = Description(
         voxels=solid.voxels,
         origin=solid.origin,
         pitch=solid.pitch,
@@ -402,6 +407,32 @@ def describe(
         time_stretch=stretch,
         solver=spectrum.solver,
         timings=timings,
+        config=config,
+    )
+    return description if scale == 1.0 else _in_mesh_units(description, scale)
+
+
+def _in_mesh_units(description: Description, scale: float) -> Description:
+    """A description computed on coordinates multiplied by ``scale``, in the mesh's units.
+
+    The descriptor is scale-invariant (volume-normalized times); lengths, volumes
+    and eigenvalues are not.
+    """
+    solid = dict(description.solid)
+    solid["volume"] /= scale**3
+    solid["dropped_volume"] /= scale**3
+    solid["shell_thickness"] /= scale
+    config = description.config
+    if config.pitch is not None:
+        config = replace(config, pitch=config.pitch / scale)
+    return replace(
+        description,
+        origin=description.origin / scale,
+        pitch=description.pitch / scale,
+        weights=description.weights / scale**3,
+        eigenvalues=description.eigenvalues * scale**2,
+        volume=description.volume / scale**3,
+        solid=solid,
         config=config,
     )
 

@@ -146,11 +146,46 @@ def load_mesh_bytes(
     validate_mesh(mesh, limits)
     # Merging duplicate vertices (STL stores each triangle's corners) makes
     # shared edges share vertices, which the rasterizer's parity relies on.
-    mesh.merge_vertices()
+    mesh.merge_vertices(digits_vertex=_merge_digits(mesh))
     return mesh
 
 
+def _merge_digits(mesh: trimesh.Trimesh) -> int:
+    """Decimal digits kept when merging vertices: trimesh's 1e-8 for meshes of safe extent,
+    the same tolerance relative to the extent for meshes described in scaled units."""
+    digits = int(-np.log10(trimesh.tol.merge))
+    return digits + round(float(np.log10(unit_scale(mesh))))
+
+
+def _is_text(data: bytes, fmt: str) -> bool:
+    """Whether mesh bytes are a text encoding (OFF, OBJ, ASCII STL or PLY)."""
+    if fmt in ("off", "obj"):
+        return True
+    if fmt == "stl":
+        count = int.from_bytes(data[80:84], "little") if len(data) >= 84 else -1
+        return len(data) != 84 + 50 * count  # a binary STL has exactly this size
+    if fmt == "ply":
+        header = data[:1024].split(b"end_header", 1)[0]
+        return b"format ascii" in header
+    return False
+
+
+def _as_utf8(data: bytes) -> bytes:
+    """Text bytes as UTF-8: bytes that are not UTF-8 are read as Latin-1 (every byte is).
+
+    Only comments, names and material references hold non-ASCII text in these
+    formats, so no guessing of the encoding is needed.
+    """
+    try:
+        data.decode("utf-8")
+    except UnicodeDecodeError:
+        return data.decode("latin-1").encode("utf-8")
+    return data
+
+
 def _parse(data: bytes, fmt: str) -> trimesh.Trimesh:
+    if _is_text(data, fmt):
+        data = _as_utf8(data)
     try:
         loaded = trimesh.load(
             io.BytesIO(data),
@@ -176,6 +211,36 @@ def _parse(data: bytes, fmt: str) -> trimesh.Trimesh:
 def _describe_exception(exc: Exception) -> str:
     text = str(exc).strip().splitlines()
     return text[0][:200] if text else type(exc).__name__
+
+
+SUPPORTED_EXTENT = (1e-100, 1e100)
+"""Smallest and largest bounding-box extent of a mesh, in its units."""
+SAFE_EXTENT = (2.0**-12, 2.0**24)
+"""Largest bounding-box extents, in mesh units, that the pipeline runs on as given; a mesh
+outside is described in units scaled by a power of two (exact), so that volumes, areas and
+eigenvalues neither overflow nor underflow."""
+
+
+def unit_scale(mesh: trimesh.Trimesh) -> float:
+    """The power of two that brings a mesh's largest extent into [1, 2), or 1 when it is safe.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+        A validated mesh.
+
+    Returns
+    -------
+    float
+        Factor to multiply the coordinates by: 1.0 when the largest extent lies
+        within :data:`SAFE_EXTENT`.
+    """
+    vertices = np.asarray(mesh.vertices)
+    extent = float((vertices.max(axis=0) - vertices.min(axis=0)).max())
+    low, high = SAFE_EXTENT
+    if low <= extent <= high:
+        return 1.0
+    return float(2.0 ** -np.floor(np.log2(extent)))
 
 
 def validate_mesh(mesh: trimesh.Trimesh, limits: MeshLimits | None = None) -> None:
@@ -216,16 +281,22 @@ def validate_mesh(mesh: trimesh.Trimesh, limits: MeshLimits | None = None) -> No
     used = vertices[np.unique(faces)]
     extents = used.max(axis=0) - used.min(axis=0)
     scale = float(extents.max())
+    if 0 < scale and not SUPPORTED_EXTENT[0] <= scale <= SUPPORTED_EXTENT[1]:
+        raise MeshError(
+            f"the mesh spans {scale:.3g} units; meshes from {SUPPORTED_EXTENT[0]:g} to "
+            f"{SUPPORTED_EXTENT[1]:g} units across are supported (their volumes must be "
+            "representable): rescale it"
+        )
     if scale <= 0 or float(extents.min()) <= 1e-9 * scale:
         raise MeshError(
             "the mesh's bounding box is degenerate (flat or a point): "
             f"extents {np.array2string(extents, precision=4)}"
         )
-    triangles = vertices[faces]
+    triangles = vertices[faces] / scale  # relative units: no underflow at any scale
     doubled_areas = np.linalg.norm(
         np.cross(triangles[:, 1] - triangles[:, 0], triangles[:, 2] - triangles[:, 0]), axis=1
     )
-    if not doubled_areas.max() > 1e-12 * scale**2:
+    if not doubled_areas.max() > 1e-12:
         raise MeshError(
             f"the mesh's {len(faces)} faces have no area: every one is degenerate "
             "(repeated or collinear vertices)"

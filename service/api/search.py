@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import json
-import math
 import time
 from typing import Annotated
 
@@ -13,6 +11,7 @@ from fastapi.concurrency import run_in_threadpool
 from pydantic import ValidationError
 from starlette.datastructures import UploadFile
 
+from service import json_input
 from service.api.handlers import validation_problems
 from service.catalog import CollectionInfo
 from service.context import Services, ServicesDep
@@ -26,6 +25,7 @@ from service.uploads import check_size, mesh_format
 
 router = APIRouter(prefix="/v1/collections/{name}", tags=["search"])
 DEFAULT_K = 10
+FLOAT32_MAX = float(np.finfo(np.float32).max)
 
 OPENAPI_BODY = {
     "requestBody": {
@@ -90,10 +90,9 @@ def _form_request(form) -> tuple[SearchRequest, UploadFile]:
     if _text_field(form, "k"):
         fields["k"] = _text_field(form, "k")
     if _text_field(form, "filter"):
-        try:
-            fields["filter"] = json.loads(_text_field(form, "filter"))
-        except json.JSONDecodeError:
-            raise ServiceError("bad_request", "filter must be a JSON object") from None
+        fields["filter"] = json_input.loads(
+            _text_field(form, "filter"), "filter", value_code="validation_error"
+        )
     return _validated(fields), upload
 
 
@@ -105,10 +104,7 @@ def _text_field(form, name: str) -> str | None:
 
 
 def _json_request(raw: bytes) -> SearchRequest:
-    try:
-        fields = json.loads(raw or b"{}")
-    except (json.JSONDecodeError, UnicodeDecodeError):
-        raise ServiceError("bad_request", "the body is not valid JSON") from None
+    fields = json_input.loads(raw or b"{}", "the body", value_code="validation_error")
     if not isinstance(fields, dict):
         raise ServiceError("bad_request", "the body must be a JSON object")
     body = _validated(fields)
@@ -185,8 +181,10 @@ def _query_bag(
     if body.shape_id is not None:
         return _stored_bag(services, collection, body.shape_id)
     vector = np.asarray(body.vector, dtype=np.float64)
-    if not all(math.isfinite(v) for v in body.vector):
-        raise ServiceError("validation_error", "the vector holds non-finite values")
+    if not np.all(np.abs(vector) <= FLOAT32_MAX):
+        raise ServiceError(
+            "validation_error", f"the vector holds values beyond float32 (±{FLOAT32_MAX:.3g})"
+        )
     return vector.astype(np.float32)
 
 

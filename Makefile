@@ -18,7 +18,7 @@ lint: install
 
 # the documentation site: --strict fails on a broken link or docstring reference
 docs: install
-	$(BIN)/mkdocs build --strict --site-dir build/site
+	NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs build --strict --site-dir build/site
 
 test: install lint docs
 	$(BIN)/pytest -q

@@ -39,7 +39,7 @@ from vhks.evaluation.benchmark import (
     load_features,
     strength_table,
 )
-from vhks.evaluation.report import Report, default_report_path, script_argv
+from vhks.evaluation.report import Report, add_report_option, script_argv
 
 Weights = Callable[[dict], np.ndarray]
 """Cell weights of one shape's cached features, shape (N,)."""
@@ -61,11 +61,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--data", default=os.environ.get("VHKS_DATA", "../shared/data/meshes"))
     parser.add_argument("--out", default="benchmarks/results/retrieval")
     parser.add_argument("--workers", type=int, default=2)
-    parser.add_argument(
-        "--report",
-        default=str(default_report_path("bag-variants")),
-        help="markdown report to write (default %(default)s)",
-    )
+    add_report_option(parser, "bag-variants")
     args = parser.parse_args(argv)
     report = Report("Bag variants on the robust benchmark", args.report, script_argv(argv))
     queries = collect_queries(Path(args.data))

@@ -35,7 +35,7 @@ from scipy import ndimage
 from scipy.interpolate import RegularGridInterpolator
 
 from vhks import DescribeConfig, Description, describe, load_mesh
-from vhks.evaluation.report import Report, default_report_path, script_argv
+from vhks.evaluation.report import Report, add_report_option, script_argv
 
 REFERENCE_SHAPES = ("cat/cat0", "david/david0", "horse/horse0", "centaur/centaur0")
 
@@ -193,11 +193,7 @@ def accuracy_table(meshes: dict[str, trimesh.Trimesh], default: DescribeConfig) 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--data", default=os.environ.get("VHKS_DATA", "../shared/data/meshes"))
-    parser.add_argument(
-        "--report",
-        default=str(default_report_path("core")),
-        help="markdown report to write (default %(default)s)",
-    )
+    add_report_option(parser, "core")
     parser.add_argument(
         "--reference-shapes",
         type=int,

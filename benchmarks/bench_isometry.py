@@ -23,7 +23,7 @@ import numpy as np
 from vhks import describe
 from vhks.bof import Vocabulary, l1_distances, sample_descriptors
 from vhks.evaluation import average_precision, mean_average_precision
-from vhks.evaluation.report import Report, default_report_path, script_argv
+from vhks.evaluation.report import Report, add_report_option, script_argv
 
 
 def _pose_number(path: Path) -> int:
@@ -34,11 +34,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--data", default=os.environ.get("VHKS_DATA", "../shared/data/meshes"))
     parser.add_argument("--words", type=int, default=64)
-    parser.add_argument(
-        "--report",
-        default=str(default_report_path("isometry")),
-        help="markdown report to write (default %(default)s)",
-    )
+    add_report_option(parser, "isometry")
     args = parser.parse_args(argv)
     command = script_argv(argv)
     report = Report("Isometry and class retrieval on TOSCA-5k", args.report, command)

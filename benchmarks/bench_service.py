@@ -35,7 +35,7 @@ from service.db.migrate import upgrade
 from service.db.models import Feature, Shape
 from service.db.session import make_engine
 from service.testing import LiveServer
-from vhks.evaluation.report import Report, default_report_path, script_argv
+from vhks.evaluation.report import Report, add_report_option, script_argv
 
 WORDS = 64
 WARM_UP = 300
@@ -203,11 +203,7 @@ def _client_run(url: str, bodies: list[dict], start_at: float) -> tuple[float, l
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--data", default=os.environ.get("VHKS_DATA", "../shared/data/meshes"))
-    parser.add_argument(
-        "--report",
-        default=str(default_report_path("service")),
-        help="markdown report to write (default %(default)s)",
-    )
+    add_report_option(parser, "service")
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--sizes", default="1000,10000,100000")
     parser.add_argument("--requests", type=int, default=800, help="searches per measurement")

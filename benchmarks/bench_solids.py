@@ -35,7 +35,7 @@ import numpy as np
 
 from vhks import DescribeConfig, describe
 from vhks.bof import Vocabulary
-from vhks.evaluation.report import Report, default_report_path, script_argv
+from vhks.evaluation.report import Report, add_report_option, script_argv
 from vhks.mesh import SUPPORTED_FORMATS
 from vhks.threads import limit_threads
 
@@ -133,11 +133,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", help="JSON file for every shape's bag and figures")
     parser.add_argument("--compare", help="JSON file of another run: print the bags' L1 drift")
     parser.add_argument("--limit", type=int, help="only the first N files (a quick look)")
-    parser.add_argument(
-        "--report",
-        default=str(default_report_path("solids")),
-        help="markdown report to write (default %(default)s)",
-    )
+    add_report_option(parser, "solids")
     args = parser.parse_args(argv)
     data = Path(args.data)
     files = mesh_files(data)[: args.limit]

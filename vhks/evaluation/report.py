@@ -18,6 +18,7 @@ Examples
 
 from __future__ import annotations
 
+import argparse
 import logging
 import os
 import platform
@@ -51,6 +52,15 @@ def default_report_path(name: str) -> Path:
     Path
     """
     return RESULTS_DIR / f"{name}.md"
+
+
+def add_report_option(parser: argparse.ArgumentParser, name: str) -> None:
+    """Add ``--report PATH`` to a benchmark's parser, defaulting to :func:`default_report_path`."""
+    parser.add_argument(
+        "--report",
+        default=str(default_report_path(name)),
+        help="markdown report to write (default %(default)s)",
+    )
 
 
 def machine_description() -> str:

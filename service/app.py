@@ -22,7 +22,7 @@ from service.index import IndexRegistry
 from service.jobs import JobQueue
 from service.lifecycle import Lifecycle
 from service.metrics import Metrics
-from service.middleware import BodyLimit, RequestMetrics
+from service.middleware import ApiKeyGuard, BodyLimit, RequestMetrics
 from service.settings import Settings
 from vhks import __version__
 
@@ -89,6 +89,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.mount("/static", StaticFiles(packages=[("service", "static")]), name="static")
     for router in (health.router, collections.router, shapes.router, search.router, jobs.router):
         app.include_router(router)
+    # outermost last: metrics see every reply; CORS headers go on the guards' replies too
+    app.add_middleware(BodyLimit, settings=settings)
+    app.add_middleware(ApiKeyGuard, settings=settings)
     if settings.cors_origins:
         app.add_middleware(
             CORSMiddleware,
@@ -97,6 +100,5 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             allow_headers=["*"],
             expose_headers=["Location"],
         )
-    app.add_middleware(BodyLimit, settings=settings)
     app.add_middleware(RequestMetrics, metrics=metrics)
     return app

@@ -40,5 +40,13 @@ def run_serve(args: argparse.Namespace) -> int:
         raise VhksError(f"the service needs its extra: {hint} ({exc})") from exc
     overrides = {"workers": args.workers, "data_dir": args.data_dir}
     settings = Settings(**{k: v for k, v in overrides.items() if v is not None})
-    uvicorn.run(create_app(settings), host=args.host, port=args.port, log_level=args.log_level)
+    uvicorn.run(
+        create_app(settings),
+        host=args.host,
+        port=args.port,
+        log_level=args.log_level,
+        http="h11",  # the parser that caps the size of a request's head
+        h11_max_incomplete_event_size=settings.max_header_bytes,
+        timeout_graceful_shutdown=settings.shutdown_timeout_s,
+    )
     return 0

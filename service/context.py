@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import hmac
 import threading
 from dataclasses import dataclass
 from typing import Annotated
@@ -18,6 +17,7 @@ from service.index import IndexRegistry
 from service.jobs import JobQueue
 from service.lifecycle import Lifecycle
 from service.metrics import Metrics
+from service.middleware import key_matches, presented_key
 from service.settings import Settings
 
 
@@ -55,17 +55,17 @@ def require_api_key(
     authorization: Annotated[str | None, Header()] = None,
     x_api_key: Annotated[str | None, Header()] = None,
 ) -> None:
-    """Reject a write without the configured key (when one is configured)."""
+    """Reject a write without the configured key (when one is configured).
+
+    :class:`~service.middleware.ApiKeyGuard` refuses such requests before their
+    body is read; this dependency documents the headers and guards the route too.
+    """
     expected = services.settings.api_key
     if expected is None:
         return
-    given = x_api_key
-    if authorization and authorization.lower().startswith("bearer "):
-        given = authorization[7:].strip()
-    secret = expected.get_secret_value().encode()
-    if given is None or not hmac.compare_digest(given.encode("utf-8", "replace"), secret):
+    if not key_matches(presented_key(authorization, x_api_key), expected.get_secret_value()):
         raise ServiceError(
-            "unauthorized", "this endpoint needs 'Authorization: Bearer <VHKS_API_KEY>'"
+            "unauthorized", "this request needs 'Authorization: Bearer <VHKS_API_KEY>'"
         )
 
 

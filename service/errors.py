@@ -73,6 +73,11 @@ ERRORS: dict[str, ErrorSpec] = {
     "deleted": ErrorSpec(409, "the shape was deleted before its job finished", job_status=422),
     "job_failed": ErrorSpec(422, "the job failed without a recorded reason", job_status=422),
     "internal_error": ErrorSpec(503, "the work failed inside the service; retry", job_status=503),
+    "mesh_missing": ErrorSpec(
+        503, "the stored file of the shape is missing; upload it again", job_status=503
+    ),
+    "storage_full": ErrorSpec(507, "the service's disk is full; nothing was stored"),
+    "storage_unavailable": ErrorSpec(503, "the service could not write its storage; retry"),
     "busy": ErrorSpec(503, "too many queries are being described; retry shortly"),
     "unavailable": ErrorSpec(503, "the service cannot answer now"),
 }
@@ -119,6 +124,15 @@ class ServiceError(Exception):
     def status(self) -> int:
         """HTTP status of the reply."""
         return ERRORS[self.code].status
+
+
+def markdown_table() -> str:
+    """:data:`ERRORS` as the markdown table of the documentation's error page."""
+    rows = ["| code | status | waited upload | meaning |", "|---|---|---|---|"]
+    for code, spec in sorted(ERRORS.items(), key=lambda item: (item[1].status, item[0])):
+        job = "" if spec.job_status is None else str(spec.job_status)
+        rows.append(f"| `{code}` | {spec.status} | {job} | {spec.meaning} |")
+    return "\n".join(rows) + "\n"
 
 
 def job_failure_status(code: str | None) -> int:

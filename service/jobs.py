@@ -13,7 +13,7 @@ from __future__ import annotations
 import logging
 import threading
 import time
-from concurrent.futures import CancelledError, Future
+from concurrent.futures import CancelledError, Future, wait
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 
@@ -89,6 +89,10 @@ class JobQueue:
         self._waiters: dict[int, threading.Event] = {}
         self._waiters_lock = threading.Lock()
         self._thread: threading.Thread | None = None
+        self.healthy = True
+        """False while the dispatcher's last step failed (e.g. its storage is down)."""
+        self._suspects: set[int] = set()
+        """Jobs in flight when a worker died beside them: they run alone until they end."""
 
     # -- life cycle -------------------------------------------------------
 
@@ -170,8 +174,10 @@ class JobQueue:
                 self._collect()
                 self._enforce_deadlines()
                 self._dispatch()
+                self.healthy = True
             except Exception:  # the dispatcher must outlive any one bad job
                 logger.exception("dispatcher step failed")
+                self.healthy = False
                 time.sleep(0.5)
 
     def _dispatch(self) -> None:
@@ -179,7 +185,15 @@ class JobQueue:
         if free <= 0 or self._stop.is_set():
             return
         timeouts = {kind: self._timeout(kind) for kind in JobKind}
-        for claimed in self._lifecycle.claim(free, list(self._running), timeouts):
+        only = None
+        if self._suspects:  # run them one at a time, alone, to find the one that kills workers
+            if self._running:
+                return
+            free, only = 1, [min(self._suspects)]
+        claims = self._lifecycle.claim(free, list(self._running), timeouts, only)
+        if only is not None and not claims:  # no longer queued (deleted, or finished)
+            self._suspects.discard(only[0])
+        for claimed in claims:
             try:
                 future = self._executor.submit(worker.run, claimed.task)
             except Exception:
@@ -208,17 +222,48 @@ class JobQueue:
             if entry in overdue:
                 limit = entry.claimed.task.timeout_s
                 self._record_failure(entry, "timeout", f"the job ran past its limit of {limit:g} s")
-            else:
-                self._requeue(entry)
+            else:  # killed for another job's sake: not charged
+                self._lifecycle.requeue(entry.job_id, charge=False)
 
     def _collect(self) -> None:
-        for entry in [r for r in self._running.values() if r.future.done()]:
-            del self._running[entry.job_id]
+        done = [r for r in self._running.values() if r.future.done()]
+        broken = [r for r in done if isinstance(r.future.exception(), BrokenProcessPool)]
+        if broken:
+            done = self._broken_pool(broken)
+        for entry in done:
             try:
                 self._record(entry)
             except Exception:  # e.g. the database busy past its timeout: try the job again
                 logger.exception("could not record job %d; requeueing it", entry.job_id)
-                self._requeue(entry)
+                try:
+                    self._requeue(entry)
+                except Exception:  # storage down: keep watching it, try again next step
+                    logger.exception("could not requeue job %d either", entry.job_id)
+                    continue
+            del self._running[entry.job_id]
+
+    def _broken_pool(self, broken: list[_Running]) -> list[_Running]:
+        """A worker died: charge its job when it ran alone, else rerun every job alone.
+
+        A pool cannot say which of its workers died, so jobs in flight together
+        are requeued without charging them and run one at a time afterwards; a
+        job that kills its worker while alone is the one charged.
+        """
+        others = [r.future for r in self._running.values() if not r.future.done()]
+        wait(others, timeout=2)  # they break with the pool
+        done = [r for r in self._running.values() if r.future.done()]
+        broken = [r for r in done if isinstance(r.future.exception(), BrokenProcessPool)]
+        if len(broken) > 1:
+            logger.warning(
+                "a worker died with jobs %s in flight; each runs again alone",
+                [r.job_id for r in broken],
+            )
+            for entry in broken:
+                del self._running[entry.job_id]
+                self._lifecycle.requeue(entry.job_id, charge=False)
+                self._suspects.add(entry.job_id)
+            return [r for r in done if r not in broken]
+        return done
 
     def _record(self, entry: _Running) -> None:
         try:
@@ -267,6 +312,7 @@ class JobQueue:
             self._notify(entry.job_id, state, entry.kind)
 
     def _notify(self, job_id: int, state: JobState, kind: JobKind) -> None:
+        self._suspects.discard(job_id)  # it ended
         self._metrics.jobs_finished.labels(kind=kind, state=state).inc()
         with self._waiters_lock:
             event = self._waiters.get(job_id)

@@ -17,7 +17,7 @@ from __future__ import annotations
 import logging
 import threading
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Literal
 
 from sqlalchemy import select, update
@@ -199,6 +199,9 @@ class Lifecycle:
                 select(Shape).where(Shape.collection_id == collection.id, Shape.sha256 == digest)
             ).first()
             if existing is not None:
+                if not self._blobs.exists(digest):  # lost from the store: this upload restores it
+                    logger.warning("restoring the missing file of shape %d", existing.id)
+                    self._blobs.put(upload.data)
                 accepted = _existing(session, existing)
             else:
                 if upload.external_id is not None:
@@ -251,61 +254,84 @@ class Lifecycle:
             ).rowcount
 
     def claim(
-        self, limit: int, running: list[int], timeouts: Mapping[JobKind, float]
+        self,
+        limit: int,
+        running: list[int],
+        timeouts: Mapping[JobKind, float],
+        only: list[int] | None = None,
     ) -> list[ClaimedJob]:
-        """Move up to ``limit`` queued jobs to ``running`` and build their tasks.
+        """Move up to ``limit`` queued jobs (of ``only``, when given) to ``running``.
 
         Uploads wait while their collection is preparing; a job whose shape is
-        gone fails as ``deleted``.
+        gone fails as ``deleted``, one whose stored file is gone as ``mesh_missing``.
         """
-        claimed: list[ClaimedJob] = []
+        pending: list[tuple[ClaimedJob, str | None]] = []
+        query = (
+            select(Job)
+            .join(Collection, Collection.id == Job.collection_id)
+            .where(Job.state == JobState.QUEUED, Job.id.not_in(running))
+            .where((Job.kind == JobKind.VOCABULARY) | (Collection.state == CollectionState.READY))
+        )
+        if only is not None:
+            query = query.where(Job.id.in_(only))
         with transaction(self._sessions) as session:
-            jobs = session.scalars(
-                select(Job)
-                .join(Collection, Collection.id == Job.collection_id)
-                .where(Job.state == JobState.QUEUED, Job.id.not_in(running))
-                .where(
-                    (Job.kind == JobKind.VOCABULARY) | (Collection.state == CollectionState.READY)
-                )
-                .order_by(Job.id)
-                .limit(limit)
-            ).all()
+            jobs = session.scalars(query.order_by(Job.id).limit(limit)).all()
             for job in jobs:
                 kind = JobKind(job.kind)
-                task = self._task(session, job, kind, timeouts[kind])
+                task, digest = self._task(session, job, kind, timeouts[kind])
                 if task is None:
                     _finish(job, JobState.FAILED, DELETED)
                     continue
-                job.state, job.attempts, job.started_at = (
-                    JobState.RUNNING,
-                    job.attempts + 1,
-                    utcnow(),
-                )
-                claimed.append(ClaimedJob(job.id, kind, job.collection_id, job.attempts, task))
-        return claimed
+                job.state, job.started_at = JobState.RUNNING, utcnow()
+                job.attempts += 1
+                claimed = ClaimedJob(job.id, kind, job.collection_id, job.attempts, task)
+                pending.append((claimed, digest))
+        # the files are read outside the transaction, which holds the database's write lock
+        return [ready for ready in map(self._with_mesh, pending) if ready is not None]
 
-    def _task(self, session: Session, job: Job, kind: JobKind, timeout_s: float) -> Task | None:
+    def _with_mesh(self, pending: tuple[ClaimedJob, str | None]) -> ClaimedJob | None:
+        claimed, digest = pending
+        if digest is None:
+            return claimed
+        try:
+            data = self._blobs.read(digest)
+        except FileNotFoundError:
+            message = "the stored file of this shape is missing; upload the same file again"
+            self.record_failure(claimed.job_id, "mesh_missing", message)
+            return None
+        return replace(claimed, task=replace(claimed.task, mesh=data))
+
+    def _task(
+        self, session: Session, job: Job, kind: JobKind, timeout_s: float
+    ) -> tuple[Task | None, str | None]:
+        """The job's task (None when its shape is gone) and the digest of its mesh file."""
         collection = session.get(Collection, job.collection_id)
         if kind == JobKind.VOCABULARY:
-            return VocabularyTask(collection.config, timeout_s)
+            return VocabularyTask(collection.config, timeout_s), None
         shape = session.get(Shape, job.shape_id) if job.shape_id is not None else None
         if shape is None:
-            return None
-        return IngestTask(
-            mesh_path=str(self._blobs.path(shape.sha256)),
+            return None, None
+        task = IngestTask(
+            mesh=b"",  # read after the claim commits
             file_type=shape.format,
             config=collection.config,
             vocabulary=collection.vocabulary,
             sample_size=collection.config["sample_size"],
             timeout_s=timeout_s,
         )
+        return task, shape.sha256
 
-    def requeue(self, job_id: int) -> None:
-        """Put a running job back in the queue (its worker died or it was interrupted)."""
+    def requeue(self, job_id: int, charge: bool = True) -> None:
+        """Put a running job back in the queue (its worker died or it was interrupted).
+
+        ``charge=False`` gives the attempt back: the job was stopped for another's sake.
+        """
         with transaction(self._sessions) as session:
             job = session.get(Job, job_id)
             if job is not None and job.state == JobState.RUNNING:
                 job.state, job.started_at = JobState.QUEUED, None
+                if not charge:
+                    job.attempts = max(job.attempts - 1, 0)
         self.on_queued()
 
     def record_ingest(self, job_id: int, result: IngestResult) -> JobState | None:

@@ -1,7 +1,8 @@
-"""ASGI middleware: request-body caps (413 before a large body is buffered) and metrics."""
+"""ASGI middleware: the API key and body caps (checked before a body is read), and metrics."""
 
 from __future__ import annotations
 
+import hmac
 import json
 import time
 
@@ -13,6 +14,58 @@ from service.settings import Settings
 
 MULTIPART_SLACK = 2**20
 """Bytes allowed above a file cap for the multipart framing and other fields."""
+
+
+WRITE_METHODS = frozenset({"POST", "PUT", "PATCH", "DELETE"})
+
+
+def needs_key(method: str, path: str, content_type: str) -> bool:
+    """Whether a request costs writes or worker time: writes, and searches by file.
+
+    A search by stored shape or vector is a read; a search by file is described
+    by a worker, so it is guarded like a write.
+    """
+    if method not in WRITE_METHODS or not path.startswith("/v1/"):
+        return False
+    if path.rstrip("/").endswith("/search"):
+        return content_type.startswith("multipart/")
+    return True
+
+
+def presented_key(authorization: str | None, x_api_key: str | None) -> str | None:
+    """The key a request presents: ``Authorization: Bearer KEY`` or ``X-API-Key: KEY``."""
+    if authorization and authorization.lower().startswith("bearer "):
+        return authorization[7:].strip()
+    return x_api_key
+
+
+def key_matches(given: str | None, expected: str) -> bool:
+    """Constant-time comparison of a presented key with the configured one."""
+    if given is None:
+        return False
+    return hmac.compare_digest(given.encode("utf-8", "replace"), expected.encode())
+
+
+class ApiKeyGuard:
+    """Answer 401 before the body is read when a guarded request lacks the key.
+
+    Active only when ``VHKS_API_KEY`` is set; see :func:`needs_key` for what is guarded.
+    """
+
+    def __init__(self, app: ASGIApp, settings: Settings) -> None:
+        self.app = app
+        self.key = settings.api_key.get_secret_value() if settings.api_key else None
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] == "http" and self.key is not None:
+            raw = scope["headers"]
+            headers = {k.decode("latin-1").lower(): v.decode("latin-1") for k, v in raw}
+            guarded = needs_key(scope["method"], scope["path"], headers.get("content-type", ""))
+            given = presented_key(headers.get("authorization"), headers.get("x-api-key"))
+            if guarded and not key_matches(given, self.key):
+                await _unauthorized(send)
+                return
+        await self.app(scope, receive, send)
 
 
 class BodyLimit:
@@ -72,19 +125,30 @@ class _BodyTooLargeError(Exception):
 
 
 async def _too_large(send: Send, limit: int) -> None:
-    body = json.dumps(
-        {
-            "error": {
-                "code": "payload_too_large",
-                "message": f"the request body is over the cap of {limit} bytes",
-                "details": {"limit": limit},
-            }
-        }
-    ).encode()
-    headers = [(b"content-type", b"application/json"), (b"content-length", str(len(body)).encode())]
-    status = ERRORS["payload_too_large"].status
+    message = f"the request body is over the cap of {limit} bytes"
+    await _error(send, "payload_too_large", message, {"limit": limit})
+
+
+async def _unauthorized(send: Send) -> None:
+    message = "this request needs 'Authorization: Bearer <VHKS_API_KEY>'"
+    extra = [(b"www-authenticate", b"Bearer")]
+    await _error(send, "unauthorized", message, None, extra)
+
+
+async def _error(
+    send: Send, code: str, message: str, details: object, extra: list | None = None
+) -> None:
+    """An error envelope sent straight from the middleware (the app never ran)."""
+    body = json.dumps({"error": {"code": code, "message": message, "details": details}})
+    headers = [
+        (b"content-type", b"application/json"),
+        (b"content-length", str(len(body.encode())).encode()),
+        (b"connection", b"close"),  # the unread body must not be taken for the next request
+        *(extra or []),
+    ]
+    status = ERRORS[code].status
     await send({"type": "http.response.start", "status": status, "headers": headers})
-    await send({"type": "http.response.body", "body": body})
+    await send({"type": "http.response.body", "body": body.encode()})
 
 
 class RequestMetrics:

@@ -47,6 +47,12 @@ class Settings(BaseSettings):
     max_archive_uncompressed_bytes: int = Field(
         2048 * MiB, ge=1, description="largest total size of an archive's files"
     )
+    shutdown_timeout_s: float = Field(
+        10.0, gt=0, description="longest wait for open requests when the service is stopped"
+    )
+    max_header_bytes: int = Field(
+        65_536, ge=4096, description="largest request line plus headers of one request"
+    )
     cors_origins: Annotated[list[str], NoDecode] = Field(
         default_factory=list, description="origins allowed by CORS, comma-separated"
     )

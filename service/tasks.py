@@ -17,9 +17,12 @@ import numpy as np
 class IngestTask:
     """Describe a stored mesh and encode its bag.
 
+    The file's bytes travel with the task, so a worker needs no access to the
+    service's disk.
+
     Parameters
     ----------
-    mesh_path : str
+    mesh : bytes
         The stored mesh file.
     file_type : str
         Its format (``off``, ``obj``, ``ply``, ``stl``, ``glb``).
@@ -33,7 +36,7 @@ class IngestTask:
         Wall-clock limit in seconds.
     """
 
-    mesh_path: str
+    mesh: bytes
     file_type: str
     config: dict
     vocabulary: bytes

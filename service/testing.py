@@ -36,14 +36,18 @@ class LiveServer:
         Database and blobs.
     env : dict, optional
         Extra ``VHKS_*`` settings.
+    log : Path, optional
+        The server's output (default ``data_dir / "server.log"``).
     """
 
-    def __init__(self, data_dir: Path, env: dict[str, str] | None = None) -> None:
+    def __init__(
+        self, data_dir: Path, env: dict[str, str] | None = None, log: Path | None = None
+    ) -> None:
         self.data_dir = data_dir
         self.env = env or {}
         self.port = free_port()
         self.process: subprocess.Popen | None = None
-        self.log = data_dir / "server.log"
+        self.log = log or data_dir / "server.log"
 
     @property
     def url(self) -> str:
@@ -51,7 +55,7 @@ class LiveServer:
 
     def start(self) -> LiveServer:
         """Start and wait until ``/readyz`` answers 200."""
-        env = os.environ | {"VHKS_WORKERS": "2"} | self.env
+        env = os.environ | {"VHKS_WORKERS": "2", "VHKS_TEST_SERVER": str(self.port)} | self.env
         command = [sys.executable, "-m", "vhks", "serve", "--host", "127.0.0.1"]
         command += ["--port", str(self.port), "--data-dir", str(self.data_dir)]
         command += ["--log-level", "warning"]
@@ -71,6 +75,12 @@ class LiveServer:
                 pass
             time.sleep(0.1)
         raise RuntimeError(f"server not ready in {STARTUP_S} s: {self.log.read_text()[-2000:]}")
+
+    def kill_server_only(self) -> None:
+        """kill -9 the server process alone, as an out-of-memory killer would."""
+        if self.process is not None and self.process.poll() is None:
+            self.process.kill()
+            self.process.wait(timeout=10)
 
     def kill(self) -> None:
         """kill -9 the server and its worker processes (its whole process group)."""
@@ -106,6 +116,20 @@ class LiveServer:
             if int(stat[1]) == self.process.pid and b"spawn_main" in cmdline:
                 pids.append(int(entry.name))
         return pids
+
+    def children(self) -> list[int]:
+        """Pids of every process this server started (workers, resource tracker), alive or
+        reparented after the server's death."""
+        pids = []
+        for entry in Path("/proc").iterdir():
+            if entry.name.isdigit():
+                try:
+                    environ = (entry / "environ").read_bytes()
+                except OSError:
+                    continue
+                if f"VHKS_TEST_SERVER={self.port}".encode() in environ.split(b"\0"):
+                    pids.append(int(entry.name))
+        return [pid for pid in pids if self.process is None or pid != self.process.pid]
 
     def client(self, **kwargs) -> httpx.Client:
         """An HTTP client for this server."""

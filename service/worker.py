@@ -10,10 +10,12 @@ from __future__ import annotations
 
 import io
 import logging
+import os
+import re
 import signal
+import threading
 import time
 from functools import singledispatch
-from pathlib import Path
 
 import numpy as np
 import trimesh
@@ -28,9 +30,10 @@ from service.tasks import (
     VocabularyResult,
     VocabularyTask,
 )
-from vhks import DescribeConfig, describe, load_mesh
+from vhks import DescribeConfig, describe
 from vhks.bof import Vocabulary, sample_descriptors
 from vhks.errors import VhksError
+from vhks.mesh import load_mesh_bytes
 from vhks.render import descriptor_colors, thumbnail_png
 from vhks.threads import limit_threads
 
@@ -63,6 +66,7 @@ def initialize(memory_mb: int) -> None:
     memory_mb : int
         Cap on the process's virtual memory in MiB; 0 leaves it unlimited.
     """
+    _exit_with_parent()
     _warm_up_native_libraries()
     limit_threads(1)  # several workers on few cores (see vhks.threads)
     if memory_mb > 0:
@@ -71,6 +75,26 @@ def initialize(memory_mb: int) -> None:
         limit = memory_mb * 2**20
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
     signal.signal(signal.SIGALRM, _on_alarm)
+
+
+PARENT_POLL_S = 1.0
+"""How often a worker checks that the service that started it is still alive."""
+
+
+def _exit_with_parent() -> None:
+    """Exit as soon as the parent is gone (killed with -9 it cannot stop its workers).
+
+    A thread polls the parent's pid rather than asking for a parent-death signal,
+    which Linux sends when the parent *thread* that started the worker ends.
+    """
+    parent = os.getppid()
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(PARENT_POLL_S)
+        os._exit(1)
+
+    threading.Thread(target=watch, name="vhks-parent-watch", daemon=True).start()
 
 
 def _warm_up_native_libraries() -> None:
@@ -107,14 +131,22 @@ def _guarded(timeout_s: float, work, *args):
     except MemoryError:
         raise JobError("memory_exceeded", "the job ran out of its memory cap") from None
     except VhksError as exc:
-        raise JobError("invalid_mesh", str(exc)) from None
+        raise JobError("invalid_mesh", without_paths(str(exc))) from None
     except JobError:
         raise
     except Exception as exc:
         logger.exception("job failed")
-        raise JobError("internal_error", f"{type(exc).__name__}: {exc}") from None
+        raise JobError("internal_error", without_paths(f"{type(exc).__name__}: {exc}")) from None
     finally:
         signal.setitimer(signal.ITIMER_REAL, 0)
+
+
+ABSOLUTE_PATH = re.compile(r"(?<![\w.:/])/(?:[^\s/'\":]+/)+([^\s/'\":]*)")
+
+
+def without_paths(message: str) -> str:
+    """A message with absolute file paths cut to their last part (no server layout leaks)."""
+    return ABSOLUTE_PATH.sub(lambda match: match.group(1) or "…", message)
 
 
 def _vocabulary(blob: bytes) -> Vocabulary:
@@ -155,7 +187,7 @@ def _run(task: Task):
 def _ingest(task: IngestTask) -> IngestResult:
     describe_config = _describe_config(task.config)
     started = time.perf_counter()
-    mesh = load_mesh(Path(task.mesh_path), task.file_type)
+    mesh = load_mesh_bytes(task.mesh, task.file_type)
     description = describe(mesh, describe_config)
     words = _vocabulary(task.vocabulary)
     bag = words.encode(description.descriptor, description.weights)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-from service.errors import ERRORS
+from service.errors import ERRORS, markdown_table
 
 DOCS = Path(__file__).resolve().parents[1] / "docs"
 
@@ -16,3 +16,9 @@ def test_the_error_page_lists_every_code_with_its_statuses() -> None:
     listed = {code: (int(status), int(job) if job else None) for code, status, job in rows}
     expected = {code: (spec.status, spec.job_status) for code, spec in ERRORS.items()}
     assert listed == expected
+
+
+def test_the_error_table_on_the_page_is_the_one_the_code_has() -> None:
+    # regenerate: python -c "from service.errors import markdown_table; print(markdown_table())"
+    page = (DOCS / "service" / "errors.md").read_text(encoding="utf-8")
+    assert markdown_table() in page

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 import trimesh
@@ -113,6 +115,7 @@ def test_an_upload_is_stored_queued_indexed_then_deleted(domain) -> None:
     (claimed,) = domain.claim()
     assert claimed.kind == JobKind.INGEST and claimed.attempts == 1
     assert isinstance(claimed.task, IngestTask) and claimed.task.timeout_s == 60.0
+    assert claimed.task.mesh == domain.blobs.read(accepted.shape.sha256)
     assert domain.get(Job, claimed.job_id).state == JobState.RUNNING
     assert domain.claim() == []  # nothing else is queued
 
@@ -224,21 +227,17 @@ def test_deleting_a_collection_drops_its_index_and_unshared_files(domain) -> Non
     assert missing.value.code == "collection_not_found"
 
 
-def test_the_worker_runs_an_ingest_task_and_reports_a_bad_mesh_by_code(tmp_path) -> None:
-    path = tmp_path / "box.stl"
-    path.write_bytes(_stl(trimesh.creation.box((1.0, 2.0, 3.0))))
-    task = IngestTask(
-        str(path), "stl", SMALL.model_dump(), default_vocabulary_bytes(), 64, timeout_s=60.0
-    )
+def test_the_worker_runs_an_ingest_task_and_reports_a_bad_mesh_by_code() -> None:
+    box = _stl(trimesh.creation.box((1.0, 2.0, 3.0)))
+    task = IngestTask(box, "stl", SMALL.model_dump(), default_vocabulary_bytes(), 64, 60.0)
     result = run(task)
     assert isinstance(result, IngestResult) and result.dim == DIM
     assert result.bag_array().sum() == pytest.approx(1.0, rel=1e-5)
     assert result.sample_size == 64 and result.seconds > 0
     assert result.thumbnail.startswith(b"\x89PNG")
 
-    path.write_bytes(b"solid nothing\nendsolid nothing\n")
     with pytest.raises(JobError) as bad:
-        run(task)
+        run(replace(task, mesh=b"solid nothing\nendsolid nothing\n"))
     assert bad.value.code == "invalid_mesh"
 
 
@@ -251,3 +250,20 @@ def test_every_error_code_has_one_status_and_waited_uploads_keep_theirs() -> Non
     assert all(400 <= spec.status < 600 for spec in ERRORS.values())
     with pytest.raises(KeyError):
         ServiceError("no_such_code", "?")
+
+
+def test_a_missing_file_fails_its_job_clearly_and_a_reupload_restores_it(domain) -> None:
+    domain.lifecycle.create_collection("parts", SMALL)
+    upload = _upload(trimesh.creation.box((1.0, 2.0, 3.0)))
+    accepted = domain.lifecycle.accept("parts", upload)
+    domain.blobs.delete(accepted.shape.sha256)
+    assert domain.claim() == []
+    job = domain.get(Job, accepted.job.id)
+    assert job.state == JobState.FAILED and job.error["code"] == "mesh_missing"
+    assert "/" not in job.error["message"]  # no server path
+
+    again = domain.lifecycle.accept("parts", upload)
+    assert again.outcome == "requeued"
+    assert domain.blobs.read(accepted.shape.sha256) == upload.data
+    (claimed,) = domain.claim()
+    assert claimed.task.mesh == upload.data

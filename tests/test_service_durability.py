@@ -191,8 +191,33 @@ def test_api_key_guards_writes_and_cors_answers_allowed_origins(tmp_path) -> Non
             assert preflight.headers["access-control-allow-origin"] == "http://app.example"
             other = client.get("/v1/collections", headers={"Origin": "http://evil.example"})
             assert "access-control-allow-origin" not in other.headers
+            by_file = client.post("/v1/collections/x/search", files={"file": ("b.stl", box)})
+            assert by_file.status_code == 401  # worker compute, not a read
+            by_vector = client.post("/v1/collections/x/search", json={"vector": [1.0]})
+            assert by_vector.status_code == 200  # an empty collection: no results
+            cross = client.post(
+                "/v1/collections", json={"name": "y"}, headers={"Origin": "http://app.example"}
+            )
+            assert cross.status_code == 401
+            assert cross.headers["access-control-allow-origin"] == "http://app.example"
+        assert _answer_without_body(server.port, "/v1/collections/x/archives").startswith(
+            b"HTTP/1.1 401"
+        )
     finally:
         server.stop()
+
+
+def _answer_without_body(port: int, path: str) -> bytes:
+    """Announce a 300 MiB upload, send none of it, and read the reply (within 10 s)."""
+    import socket
+
+    with socket.create_connection(("127.0.0.1", port), timeout=10) as connection:
+        connection.sendall(
+            f"POST {path} HTTP/1.1\r\nHost: 127.0.0.1\r\n"
+            "Content-Type: multipart/form-data; boundary=x\r\n"
+            f"Content-Length: {300 * 2**20}\r\n\r\n".encode()
+        )
+        return connection.recv(4096)
 
 
 def test_alembic_head_equals_the_models(tmp_path) -> None:

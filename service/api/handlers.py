@@ -8,8 +8,10 @@ from typing import Any
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
+from sqlalchemy.exc import OperationalError
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
+from service.db.session import database_error
 from service.errors import GENERIC_CODES, ServiceError
 
 logger = logging.getLogger(__name__)
@@ -51,6 +53,12 @@ def install_handlers(app: FastAPI) -> None:
     async def _validation_error(_request: Request, exc: RequestValidationError) -> JSONResponse:
         summary, problems = validation_problems(exc.errors())
         return error_response(422, "validation_error", summary, problems)
+
+    @app.exception_handler(OperationalError)
+    async def _database_error(_request: Request, exc: OperationalError) -> JSONResponse:
+        logger.error("database error: %s", exc)
+        error = database_error(exc)
+        return error_response(error.status, error.code, error.message)
 
     @app.exception_handler(Exception)
     async def _unexpected(_request: Request, exc: Exception) -> JSONResponse:

@@ -4,10 +4,11 @@ from __future__ import annotations
 
 from fastapi import APIRouter, Response
 from fastapi.responses import JSONResponse
-from sqlalchemy import func, select, text
+from sqlalchemy import func, select
 
 from service.context import ServicesDep
 from service.db.models import Collection, Job
+from service.db.session import database_writable
 from service.states import JobState
 
 router = APIRouter(tags=["health"])
@@ -21,24 +22,17 @@ def healthz() -> dict:
 
 @router.get("/readyz")
 def readyz(services: ServicesDep) -> JSONResponse:
-    """200 once the indexes are loaded, the database answers and the dispatcher runs."""
+    """200 once the indexes are loaded, the dispatcher runs, and the database and file store
+    take writes."""
     checks = {
         "indexes": services.indexes.loaded,
-        "dispatcher": services.queue.alive,
-        "database": _database_ok(services),
+        "dispatcher": services.queue.alive and services.queue.healthy,
+        "database": database_writable(services.engine),
+        "storage": services.blobs.probe(),
     }
     ready = all(checks.values())
     body = {"status": "ready" if ready else "not_ready", "checks": checks}
     return JSONResponse(body, status_code=200 if ready else 503)
-
-
-def _database_ok(services) -> bool:
-    try:
-        with services.engine.connect() as connection:
-            connection.execute(text("SELECT 1"))
-    except Exception:
-        return False
-    return True
 
 
 @router.get("/metrics", response_class=Response)

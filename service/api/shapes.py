@@ -240,8 +240,14 @@ def get_shape(name: str, shape_id: ShapeId, services: ServicesDep) -> ShapeOut:
 def get_shape_mesh(name: str, shape_id: ShapeId, services: ServicesDep) -> Response:
     """The uploaded file, byte for byte."""
     shape = _find_shape(services, name, shape_id)
+    try:
+        data = services.blobs.read(shape.sha256)
+    except FileNotFoundError:
+        raise ServiceError(
+            "mesh_missing", f"the stored file of shape {shape_id} is missing; upload it again"
+        ) from None
     return Response(
-        services.blobs.read(shape.sha256),
+        data,
         media_type=MEDIA_TYPES.get(shape.format, "application/octet-stream"),
         headers={"Content-Disposition": _attachment(shape.name)},
     )

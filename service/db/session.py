@@ -10,6 +10,8 @@ from sqlalchemy import Engine, create_engine, event
 from sqlalchemy.engine import make_url
 from sqlalchemy.orm import Session, sessionmaker
 
+from service.errors import ServiceError
+
 BUSY_TIMEOUT_MS = 30_000
 
 
@@ -51,3 +53,27 @@ def transaction(factory: sessionmaker[Session]) -> Iterator[Session]:
     """A session whose work is committed on success and rolled back on error."""
     with factory() as session, session.begin():
         yield session
+
+
+def database_error(exc: Exception) -> ServiceError:
+    """The error of a database operation that failed for reasons of the store, not the request."""
+    text = str(getattr(exc, "orig", exc)).lower()
+    if "disk is full" in text or "no space" in text:
+        return ServiceError("storage_full", "the service's disk is full; nothing was stored")
+    if "locked" in text or "busy" in text:
+        return ServiceError("unavailable", "the database is busy; retry")
+    return ServiceError("storage_unavailable", "the service could not use its database; retry")
+
+
+def database_writable(engine: Engine) -> bool:
+    """Whether the database answers and would take a write (SQLite: its write lock)."""
+    try:
+        with engine.connect() as connection:
+            if engine.dialect.name == "sqlite":
+                connection.exec_driver_sql("BEGIN IMMEDIATE")
+                connection.exec_driver_sql("ROLLBACK")
+            else:
+                connection.exec_driver_sql("SELECT 1")
+    except Exception:
+        return False
+    return True

@@ -3,14 +3,22 @@ import { Api } from "./api.js";
 import { Viewer } from "./viewer.js";
 
 const params = new URLSearchParams(window.location.search);
-const api = new Api(params.get("api") || "", params.get("key") || "");
+// The API key lives in this tab's session storage, never in the URL (logs, history).
+const KEY_STORAGE = "vhks.apiKey";
+const api = new Api(params.get("api") || "", sessionStorage.getItem(KEY_STORAGE) || "");
 const RESULTS = 12;
 const ARCHIVE = /\.(zip|tar|tgz|tar\.gz|tar\.bz2|tar\.xz)$/i;
 const $ = (selector) => document.querySelector(selector);
 
 const state = { collection: params.get("collection") || "default", viewers: {} };
 
+function askForKey() {
+  $("#key-label").hidden = false;
+  $("#api-key").focus();
+}
+
 function showError(error) {
+  if (error.code === "unauthorized") askForKey();
   const banner = $("#error");
   const code = error.code ? ` (${error.code})` : "";
   banner.textContent = `${error.message}${code}`;
@@ -223,6 +231,12 @@ function main() {
   for (const tab of document.querySelectorAll("[data-tab]")) {
     tab.addEventListener("click", () => showTab(tab.dataset.tab));
   }
+  $("#api-key").addEventListener("change", (event) => {
+    api.apiKey = event.target.value.trim();
+    sessionStorage.setItem(KEY_STORAGE, api.apiKey);
+    clearError();
+  });
+  if (api.apiKey) $("#key-label").hidden = false;
   $("#collection").addEventListener("change", (event) => {
     state.collection = event.target.value;
     $("#results").replaceChildren();

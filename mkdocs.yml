@@ -43,6 +43,7 @@ nav:
           - vhks: reference/index.md
           - vhks.describe: reference/describe.md
           - vhks.mesh: reference/mesh.md
+          - vhks.mesh_headers: reference/mesh_headers.md
           - vhks.orientation: reference/orientation.md
           - vhks.rays: reference/rays.md
           - vhks.sheets: reference/sheets.md

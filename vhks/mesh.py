@@ -16,6 +16,7 @@ import numpy as np
 import trimesh
 
 from vhks.errors import MeshError
+from vhks.mesh_headers import check_declared_sizes
 
 logger = logging.getLogger(__name__)
 
@@ -142,6 +143,7 @@ def load_mesh_bytes(
         raise MeshError("the mesh file is empty")
     if len(data) > limits.max_bytes:
         raise MeshError(f"file is {len(data)} bytes, more than the cap of {limits.max_bytes}")
+    check_declared_sizes(data, fmt, limits.max_vertices, limits.max_faces)
     mesh = _parse(data, fmt)
     validate_mesh(mesh, limits)
     # Merging duplicate vertices (STL stores each triangle's corners) makes

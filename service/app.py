@@ -39,7 +39,8 @@ def _start(settings: Settings, metrics: Metrics) -> Services:
     catalog = Catalog(sessions)
     lifecycle = Lifecycle(sessions, blobs, indexes, catalog)
     executor = ProcessExecutor(settings.workers, settings.job_memory_mb)
-    queue = JobQueue(sessions, executor, lifecycle, settings, metrics)
+    query_executor = ProcessExecutor(settings.query_workers, settings.job_memory_mb)
+    queue = JobQueue(sessions, executor, query_executor, lifecycle, settings, metrics)
     services = Services(
         settings, engine, sessions, blobs, indexes, catalog, lifecycle, queue, metrics
     )

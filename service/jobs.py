@@ -28,7 +28,7 @@ from service.lifecycle import ClaimedJob, Lifecycle
 from service.metrics import Metrics
 from service.settings import Settings
 from service.states import JobKind, JobState
-from service.tasks import IngestResult, QueryTask, VocabularyResult
+from service.tasks import IngestResult, QueryTask, ValidateTask, VocabularyResult
 from service.worker import JobError
 
 logger = logging.getLogger(__name__)
@@ -60,7 +60,11 @@ class JobQueue:
     sessions : sessionmaker
         Database sessions (read to learn when a job has finished).
     executor : Executor
-        Where the work runs.
+        Where jobs run.
+    query_executor : Executor
+        Where searches by file and upload checks run: their own workers, so
+        neither starves the other; while they are busy the dispatcher starts as
+        many fewer jobs, so the machine is not oversubscribed.
     lifecycle : Lifecycle
         Records claims and outcomes.
     settings : Settings
@@ -73,12 +77,16 @@ class JobQueue:
         self,
         sessions: sessionmaker[Session],
         executor: Executor,
+        query_executor: Executor,
         lifecycle: Lifecycle,
         settings: Settings,
         metrics: Metrics,
     ) -> None:
         self._sessions = sessions
         self._executor = executor
+        self._query_executor = query_executor
+        self._queries_busy = 0
+        self._queries_lock = threading.Lock()
         self._lifecycle = lifecycle
         lifecycle.on_queued = self.wake
         self._settings = settings
@@ -111,6 +119,7 @@ class JobQueue:
         if self._thread is not None:
             self._thread.join(timeout=10)
         self._executor.shutdown()
+        self._query_executor.shutdown()
 
     def wake(self) -> None:
         """Tell the dispatcher that new jobs are queued."""
@@ -138,7 +147,7 @@ class JobQueue:
     # -- queries (not stored) ---------------------------------------------
 
     def query_bag(self, data: bytes, file_type: str, config: dict, vocabulary: bytes) -> np.ndarray:
-        """Describe a query mesh in the worker pool and return its bag, shape (V,).
+        """Describe a query mesh in a query worker and return its bag, shape (V,).
 
         Raises
         ------
@@ -148,21 +157,42 @@ class JobQueue:
             than the search timeout; ``worker_died``.
         """
         limit = self._settings.search_timeout_s
-        future = self._executor.submit(
-            worker.run, QueryTask(data, file_type, config, vocabulary, limit)
-        )
+        result = self._run_query(QueryTask(data, file_type, config, vocabulary, limit), "query")
+        return result.bag_array()
+
+    def validate(self, data: bytes, file_type: str) -> None:
+        """Parse an upload in a query worker (bounded time and memory) as its job will.
+
+        Raises
+        ------
+        ServiceError
+            ``invalid_mesh`` for a file that is not a usable mesh; ``timeout``,
+            ``memory_exceeded`` or ``worker_died`` when checking it passed the
+            workers' limits.
+        """
+        settings = self._settings
+        task = ValidateTask(data, file_type, settings.max_upload_bytes, settings.validate_timeout_s)
+        self._run_query(task, "upload check")
+
+    def _run_query(self, task: QueryTask | ValidateTask, what: str):
+        with self._queries_lock:
+            self._queries_busy += 1
         try:
-            result = future.result(timeout=limit + 5)
+            future = self._query_executor.submit(worker.run, task)
+            return future.result(timeout=task.timeout_s + 5)
         except JobError as exc:
             raise ServiceError(exc.code, exc.message) from None
         except TimeoutError:
             future.cancel()
             raise ServiceError(
-                "timeout", f"describing the query took longer than {limit:g} s"
+                "timeout", f"the {what} took longer than {task.timeout_s:g} s"
             ) from None
         except (BrokenProcessPool, CancelledError):
-            raise ServiceError("worker_died", "the worker describing the query stopped") from None
-        return result.bag_array()
+            raise ServiceError("worker_died", f"the worker running the {what} stopped") from None
+        finally:
+            with self._queries_lock:
+                self._queries_busy -= 1
+            self._wake.set()
 
     # -- the dispatcher -----------------------------------------------------
 
@@ -181,7 +211,9 @@ class JobQueue:
                 time.sleep(0.5)
 
     def _dispatch(self) -> None:
-        free = self._executor.capacity - len(self._running)
+        with self._queries_lock:
+            busy = min(self._queries_busy, self._query_executor.capacity)
+        free = self._executor.capacity - len(self._running) - busy
         if free <= 0 or self._stop.is_set():
             return
         timeouts = {kind: self._timeout(kind) for kind in JobKind}

@@ -25,6 +25,16 @@ class Settings(BaseSettings):
         None, description="SQLAlchemy URL; default sqlite:///<data_dir>/vhks.db"
     )
     workers: int = Field(2, ge=1, le=64, description="worker processes that describe meshes")
+    query_workers: int = Field(
+        1,
+        ge=1,
+        le=64,
+        description="worker processes for searches by file and upload checks; while they are "
+        "busy the dispatcher runs as many fewer jobs",
+    )
+    validate_timeout_s: float = Field(
+        30.0, gt=0, description="limit of checking that an upload is a readable mesh"
+    )
     job_timeout_s: float = Field(300.0, gt=0, description="wall-clock limit of one job")
     job_memory_mb: int = Field(
         4096, ge=0, description="address-space cap of a worker process in MiB (0: none)"

@@ -153,5 +153,27 @@ class QueryResult:
         return np.frombuffer(self.bag, dtype=np.float32)
 
 
-Task = IngestTask | VocabularyTask | QueryTask
+@dataclass(frozen=True)
+class ValidateTask:
+    """Parse an uploaded mesh as an ingest job will, to refuse a bad one before it is stored.
+
+    Parameters
+    ----------
+    data : bytes
+        The mesh file.
+    file_type : str
+        Its format.
+    max_bytes : int
+        The upload cap.
+    timeout_s : float
+        Wall-clock limit in seconds.
+    """
+
+    data: bytes
+    file_type: str
+    max_bytes: int
+    timeout_s: float
+
+
+Task = IngestTask | VocabularyTask | QueryTask | ValidateTask
 """Anything a worker runs."""

@@ -8,7 +8,7 @@ from pathlib import PurePosixPath
 from service.errors import ServiceError
 from service.json_input import check_metadata, check_value, loads
 from vhks.errors import MeshError
-from vhks.mesh import SUPPORTED_FORMATS, MeshLimits, load_mesh_bytes, normalize_format
+from vhks.mesh import SUPPORTED_FORMATS, normalize_format
 
 
 @dataclass(frozen=True)
@@ -44,16 +44,22 @@ def read_upload(
     external_id: str | None = None,
     metadata: dict | None = None,
 ) -> Upload:
-    """Check an uploaded file as the worker will read it.
+    """Check what an upload says about itself: format, size, names and metadata.
+
+    Whether the bytes are a usable mesh is checked by a worker
+    (:meth:`service.jobs.JobQueue.validate`): parsing costs time and memory the
+    HTTP process must not spend.
 
     Raises
     ------
     ServiceError
-        ``unsupported_format``, ``payload_too_large``, ``invalid_mesh``,
+        ``unsupported_format``, ``payload_too_large``, ``invalid_mesh`` (empty),
         ``invalid_metadata`` or ``validation_error``.
     """
     file_type = mesh_format(filename, explicit_format)
-    validate_mesh(data, file_type, max_bytes)
+    check_size(len(data), max_bytes)
+    if not data:
+        raise ServiceError("invalid_mesh", "the mesh file is empty")
     name = PurePosixPath(filename or f"upload.{file_type}").name
     _check_text(name, "the file name")
     if external_id is not None:
@@ -86,15 +92,6 @@ def check_size(size: int, max_bytes: int, what: str = "the file") -> None:
     """``payload_too_large`` for a body over its cap."""
     if size > max_bytes:
         raise ServiceError("payload_too_large", f"{what} is {size} bytes; the cap is {max_bytes}")
-
-
-def validate_mesh(data: bytes, file_type: str, max_bytes: int) -> None:
-    """Parse the bytes as the worker will: over the cap or not a mesh is an error."""
-    check_size(len(data), max_bytes)
-    try:
-        load_mesh_bytes(data, file_type, MeshLimits(max_bytes=max_bytes))
-    except MeshError as exc:
-        raise ServiceError("invalid_mesh", str(exc)) from None
 
 
 def parse_metadata(text: str | None) -> dict:

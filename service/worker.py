@@ -27,13 +27,14 @@ from service.tasks import (
     QueryResult,
     QueryTask,
     Task,
+    ValidateTask,
     VocabularyResult,
     VocabularyTask,
 )
 from vhks import DescribeConfig, describe
 from vhks.bof import Vocabulary, sample_descriptors
 from vhks.errors import VhksError
-from vhks.mesh import load_mesh_bytes
+from vhks.mesh import MeshLimits, load_mesh_bytes
 from vhks.render import descriptor_colors, thumbnail_png
 from vhks.threads import limit_threads
 
@@ -167,7 +168,7 @@ def geometry_summary(mesh) -> dict:
     }
 
 
-def run(task: Task) -> IngestResult | VocabularyResult | QueryResult:
+def run(task: Task) -> IngestResult | VocabularyResult | QueryResult | None:
     """Run one task under its wall-clock limit.
 
     Raises
@@ -227,6 +228,11 @@ def _query(task: QueryTask) -> QueryResult:
     words = _vocabulary(task.vocabulary)
     bag = words.encode(description.descriptor, description.weights)
     return QueryResult(bag.astype(np.float32).tobytes())
+
+
+@_run.register
+def _validate(task: ValidateTask) -> None:
+    load_mesh_bytes(task.data, task.file_type, MeshLimits(max_bytes=task.max_bytes))
 
 
 @_run.register

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import io
 import logging
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -143,12 +143,19 @@ def load_mesh_bytes(
         raise MeshError("the mesh file is empty")
     if len(data) > limits.max_bytes:
         raise MeshError(f"file is {len(data)} bytes, more than the cap of {limits.max_bytes}")
-    check_declared_sizes(data, fmt, limits.max_vertices, limits.max_faces)
+    # before merging, a file may repeat each triangle's corners (STL always does)
+    unmerged = replace(limits, max_vertices=max(limits.max_vertices, 3 * limits.max_faces))
+    check_declared_sizes(data, fmt, unmerged.max_vertices, limits.max_faces)
     mesh = _parse(data, fmt)
-    validate_mesh(mesh, limits)
-    # Merging duplicate vertices (STL stores each triangle's corners) makes
-    # shared edges share vertices, which the rasterizer's parity relies on.
+    validate_mesh(mesh, unmerged)
+    # Merging duplicate vertices makes shared edges share vertices, which the
+    # rasterizer's parity relies on.
     mesh.merge_vertices(digits_vertex=_merge_digits(mesh))
+    if len(mesh.vertices) > limits.max_vertices:
+        raise MeshError(
+            f"the mesh has {len(mesh.vertices)} vertices, more than the cap of "
+            f"{limits.max_vertices} (duplicates merged)"
+        )
     return mesh
 
 

@@ -91,6 +91,7 @@ def upload_shape(
     limit = services.settings.max_upload_bytes
     data = file.file.read(limit + 1)
     upload = read_upload(data, file.filename, format, limit, external_id, parse_metadata(metadata))
+    services.queue.validate(upload.data, upload.file_type)
     accepted = services.lifecycle.accept(name, upload)
     if wait and accepted.outcome != "existing" and accepted.job is not None:
         # a bounded number of request threads may block; beyond, answer 202 at once
@@ -154,6 +155,7 @@ def upload_archive(
             upload = read_upload(
                 payload, path, None, settings.max_upload_bytes, row.get("external_id"), metadata
             )
+            services.queue.validate(upload.data, upload.file_type)
             accepted = services.lifecycle.accept(name, upload)
         except ServiceError as exc:
             detail = ErrorDetail(code=exc.code, message=exc.message, details=exc.details)

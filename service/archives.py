@@ -1,8 +1,10 @@
 """Safe reading of zip and tar(.gz) archives of meshes, with an optional ``manifest.csv``.
 
-Nothing is written to disk: entries are read into memory under caps on their
-count and total size. Links, devices, absolute paths and ``..`` components
-make the whole archive invalid.
+Nothing is written to disk. A first pass reads the entries' headers (names,
+kinds, declared sizes) and the manifest, under caps on their count and total
+size; links, devices, absolute paths and ``..`` components make the whole
+archive invalid. Then :meth:`Archive.entries` yields one file at a time, so
+memory holds one entry, not the expanded archive.
 """
 
 from __future__ import annotations
@@ -12,6 +14,7 @@ import io
 import tarfile
 import zipfile
 import zlib
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import PurePosixPath
 
@@ -20,26 +23,59 @@ from service.errors import ServiceError
 MANIFEST = "manifest.csv"
 COMPRESSED_MAGIC = (b"\x1f\x8b", b"BZh", b"\xfd7z")
 """Leading bytes of gzip, bzip2 and xz: such a file is a damaged archive, not another format."""
+ZIP_ERRORS = (zipfile.BadZipFile, zipfile.LargeZipFile, NotImplementedError, EOFError)
+CORRUPT = (zlib.error, RuntimeError, ValueError, OSError)
+"""What a corrupt or encrypted entry raises while it is read."""
 
 
 @dataclass(frozen=True)
 class ArchiveLimits:
-    """Caps on one archive: entries and total uncompressed bytes."""
+    """Caps on one archive: entries, total uncompressed bytes, bytes of one entry."""
 
     max_entries: int
     max_total_bytes: int
+    max_entry_bytes: int = 2**62
 
 
 @dataclass
-class ArchiveContent:
-    """Mesh files of an archive and the manifest rows keyed by file path."""
+class Archive:
+    """An archive whose headers passed the checks.
 
-    files: dict[str, bytes] = field(default_factory=dict)
+    Attributes
+    ----------
+    data : bytes
+        The archive.
+    kind : {"zip", "tar"}
+        How it is read.
+    max_entry_bytes : int
+        Entries larger than this are not read.
+    sizes : dict of str to int
+        Declared size of each mesh file, by its path in the archive.
+    manifest : dict of str to dict
+        Manifest rows keyed by file path.
+    """
+
+    data: bytes
+    kind: str
+    max_entry_bytes: int
+    sizes: dict[str, int] = field(default_factory=dict)
     manifest: dict[str, dict[str, str]] = field(default_factory=dict)
+    _names: dict[str, str] = field(default_factory=dict)
+
+    def entries(self) -> Iterator[tuple[str, bytes | None]]:
+        """Each mesh file with its bytes, one at a time; None for one over the entry cap.
+
+        Raises
+        ------
+        ServiceError
+            ``invalid_archive`` for an entry that cannot be read or has a wrong size.
+        """
+        reader = _zip_payloads if self.kind == "zip" else _tar_payloads
+        yield from reader(self)
 
 
-def read_archive(data: bytes, limits: ArchiveLimits) -> ArchiveContent:
-    """Read the regular files of a zip or tar(.gz, .bz2, .xz) archive.
+def read_archive(data: bytes, limits: ArchiveLimits) -> Archive:
+    """Check a zip or tar(.gz, .bz2, .xz) archive's entries and read its manifest.
 
     Parameters
     ----------
@@ -50,8 +86,8 @@ def read_archive(data: bytes, limits: ArchiveLimits) -> ArchiveContent:
 
     Returns
     -------
-    ArchiveContent
-        Files by their path in the archive (``manifest.csv`` parsed apart).
+    Archive
+        The mesh files' paths and sizes, and the parsed manifest.
 
     Raises
     ------
@@ -60,20 +96,20 @@ def read_archive(data: bytes, limits: ArchiveLimits) -> ArchiveContent:
         ``archive_too_large`` (413) or ``unsupported_archive`` (415).
     """
     if zipfile.is_zipfile(io.BytesIO(data)):
-        entries = _zip_entries(data, limits)
+        archive, headers, manifest = _zip_headers(data, limits)
     else:
-        entries = _tar_entries(data, limits)
-    content = ArchiveContent()
-    seen: set[str] = set()
-    for name, payload in entries:
-        if name in seen:
+        archive, headers, manifest = _tar_headers(data, limits)
+    for original, name, size in headers:
+        if name in archive.sizes:
             raise ServiceError("invalid_archive", f"entry {name!r} appears twice")
-        seen.add(name)
-        if PurePosixPath(name).name.lower() == MANIFEST and "/" not in name.strip("/"):
-            content.manifest = _parse_manifest(payload)
-        else:
-            content.files[name] = payload
-    return content
+        archive.sizes[name], archive._names[name] = size, original
+    if manifest is not None:
+        archive.manifest = _parse_manifest(manifest)
+    return archive
+
+
+def _is_manifest(name: str) -> bool:
+    return PurePosixPath(name).name.lower() == MANIFEST and "/" not in name.strip("/")
 
 
 def _safe_name(name: str) -> str | None:
@@ -104,9 +140,14 @@ class _Budget:
             )
 
 
-def _zip_entries(data: bytes, limits: ArchiveLimits) -> list[tuple[str, bytes]]:
+Headers = list[tuple[str, str, int]]
+"""(name in the archive, normalized path, declared size) of each mesh file."""
+
+
+def _zip_headers(data: bytes, limits: ArchiveLimits) -> tuple[Archive, Headers, bytes | None]:
     budget = _Budget(limits)
-    entries = []
+    headers: Headers = []
+    manifest = None
     try:
         with zipfile.ZipFile(io.BytesIO(data)) as archive:
             for info in archive.infolist():
@@ -121,21 +162,42 @@ def _zip_entries(data: bytes, limits: ArchiveLimits) -> list[tuple[str, bytes]]:
                 name = _safe_name(info.filename)
                 if name is None:
                     continue
-                with archive.open(info) as handle:
-                    payload = handle.read(info.file_size + 1)
-                if len(payload) != info.file_size:
-                    raise ServiceError("invalid_archive", f"entry {name!r} has a wrong size")
-                entries.append((name, payload))
-    except (zipfile.BadZipFile, zipfile.LargeZipFile, NotImplementedError, EOFError) as exc:
+                if _is_manifest(name):
+                    manifest = _read_zip_entry(archive, info, name, limits.max_entry_bytes)
+                else:
+                    headers.append((info.filename, name, info.file_size))
+    except ZIP_ERRORS as exc:
         raise ServiceError("invalid_archive", f"cannot read the zip archive: {exc}") from exc
-    except (zlib.error, RuntimeError, ValueError, OSError) as exc:  # corrupt or encrypted
+    except CORRUPT as exc:
         raise ServiceError("invalid_archive", f"cannot read the zip archive: {exc}") from exc
-    return entries
+    archive = Archive(data, "zip", limits.max_entry_bytes)
+    return archive, sorted(headers, key=lambda h: h[1]), manifest
 
 
-def _tar_entries(data: bytes, limits: ArchiveLimits) -> list[tuple[str, bytes]]:
+def _read_zip_entry(archive: zipfile.ZipFile, info, name: str, cap: int) -> bytes | None:
+    if info.file_size > cap:
+        return None
+    with archive.open(info) as handle:
+        payload = handle.read(info.file_size + 1)
+    if len(payload) != info.file_size:
+        raise ServiceError("invalid_archive", f"entry {name!r} has a wrong size")
+    return payload
+
+
+def _zip_payloads(archive: Archive) -> Iterator[tuple[str, bytes | None]]:
+    cap = archive.max_entry_bytes
+    try:
+        with zipfile.ZipFile(io.BytesIO(archive.data)) as zipped:
+            for name, original in sorted(archive._names.items()):
+                yield name, _read_zip_entry(zipped, zipped.getinfo(original), name, cap)
+    except ZIP_ERRORS + CORRUPT as exc:
+        raise ServiceError("invalid_archive", f"cannot read the zip archive: {exc}") from exc
+
+
+def _tar_headers(data: bytes, limits: ArchiveLimits) -> tuple[Archive, Headers, bytes | None]:
     budget = _Budget(limits)
-    entries = []
+    headers: Headers = []
+    manifest = None
     try:
         with tarfile.open(fileobj=io.BytesIO(data), mode="r:*") as archive:
             for member in archive:
@@ -149,8 +211,11 @@ def _tar_entries(data: bytes, limits: ArchiveLimits) -> list[tuple[str, bytes]]:
                 name = _safe_name(member.name)
                 if name is None:
                     continue
-                handle = archive.extractfile(member)
-                entries.append((name, handle.read() if handle is not None else b""))
+                if _is_manifest(name) and member.size <= limits.max_entry_bytes:
+                    handle = archive.extractfile(member)
+                    manifest = handle.read() if handle is not None else b""
+                elif not _is_manifest(name):
+                    headers.append((member.name, name, member.size))
     except tarfile.ReadError as exc:
         if data[:3] in COMPRESSED_MAGIC or data[:2] in COMPRESSED_MAGIC:
             raise ServiceError("invalid_archive", f"cannot read the archive: {exc}") from exc
@@ -159,7 +224,26 @@ def _tar_entries(data: bytes, limits: ArchiveLimits) -> list[tuple[str, bytes]]:
         ) from exc
     except (tarfile.TarError, EOFError, OSError, zlib.error, ValueError) as exc:
         raise ServiceError("invalid_archive", f"cannot read the tar archive: {exc}") from exc
-    return entries
+    return Archive(data, "tar", limits.max_entry_bytes), headers, manifest
+
+
+def _tar_payloads(archive: Archive) -> Iterator[tuple[str, bytes | None]]:
+    """The wanted members in archive order: one sequential pass, even when compressed."""
+    cap = archive.max_entry_bytes
+    wanted = {original: name for name, original in archive._names.items()}
+    try:
+        with tarfile.open(fileobj=io.BytesIO(archive.data), mode="r:*") as tarred:
+            for member in tarred:
+                name = wanted.get(member.name) if member.isfile() else None
+                if name is None:
+                    continue
+                if member.size > cap:
+                    yield name, None
+                    continue
+                handle = tarred.extractfile(member)
+                yield name, handle.read() if handle is not None else b""
+    except (tarfile.TarError, EOFError, OSError, zlib.error, ValueError) as exc:
+        raise ServiceError("invalid_archive", f"cannot read the tar archive: {exc}") from exc
 
 
 def _parse_manifest(payload: bytes) -> dict[str, dict[str, str]]:

@@ -152,3 +152,42 @@ def test_archive_manifests_are_held_to_the_same_metadata_rules(client) -> None:
     assert _code(reply, 422) == "no_valid_mesh"
     assert error["details"][0]["error"]["code"] == "invalid_metadata"
     _stored_shapes_still_serve(client)
+
+
+def _peak_rss_mib(pid: int) -> int:
+    for line in open(f"/proc/{pid}/status"):
+        if line.startswith("VmHWM:"):
+            return int(line.split()[1]) // 1024
+    raise AssertionError("no VmHWM")
+
+
+def test_an_archive_that_expands_to_gigabytes_is_read_one_entry_at_a_time(tmp_path) -> None:
+    import io
+    import zipfile
+
+    from live_server import LiveServer
+
+    buffer = io.BytesIO()
+    with zipfile.ZipFile(buffer, "w", zipfile.ZIP_DEFLATED, compresslevel=1) as archive:
+        archive.writestr("box.stl", mesh_bytes(sample_shapes()["box"]))
+        for i in range(12):  # over the 64 MiB entry cap: never read
+            archive.writestr(f"huge{i:02d}.stl", bytes(120 * 2**20))
+        for i in range(2):  # under it: read, checked by a worker, refused
+            archive.writestr(f"zeros{i}.stl", bytes(50 * 2**20))
+    data = buffer.getvalue()
+    assert len(data) < 16 * 2**20  # ~1.5 GiB inside
+    server = LiveServer(tmp_path / "data").start()
+    try:
+        before = _peak_rss_mib(server.process.pid)
+        with server.client() as client:
+            reply = client.post("/v1/collections/default/archives", files={"file": ("z.zip", data)})
+        assert reply.status_code == 202, reply.text
+        body = reply.json()
+        assert [item["file"] for item in body["items"]] == ["box.stl"]
+        codes = {r["file"]: r["error"]["code"] for r in body["rejected"]}
+        assert [codes[f"huge{i:02d}.stl"] for i in range(12)] == ["payload_too_large"] * 12
+        assert [codes[f"zeros{i}.stl"] for i in range(2)] == ["invalid_mesh"] * 2
+        growth = _peak_rss_mib(server.process.pid) - before
+        assert growth < 400
+    finally:
+        server.stop()

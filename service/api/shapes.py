@@ -14,7 +14,7 @@ from fastapi import Path as FastApiPath
 from fastapi.responses import JSONResponse
 
 from service.api.handlers import error_response
-from service.archives import ArchiveLimits, read_archive
+from service.archives import Archive, ArchiveLimits, read_archive
 from service.context import Services, ServicesDep, WriteAccess
 from service.db.models import Feature, Picture, Shape
 from service.errors import ServiceError, job_failure_status, not_indexed
@@ -145,31 +145,27 @@ def upload_archive(
         find_collection(session, name)
     data = file.file.read(settings.max_archive_bytes + 1)
     check_size(len(data), settings.max_archive_bytes, "the archive")
-    limits = ArchiveLimits(settings.max_archive_entries, settings.max_archive_uncompressed_bytes)
-    content = read_archive(data, limits)
+    limits = ArchiveLimits(
+        settings.max_archive_entries,
+        settings.max_archive_uncompressed_bytes,
+        settings.max_upload_bytes,
+    )
+    archive = read_archive(data, limits)
     items, rejected = [], []
-    for path, payload in sorted(content.files.items()):
-        row = content.manifest.get(path) or content.manifest.get(PurePosixPath(path).name) or {}
-        metadata = {k: v for k, v in row.items() if k != "external_id"}
+    for path, payload in archive.entries():  # one entry in memory at a time
         try:
-            upload = read_upload(
-                payload, path, None, settings.max_upload_bytes, row.get("external_id"), metadata
-            )
-            services.queue.validate(upload.data, upload.file_type)
-            accepted = services.lifecycle.accept(name, upload)
+            accepted = _accept_entry(services, name, archive, path, payload)
         except ServiceError as exc:
             detail = ErrorDetail(code=exc.code, message=exc.message, details=exc.details)
             rejected.append(ArchiveRejected(file=path, error=detail))
             continue
         body = _accepted_body(accepted, name)
+        duplicate = accepted.outcome == "existing"
         items.append(
-            ArchiveItem(
-                file=path,
-                shape=body["shape"],
-                job=body["job"],
-                duplicate=accepted.outcome == "existing",
-            )
+            ArchiveItem(file=path, shape=body["shape"], job=body["job"], duplicate=duplicate)
         )
+    items.sort(key=lambda item: item.file)
+    rejected.sort(key=lambda item: item.file)
     if not items and rejected:
         raise ServiceError(
             "no_valid_mesh",
@@ -180,6 +176,23 @@ def upload_archive(
         raise ServiceError("empty_archive", "the archive holds no files")
     reply = ArchiveAccepted(items=items, rejected=rejected)
     return JSONResponse(reply.model_dump(mode="json"), status_code=202)
+
+
+def _accept_entry(
+    services: Services, collection: str, archive: Archive, path: str, payload: bytes | None
+) -> Accepted:
+    """Validate and accept one mesh file of an archive, with its manifest row."""
+    settings = services.settings
+    if payload is None:
+        size, cap = archive.sizes[path], settings.max_upload_bytes
+        raise ServiceError("payload_too_large", f"the file is {size} bytes; the cap is {cap}")
+    row = archive.manifest.get(path) or archive.manifest.get(PurePosixPath(path).name) or {}
+    metadata = {k: v for k, v in row.items() if k != "external_id"}
+    upload = read_upload(
+        payload, path, None, settings.max_upload_bytes, row.get("external_id"), metadata
+    )
+    services.queue.validate(upload.data, upload.file_type)
+    return services.lifecycle.accept(collection, upload)
 
 
 def _decode_cursor(cursor: str | None) -> int:

@@ -22,3 +22,11 @@ def test_the_error_table_on_the_page_is_the_one_the_code_has() -> None:
     # regenerate: python -c "from service.errors import markdown_table; print(markdown_table())"
     page = (DOCS / "service" / "errors.md").read_text(encoding="utf-8")
     assert markdown_table() in page
+
+
+def test_the_settings_page_lists_every_setting() -> None:
+    from service.settings import Settings
+
+    page = (DOCS / "service" / "settings.md").read_text(encoding="utf-8")
+    listed = set(re.findall(r"^\| `VHKS_([A-Z0-9_]+)` \|", page, flags=re.MULTILINE))
+    assert listed == {name.upper() for name in Settings.model_fields}

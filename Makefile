@@ -28,6 +28,7 @@ bench: install
 	$(BIN)/python benchmarks/bench_isometry.py
 	$(BIN)/python benchmarks/bench_solids.py
 	$(BIN)/python benchmarks/bench_service.py
+	$(BIN)/python benchmarks/bench_hostile.py
 
 migrate: install
 	$(BIN)/alembic upgrade head

@@ -70,6 +70,7 @@ nav:
       - HTTP API: service/api.md
       - Errors: service/errors.md
       - Settings: service/settings.md
+      - Limits and failures: service/limits.md
       - Operating it: service/operating.md
   - Search page: search-page.md
   - Data: data.md

@@ -191,3 +191,16 @@ def test_an_archive_that_expands_to_gigabytes_is_read_one_entry_at_a_time(tmp_pa
         assert growth < 400
     finally:
         server.stop()
+
+
+def test_a_request_head_past_its_cap_is_refused_by_the_parser(server) -> None:
+    import socket
+
+    with socket.create_connection(("127.0.0.1", server.port), timeout=10) as connection:
+        head = b"GET /healthz HTTP/1.1\r\nHost: x\r\nX-Padding: " + b"a" * 2**20 + b"\r\n\r\n"
+        try:
+            connection.sendall(head)
+        except OSError:  # the server may close before all of it is sent
+            pass
+        reply = connection.recv(4096)
+    assert reply == b"" or reply.split(b" ")[1][:1] == b"4", reply[:100]

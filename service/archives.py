@@ -11,6 +11,9 @@ from __future__ import annotations
 
 import csv
 import io
+import json
+import math
+import re
 import tarfile
 import zipfile
 import zlib
@@ -21,6 +24,8 @@ from pathlib import PurePosixPath
 from service.errors import ServiceError
 
 MANIFEST = "manifest.csv"
+NUMBER = re.compile(r"-?(?:0|[1-9]\d*)(?:\.\d+)?(?:[eE][+-]?\d+)?")
+"""A JSON number."""
 COMPRESSED_MAGIC = (b"\x1f\x8b", b"BZh", b"\xfd7z")
 """Leading bytes of gzip, bzip2 and xz: such a file is a damaged archive, not another format."""
 ZIP_ERRORS = (zipfile.BadZipFile, zipfile.LargeZipFile, NotImplementedError, EOFError)
@@ -59,7 +64,7 @@ class Archive:
     kind: str
     max_entry_bytes: int
     sizes: dict[str, int] = field(default_factory=dict)
-    manifest: dict[str, dict[str, str]] = field(default_factory=dict)
+    manifest: dict[str, dict[str, object]] = field(default_factory=dict)
     _names: dict[str, str] = field(default_factory=dict)
 
     def entries(self) -> Iterator[tuple[str, bytes | None]]:
@@ -246,7 +251,7 @@ def _tar_payloads(archive: Archive) -> Iterator[tuple[str, bytes | None]]:
         raise ServiceError("invalid_archive", f"cannot read the tar archive: {exc}") from exc
 
 
-def _parse_manifest(payload: bytes) -> dict[str, dict[str, str]]:
+def _parse_manifest(payload: bytes) -> dict[str, dict[str, object]]:
     try:
         text = payload.decode("utf-8-sig")
     except UnicodeDecodeError as exc:
@@ -257,15 +262,32 @@ def _parse_manifest(payload: bytes) -> dict[str, dict[str, str]]:
         raise ServiceError("invalid_manifest", f"manifest.csv: {exc}") from exc
 
 
-def _manifest_rows(reader: csv.DictReader) -> dict[str, dict[str, str]]:
+def _manifest_rows(reader: csv.DictReader) -> dict[str, dict[str, object]]:
     if reader.fieldnames is None or "file" not in reader.fieldnames:
         raise ServiceError("invalid_manifest", "manifest.csv needs a 'file' column")
-    rows: dict[str, dict[str, str]] = {}
+    rows: dict[str, dict[str, object]] = {}
     for line, row in enumerate(reader, start=2):
         name = (row.get("file") or "").strip()
         if not name:
             raise ServiceError("invalid_manifest", f"manifest.csv line {line} has no file")
         rows[PurePosixPath(name).as_posix()] = {
-            key: value for key, value in row.items() if key and key != "file" and value
+            key: value if key == "external_id" else typed_cell(value)
+            for key, value in row.items()
+            if key and key != "file" and value
         }
     return rows
+
+
+def typed_cell(text: str) -> object:
+    """A manifest cell as metadata: a JSON number, ``true``, ``false`` or ``null`` becomes that
+    value; anything else stays text (``007``, ``1e400``, ``"x"`` and `` 5`` included)."""
+    if text in ("true", "false", "null"):
+        return json.loads(text)
+    if text != text.strip() or not NUMBER.fullmatch(text):
+        return text
+    value = json.loads(text)
+    if isinstance(value, float) and not math.isfinite(value):
+        return text
+    if isinstance(value, int) and abs(value) > 2**63 - 1:
+        return text
+    return value

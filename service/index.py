@@ -111,6 +111,12 @@ class BagIndex:
             for shape_id in ids.tolist():
                 self._cards.pop(shape_id, None)
 
+    def set_card(self, shape_id: int, card: ShapeCard) -> None:
+        """Replace the card of a shape in the index (unknown ids are ignored)."""
+        with self._lock.writing():
+            if shape_id in self._cards:
+                self._cards[shape_id] = card
+
     def cards(self, ids: Sequence[int]) -> list[ShapeCard | None]:
         """The cards of shapes by id (None for shapes not in the index)."""
         with self._lock.reading():
@@ -227,6 +233,12 @@ class IndexRegistry:
     def add(self, collection_id: int, shape_id: int, bag: np.ndarray, card: ShapeCard) -> None:
         """Insert one shape's bag and card."""
         self.get(collection_id, int(bag.shape[0])).add([shape_id], bag[None, :], [card])
+
+    def set_card(self, collection_id: int, shape_id: int, card: ShapeCard) -> None:
+        """Show a shape's new name, external id or metadata in search results."""
+        index = self.get(collection_id)
+        if index is not None:
+            index.set_card(shape_id, card)
 
     def remove(self, collection_id: int, shape_ids: Sequence[int]) -> None:
         """Drop shapes from a collection's index."""

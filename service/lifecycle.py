@@ -17,7 +17,7 @@ from __future__ import annotations
 import logging
 import threading
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from typing import Literal
 
 from sqlalchemy import select, update
@@ -28,10 +28,11 @@ from service.blobs import BlobStore, sha256_hex
 from service.catalog import Catalog
 from service.config import CollectionConfig
 from service.db.models import Collection, Feature, Job, Picture, Shape, utcnow
-from service.db.session import transaction
+from service.db.session import next_id, transaction
 from service.errors import ServiceError, not_found
 from service.index import IndexRegistry, ShapeCard
-from service.queries import find_collection, latest_job, shape_counts
+from service.json_input import check_metadata
+from service.queries import find_collection, find_shape, latest_job, shape_counts
 from service.states import CollectionState, JobKind, JobState, ShapeState
 from service.tasks import IngestResult, IngestTask, Task, VocabularyResult, VocabularyTask
 from service.uploads import Upload
@@ -39,18 +40,23 @@ from service.vocabularies import install_default_vocabulary, install_vocabulary
 
 logger = logging.getLogger(__name__)
 
-Outcome = Literal["created", "existing", "requeued"]
+Outcome = Literal["created", "existing", "requeued", "updated", "replaced"]
 DELETED = {"code": "deleted", "message": "the shape was deleted"}
 """The error of a job whose shape was deleted before it finished."""
 
 
 @dataclass
 class Accepted:
-    """An accepted upload: the shape, its latest job and what happened."""
+    """An accepted upload: the shape, its latest job and what happened.
+
+    ``ignored`` names what the upload gave that was not applied: the bytes were
+    already stored, with other metadata or external id (PATCH changes those).
+    """
 
     shape: Shape
     job: Job | None
     outcome: Outcome
+    ignored: list[str] = field(default_factory=list)
 
 
 @dataclass
@@ -98,7 +104,7 @@ class Lifecycle:
         self._blobs = blobs
         self._indexes = indexes
         self._catalog = catalog
-        self._uploads = threading.Lock()
+        self._uploads = threading.RLock()  # re-entered by an upsert's steps
         self.on_queued: Callable[[], None] = lambda: None
         """Called after a commit that queued jobs (the dispatcher sets it to its wake-up)."""
 
@@ -118,7 +124,10 @@ class Lifecycle:
                 if session.scalars(select(Collection.id).where(Collection.name == name)).first():
                     raise exists
                 collection = Collection(
-                    name=name, config=config.model_dump(), state=CollectionState.PREPARING
+                    id=next_id(session, Collection),
+                    name=name,
+                    config=config.model_dump(),
+                    state=CollectionState.PREPARING,
                 )
                 session.add(collection)
                 session.flush()
@@ -127,6 +136,7 @@ class Lifecycle:
                 else:
                     session.add(
                         Job(
+                            id=next_id(session, Job),
                             kind=JobKind.VOCABULARY,
                             collection_id=collection.id,
                             state=JobState.QUEUED,
@@ -203,6 +213,7 @@ class Lifecycle:
                     logger.warning("restoring the missing file of shape %d", existing.id)
                     self._blobs.put(upload.data)
                 accepted = _existing(session, existing)
+                accepted.ignored = _ignored(existing, upload)
             else:
                 if upload.external_id is not None:
                     _check_external_id(session, collection, upload.external_id)
@@ -211,6 +222,85 @@ class Lifecycle:
         if accepted.outcome != "existing":
             self.on_queued()
         return accepted
+
+    def update_shape(
+        self,
+        collection_name: str,
+        shape_id: int,
+        metadata: dict | None = None,
+        replace_metadata: bool = False,
+        external_id: str | None = None,
+        set_external_id: bool = False,
+    ) -> Shape:
+        """Change a shape's metadata (merged into what is stored, or replacing it) or
+        external id; search results show the change at once.
+
+        Raises
+        ------
+        ServiceError
+            ``collection_not_found``, ``shape_not_found``, ``invalid_metadata`` or
+            ``external_id_exists``.
+        """
+        with self._uploads, self._indexes.changes:
+            with transaction(self._sessions) as session:
+                shape = find_shape(session, collection_name, shape_id)
+                if metadata is not None:
+                    merged = metadata if replace_metadata else (shape.metadata_ or {}) | metadata
+                    shape.metadata_ = check_metadata(merged)
+                if set_external_id and external_id != shape.external_id:
+                    if external_id is not None:
+                        _check_external_id(session, shape.collection, external_id)
+                    shape.external_id = external_id
+                card = ShapeCard(shape.name, shape.external_id, shape.metadata_ or {})
+            self._indexes.set_card(shape.collection_id, shape.id, card)
+        return shape
+
+    def upsert(self, collection_name: str, external_id: str, upload: Upload) -> Accepted:
+        """Make the shape of ``external_id`` hold these bytes and this metadata.
+
+        New external id: the upload is accepted under it (``created``). Same bytes
+        as the shape of this external id, or as a shape without one: its metadata
+        is replaced by the upload's when given and the external id is set
+        (``updated``). Other bytes: the old shape is deleted and the new one takes
+        the external id (``replaced``; its id is new).
+
+        Raises
+        ------
+        ServiceError
+            ``conflict`` when the bytes are stored as a shape with another external id.
+        """
+        with self._uploads:  # its steps are one change for every other upload
+            return self._upsert(collection_name, external_id, upload)
+
+    def _upsert(self, collection_name: str, external_id: str, upload: Upload) -> Accepted:
+        upload = replace(upload, external_id=external_id)
+        digest = sha256_hex(upload.data)
+        with self._sessions() as session:
+            collection = find_collection(session, collection_name)
+            current = _by_external_id(session, collection.id, external_id)
+            same_bytes = session.scalars(
+                select(Shape).where(Shape.collection_id == collection.id, Shape.sha256 == digest)
+            ).first()
+        if same_bytes is not None and same_bytes.external_id not in (None, external_id):
+            raise ServiceError(
+                "conflict",
+                f"these bytes are shape {same_bytes.id}, whose external_id is "
+                f"{same_bytes.external_id!r}",
+                {"shape_id": same_bytes.id},
+            )
+        if same_bytes is not None:
+            metadata = upload.metadata if upload.metadata_given else None
+            shape = self.update_shape(
+                collection_name, same_bytes.id, metadata, True, external_id, True
+            )
+            if current is not None and current.id != same_bytes.id:
+                self.delete_shape(collection_name, current.id)
+            accepted = self.accept(collection_name, upload)  # restores a lost file, requeues
+            return Accepted(shape, accepted.job, "updated")
+        if current is not None:
+            self.delete_shape(collection_name, current.id)
+        accepted = self.accept(collection_name, upload)
+        return replace(accepted, outcome="replaced" if current is not None else "created")
 
     def delete_shape(self, collection_name: str, shape_id: int) -> None:
         """Delete a shape; it leaves the index at once and its jobs fail as ``deleted``.
@@ -399,6 +489,7 @@ class Lifecycle:
 
 def _insert(session: Session, collection: Collection, digest: str, upload: Upload) -> Accepted:
     shape = Shape(
+        id=next_id(session, Shape),
         collection_id=collection.id,
         sha256=digest,
         name=upload.name,
@@ -415,6 +506,7 @@ def _insert(session: Session, collection: Collection, digest: str, upload: Uploa
 
 def _queue_ingest(session: Session, shape: Shape) -> Job:
     job = Job(
+        id=next_id(session, Job),
         kind=JobKind.INGEST,
         collection_id=shape.collection_id,
         shape_id=shape.id,
@@ -430,6 +522,22 @@ def _existing(session: Session, shape: Shape) -> Accepted:
         return Accepted(shape, latest_job(session, shape.id), "existing")
     shape.state, shape.error = ShapeState.PENDING, None
     return Accepted(shape, _queue_ingest(session, shape), "requeued")
+
+
+def _ignored(shape: Shape, upload: Upload) -> list[str]:
+    """What an upload of bytes already stored gave differently from the stored shape."""
+    ignored = []
+    if upload.metadata_given and upload.metadata != (shape.metadata_ or {}):
+        ignored.append("metadata")
+    if upload.external_id is not None and upload.external_id != shape.external_id:
+        ignored.append("external_id")
+    return ignored
+
+
+def _by_external_id(session: Session, collection_id: int, external_id: str) -> Shape | None:
+    return session.scalars(
+        select(Shape).where(Shape.collection_id == collection_id, Shape.external_id == external_id)
+    ).first()
 
 
 def _check_external_id(session: Session, collection: Collection, external_id: str) -> None:

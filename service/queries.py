@@ -66,13 +66,37 @@ def shape_counts(session: Session, collection_ids: list[int]) -> dict[int, dict[
     return counts
 
 
+def shape_by_external_id(session: Session, collection_name: str, external_id: str) -> Shape:
+    """The shape of ``external_id`` in the collection called ``collection_name``.
+
+    Raises
+    ------
+    ServiceError
+        ``collection_not_found`` or ``shape_not_found``.
+    """
+    collection = find_collection(session, collection_name)
+    shape = session.scalars(
+        select(Shape).where(Shape.collection_id == collection.id, Shape.external_id == external_id)
+    ).first()
+    if shape is None:
+        raise ServiceError("shape_not_found", f"no shape with external_id {external_id!r}")
+    return shape
+
+
 def shapes_after(
-    session: Session, collection_id: int, after: int, state: ShapeState | None, limit: int
+    session: Session,
+    collection_id: int,
+    after: int,
+    state: ShapeState | None,
+    limit: int,
+    external_id: str | None = None,
 ) -> list[Shape]:
     """Up to ``limit`` shapes of a collection with ids above ``after``, by id."""
     query = select(Shape).where(Shape.collection_id == collection_id, Shape.id > after)
     if state is not None:
         query = query.where(Shape.state == state)
+    if external_id is not None:
+        query = query.where(Shape.external_id == external_id)
     return list(session.scalars(query.order_by(Shape.id).limit(limit)))
 
 

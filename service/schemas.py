@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from datetime import UTC, datetime
-from typing import Annotated, Any
+from typing import Annotated, Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
@@ -161,6 +161,25 @@ class ShapeAccepted(BaseModel):
 
     shape: ShapeOut
     job: JobOut | None
+    ignored: list[str] = Field(
+        default_factory=list,
+        description="fields of the upload not applied because the bytes were already stored "
+        "with other values ('metadata', 'external_id'); PATCH the shape to change them",
+    )
+
+
+class ShapePatch(BaseModel):
+    """A change of a shape's metadata or external id."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    metadata: dict[str, Any] | None = Field(
+        None, description="merged into the stored metadata, or replacing it (mode 'replace')"
+    )
+    mode: Literal["merge", "replace"] = "merge"
+    external_id: str | None = Field(
+        None, max_length=255, description="set it; null removes it; absent keeps it"
+    )
 
 
 class ShapePage(BaseModel):

@@ -27,6 +27,8 @@ class Upload:
         The client's key for it.
     metadata : dict
         JSON object stored with the shape.
+    metadata_given : bool
+        Whether the client sent metadata.
     """
 
     data: bytes
@@ -34,6 +36,8 @@ class Upload:
     file_type: str
     external_id: str | None = None
     metadata: dict = field(default_factory=dict)
+    metadata_given: bool = False
+    """Whether the client sent metadata (an upload without it keeps what is stored)."""
 
 
 def read_upload(
@@ -64,7 +68,9 @@ def read_upload(
     _check_text(name, "the file name")
     if external_id is not None:
         _check_text(external_id, "external_id")
-    return Upload(data, name, file_type, external_id, check_metadata(metadata or {}))
+    return Upload(
+        data, name, file_type, external_id, check_metadata(metadata or {}), metadata is not None
+    )
 
 
 def _check_text(text: str, what: str) -> None:
@@ -94,8 +100,11 @@ def check_size(size: int, max_bytes: int, what: str = "the file") -> None:
         raise ServiceError("payload_too_large", f"{what} is {size} bytes; the cap is {max_bytes}")
 
 
-def parse_metadata(text: str | None) -> dict:
-    """The ``metadata`` form field: a JSON object within the caps (``invalid_metadata``)."""
+def parse_metadata(text: str | None) -> dict | None:
+    """The ``metadata`` form field: a JSON object within the caps (``invalid_metadata``).
+
+    None when the field is absent or blank.
+    """
     if text is None or text.strip() == "":
-        return {}
+        return None
     return check_metadata(loads(text, "metadata", code="invalid_metadata"))

@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import base64
 import binascii
+import hashlib
 from pathlib import PurePosixPath
 from typing import Annotated
 from urllib.parse import quote
 
 import numpy as np
-from fastapi import APIRouter, File, Form, Query, Response, UploadFile
+from fastapi import APIRouter, File, Form, Header, Query, Response, UploadFile
 from fastapi import Path as FastApiPath
 from fastapi.responses import JSONResponse
 
@@ -19,7 +20,13 @@ from service.context import Services, ServicesDep, WriteAccess
 from service.db.models import Feature, Picture, Shape
 from service.errors import ServiceError, job_failure_status, not_indexed
 from service.lifecycle import Accepted
-from service.queries import find_collection, find_shape, latest_job, shapes_after
+from service.queries import (
+    find_collection,
+    find_shape,
+    latest_job,
+    shape_by_external_id,
+    shapes_after,
+)
 from service.schemas import (
     MAX_ID,
     ArchiveAccepted,
@@ -32,6 +39,7 @@ from service.schemas import (
     ShapeAccepted,
     ShapeOut,
     ShapePage,
+    ShapePatch,
 )
 from service.states import JobState, ShapeState
 from service.uploads import check_size, parse_metadata, read_upload
@@ -47,12 +55,13 @@ MEDIA_TYPES = {
     "glb": "model/gltf-binary",
 }
 IMMUTABLE = {"Cache-Control": "public, max-age=86400"}
-"""A shape's pictures never change (a shape is immutable)."""
+"""A shape's pictures never change, and a shape id is never given to another shape."""
 
 
 def _accepted_body(accepted: Accepted, collection: str) -> dict:
     job = JobOut.build(accepted.job, collection) if accepted.job is not None else None
-    body = ShapeAccepted(shape=ShapeOut.build(accepted.shape, collection), job=job)
+    shape = ShapeOut.build(accepted.shape, collection)
+    body = ShapeAccepted(shape=shape, job=job, ignored=accepted.ignored)
     return body.model_dump(mode="json")
 
 
@@ -187,7 +196,7 @@ def _accept_entry(
         size, cap = archive.sizes[path], settings.max_upload_bytes
         raise ServiceError("payload_too_large", f"the file is {size} bytes; the cap is {cap}")
     row = archive.manifest.get(path) or archive.manifest.get(PurePosixPath(path).name) or {}
-    metadata = {k: v for k, v in row.items() if k != "external_id"}
+    metadata = {k: v for k, v in row.items() if k != "external_id"} if row else None
     upload = read_upload(
         payload, path, None, settings.max_upload_bytes, row.get("external_id"), metadata
     )
@@ -218,12 +227,14 @@ def list_shapes(
     limit: Annotated[int, Query(ge=1, le=1000)] = 100,
     cursor: str | None = None,
     state: ShapeState | None = None,
+    external_id: Annotated[str | None, Query(max_length=255)] = None,
 ) -> ShapePage:
-    """Shapes in upload order, a page at a time (pass ``next_cursor`` back as ``cursor``)."""
+    """Shapes in upload order, a page at a time (pass ``next_cursor`` back as ``cursor``);
+    ``external_id`` keeps the shape of that external id."""
     after = _decode_cursor(cursor)
     with services.sessions() as session:
         collection = find_collection(session, name)
-        shapes = shapes_after(session, collection.id, after, state, limit + 1)
+        shapes = shapes_after(session, collection.id, after, state, limit + 1, external_id)
     more = len(shapes) > limit
     shapes = shapes[:limit]
     return ShapePage(
@@ -243,6 +254,75 @@ def _attachment(filename: str) -> str:
 def _find_shape(services: Services, name: str, shape_id: int) -> Shape:
     with services.sessions() as session:
         return find_shape(session, name, shape_id)
+
+
+@router.get("/shapes/by-external-id/{external_id}", response_model=ShapeOut, responses=ERRORS)
+def get_shape_by_external_id(
+    name: str, external_id: Annotated[str, FastApiPath(max_length=255)], services: ServicesDep
+) -> ShapeOut:
+    """The shape a client keys by ``external_id`` (e.g. its SKU)."""
+    with services.sessions() as session:
+        return ShapeOut.build(shape_by_external_id(session, name, external_id), name)
+
+
+@router.put(
+    "/shapes/by-external-id/{external_id}",
+    status_code=202,
+    response_model=ShapeAccepted,
+    responses={200: {"model": ShapeAccepted}} | ERRORS,
+)
+def upsert_shape(
+    name: str,
+    external_id: Annotated[str, FastApiPath(max_length=255)],
+    services: ServicesDep,
+    file: Annotated[UploadFile, File(description="mesh file: off, obj, ply, stl or glb")],
+    metadata: Annotated[
+        str | None, Form(description="JSON object; replaces the stored one")
+    ] = None,
+    format: Annotated[str | None, Form(description="when the file name has no extension")] = None,
+    _auth: None = WriteAccess,
+) -> JSONResponse:
+    """Create or replace the shape of an external id (a nightly sync keyed by SKU).
+
+    202 with the new shape and its job when the external id is new or its bytes
+    changed (the old shape is deleted: a new id); 200 when the bytes are already
+    stored (its metadata is replaced when given); 409 ``conflict`` when the bytes
+    are stored under another external id.
+    """
+    with services.sessions() as session:
+        find_collection(session, name)
+    limit = services.settings.max_upload_bytes
+    data = file.file.read(limit + 1)
+    upload = read_upload(data, file.filename, format, limit, external_id, parse_metadata(metadata))
+    services.queue.validate(upload.data, upload.file_type)
+    accepted = services.lifecycle.upsert(name, external_id, upload)
+    status = 200 if accepted.outcome == "updated" else 202
+    headers = {"Location": f"/v1/jobs/{accepted.job.id}"} if accepted.job is not None else None
+    return JSONResponse(_accepted_body(accepted, name), status_code=status, headers=headers)
+
+
+@router.patch("/shapes/{shape_id}", response_model=ShapeOut, responses=ERRORS)
+def patch_shape(
+    name: str,
+    shape_id: ShapeId,
+    body: ShapePatch,
+    services: ServicesDep,
+    _auth: None = WriteAccess,
+) -> ShapeOut:
+    """Change a shape's metadata (merged, or replaced with ``mode: replace``) or external id.
+
+    Search results show the change at once; the bag is not recomputed.
+    """
+    given = body.model_fields_set
+    shape = services.lifecycle.update_shape(
+        name,
+        shape_id,
+        body.metadata if "metadata" in given else None,
+        body.mode == "replace",
+        body.external_id,
+        "external_id" in given,
+    )
+    return ShapeOut.build(shape, name)
 
 
 @router.get("/shapes/{shape_id}", response_model=ShapeOut, responses=ERRORS)
@@ -299,10 +379,18 @@ def _picture(services: Services, name: str, shape_id: int) -> Picture:
     responses={200: {"content": {"image/png": {}}}} | ERRORS,
     response_class=Response,
 )
-def get_shape_thumbnail(name: str, shape_id: ShapeId, services: ServicesDep) -> Response:
-    """A PNG picture of the shape, shaded by its normals (rendered once, at ingest)."""
+def get_shape_thumbnail(
+    name: str,
+    shape_id: ShapeId,
+    services: ServicesDep,
+    if_none_match: Annotated[str | None, Header()] = None,
+) -> Response:
+    """A PNG picture of the shape, shaded by its normals (rendered once, at ingest).
+
+    Its ``ETag`` is a hash of the bytes; ``If-None-Match`` with it answers 304.
+    """
     picture = _picture(services, name, shape_id)
-    return Response(picture.thumbnail, media_type="image/png", headers=IMMUTABLE)
+    return _cached(picture.thumbnail, "image/png", if_none_match)
 
 
 @router.get(
@@ -310,10 +398,27 @@ def get_shape_thumbnail(name: str, shape_id: ShapeId, services: ServicesDep) -> 
     responses={200: {"content": {"application/octet-stream": {}}}} | ERRORS,
     response_class=Response,
 )
-def get_shape_view(name: str, shape_id: ShapeId, services: ServicesDep) -> Response:
-    """The boundary as a binary PLY with vertex colours = its first three VHKS values as RGB."""
+def get_shape_view(
+    name: str,
+    shape_id: ShapeId,
+    services: ServicesDep,
+    if_none_match: Annotated[str | None, Header()] = None,
+) -> Response:
+    """The boundary as a binary PLY with vertex colours = its first three VHKS values as RGB.
+
+    Its ``ETag`` is a hash of the bytes; ``If-None-Match`` with it answers 304.
+    """
     picture = _picture(services, name, shape_id)
-    return Response(picture.view_mesh, media_type="application/octet-stream", headers=IMMUTABLE)
+    return _cached(picture.view_mesh, "application/octet-stream", if_none_match)
+
+
+def _cached(content: bytes, media_type: str, if_none_match: str | None) -> Response:
+    """A picture with its content hash as ETag: a cache can never show stale bytes."""
+    etag = f'"{hashlib.sha256(content).hexdigest()[:32]}"'
+    headers = IMMUTABLE | {"ETag": etag}
+    if if_none_match is not None and etag in {t.strip() for t in if_none_match.split(",")}:
+        return Response(status_code=304, headers=headers)
+    return Response(content, media_type=media_type, headers=headers)
 
 
 @router.delete("/shapes/{shape_id}", status_code=204, responses=ERRORS)

@@ -6,10 +6,11 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
-from sqlalchemy import Engine, create_engine, event
+from sqlalchemy import Engine, case, create_engine, event, func, select, update
 from sqlalchemy.engine import make_url
 from sqlalchemy.orm import Session, sessionmaker
 
+from service.db.models import IdSequence
 from service.errors import ServiceError
 
 BUSY_TIMEOUT_MS = 30_000
@@ -77,3 +78,22 @@ def database_writable(engine: Engine) -> bool:
     except Exception:
         return False
     return True
+
+
+def next_id(session: Session, model: type) -> int:
+    """A new id for a row of ``model``'s table, larger than any id it ever had.
+
+    One ``UPDATE`` takes the table's write lock and moves the sequence past both
+    its last value and the table's largest id (rows written before the sequence
+    existed), so concurrent writers never get the same id.
+    """
+    table = model.__tablename__
+    largest = select(func.coalesce(func.max(model.id), 0)).scalar_subquery()
+    moved = case((IdSequence.last > largest, IdSequence.last), else_=largest) + 1
+    session.execute(update(IdSequence).where(IdSequence.name == table).values(last=moved))
+    value = session.scalar(select(IdSequence.last).where(IdSequence.name == table))
+    if value is None:  # a table the migration did not seed
+        value = (session.scalar(select(func.max(model.id))) or 0) + 1
+        session.add(IdSequence(name=table, last=value))
+        session.flush()
+    return int(value)

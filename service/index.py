@@ -130,6 +130,45 @@ class BagIndex:
             except RuntimeError:
                 return None
 
+    def search_many(
+        self, bags: np.ndarray, k: int, allowed: np.ndarray | None = None
+    ) -> list[tuple[np.ndarray, np.ndarray]]:
+        """The k nearest bags of each query in one faiss call, ties broken by id.
+
+        Parameters
+        ----------
+        bags : np.ndarray, shape (n, V)
+            Query bags.
+        k : int
+            Results per query.
+        allowed : np.ndarray of int64, optional
+            Restrict every query to these shape ids.
+
+        Returns
+        -------
+        list of (ids, distances)
+            Per query: int64 ids and float32 distances, shape (m,) each.
+        """
+        queries = np.ascontiguousarray(bags, dtype=np.float32).reshape(-1, self.dim)
+        params = None
+        if allowed is not None:
+            params = faiss.SearchParameters()
+            params.sel = faiss.IDSelectorBatch(np.asarray(allowed, dtype=np.int64))
+        if self.threads:  # OpenMP thread counts belong to the calling (request) thread
+            faiss.omp_set_num_threads(self.threads)
+        with self._lock.reading():
+            wanted = min(k + TIE_MARGIN, len(self))
+            if wanted == 0:
+                return [(np.empty(0, np.int64), np.empty(0, np.float32))] * len(queries)
+            distances, ids = self._index.search(queries, wanted, params=params)
+        ranked = []
+        for row_ids, row_distances in zip(ids, distances, strict=True):
+            keep = row_ids >= 0
+            row_ids, row_distances = row_ids[keep], row_distances[keep]
+            order = np.lexsort((row_ids, row_distances))[:k]
+            ranked.append((row_ids[order], row_distances[order]))
+        return ranked
+
     def search(
         self, bag: np.ndarray, k: int, allowed: np.ndarray | None = None
     ) -> tuple[np.ndarray, np.ndarray]:
@@ -150,22 +189,7 @@ class BagIndex:
         distances : np.ndarray of float32, shape (m,)
             m = min(k, number of candidates).
         """
-        query = np.ascontiguousarray(bag, dtype=np.float32).reshape(1, self.dim)
-        params = None
-        if allowed is not None:
-            params = faiss.SearchParameters()
-            params.sel = faiss.IDSelectorBatch(np.asarray(allowed, dtype=np.int64))
-        if self.threads:  # OpenMP thread counts belong to the calling (request) thread
-            faiss.omp_set_num_threads(self.threads)
-        with self._lock.reading():
-            wanted = min(k + TIE_MARGIN, len(self))
-            if wanted == 0:
-                return np.empty(0, np.int64), np.empty(0, np.float32)
-            distances, ids = self._index.search(query, wanted, params=params)
-        keep = ids[0] >= 0
-        ids, distances = ids[0][keep], distances[0][keep]
-        order = np.lexsort((ids, distances))[:k]
-        return ids[order], distances[order]
+        return self.search_many(np.asarray(bag)[None, :], k, allowed)[0]
 
 
 class IndexRegistry:

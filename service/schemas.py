@@ -12,6 +12,9 @@ from service.db.models import Collection, Job, Shape
 from service.states import CollectionState, JobKind, JobState, ShapeState
 
 MAX_K = 1000
+MAX_OFFSET = 10_000
+MAX_EXCLUDE = 10_000
+MAX_BATCH = 100
 MAX_ID = 2**63 - 1
 RowId = Annotated[int, Field(ge=1, le=MAX_ID)]
 """A database id (faiss ids are int64)."""
@@ -215,6 +218,17 @@ class SearchRequest(BaseModel):
     filter: dict[str, MetadataValue] | None = Field(
         None, description="metadata equality filter: every key must match"
     )
+    offset: int = Field(0, ge=0, le=MAX_OFFSET, description="results to skip (paging with k)")
+    max_distance: float | None = Field(
+        None, ge=0, description="leave out results farther than this L1 distance"
+    )
+    exclude: list[RowId] = Field(
+        default_factory=list, max_length=MAX_EXCLUDE, description="shape ids to leave out"
+    )
+    exclude_self: bool = Field(
+        False, description="searching by shape_id: leave the query shape out"
+    )
+    with_features: bool = Field(False, description="add each result's bag")
 
 
 class SearchHit(BaseModel):
@@ -223,8 +237,26 @@ class SearchHit(BaseModel):
     name: str
     distance: float
     metadata: dict
+    thumbnail_url: str = Field(description="the result's thumbnail (PNG)")
+    view_url: str = Field(description="its boundary coloured by VHKS (PLY)")
+    features: list[float] | None = Field(None, description="its bag, with with_features")
 
 
 class SearchResponse(BaseModel):
     results: list[SearchHit]
+    timings: dict[str, float]
+
+
+class BatchSearchRequest(BaseModel):
+    """Several searches by stored shape or bag, answered in one request."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    searches: list[SearchRequest] = Field(min_length=1, max_length=MAX_BATCH)
+
+
+class BatchSearchResponse(BaseModel):
+    """One result list per search, in the order of the request."""
+
+    results: list[SearchResponse]
     timings: dict[str, float]

@@ -154,3 +154,67 @@ def test_manifest_values_are_typed_like_json_metadata(client) -> None:
             "price": 9.5,
         }
     )
+
+
+def _search(client, **body) -> dict:
+    reply = client.post("/v1/collections/shop/search", json=body)
+    assert reply.status_code == 200, reply.text
+    return reply.json()
+
+
+def test_paging_thresholds_exclusions_and_hit_cards(client) -> None:
+    for i in range(6):
+        _upload(client, _box(2.0 + 0.15 * i))
+    query = _upload(client, _box(2.0))["shape"]["id"]
+    top = _search(client, shape_id=query, k=8)["results"]
+    pages = [_search(client, shape_id=query, k=3, offset=o)["results"] for o in (0, 3, 6)]
+    assert [h["id"] for page in pages for h in page][:8] == [h["id"] for h in top]
+
+    limit = top[3]["distance"]
+    near = _search(client, shape_id=query, k=50, max_distance=limit)["results"]
+    assert near and all(h["distance"] <= limit for h in near)
+    others = _search(client, shape_id=query, k=5, exclude_self=True, exclude=[top[1]["id"]])
+    ids = [h["id"] for h in others["results"]]
+    assert query not in ids and top[1]["id"] not in ids and len(ids) == 5
+
+    card = _search(client, shape_id=query, k=1, with_features=True)["results"][0]
+    assert card["id"] == query and len(card["features"]) == 64
+    assert client.get(card["thumbnail_url"]).headers["content-type"] == "image/png"
+    assert client.get(card["view_url"]).status_code == 200
+    assert _search(client, shape_id=query, k=1)["results"][0]["features"] is None
+
+
+def test_a_batch_answers_like_its_searches_one_by_one(client) -> None:
+    ids = [s["id"] for s in client.get("/v1/collections/shop/shapes").json()["items"][:3]]
+    bag = client.get(f"/v1/collections/shop/shapes/{ids[0]}/features").json()["bag"]
+    searches = [
+        {"shape_id": ids[1], "k": 4},
+        {"vector": bag, "k": 2, "exclude_self": True},
+        {"shape_id": ids[2], "k": 3, "filter": {"sku": "nothing"}},
+        {"shape_id": ids[0], "k": 2, "offset": 1},
+    ]
+    reply = client.post("/v1/collections/shop/search/batch", json={"searches": searches})
+    assert reply.status_code == 200, reply.text
+    batch = [r["results"] for r in reply.json()["results"]]
+    assert batch == [_search(client, **body)["results"] for body in searches]
+    assert batch[2] == []
+
+    for bad in ({"searches": []}, {"searches": [{"k": 3}]}, {"searches": [{"shape_id": 1}] * 101}):
+        refused = client.post("/v1/collections/shop/search/batch", json=bad)
+        assert refused.status_code == 422, refused.text
+    deep = b'{"searches": ' + b"[" * 50_000 + b"]" * 50_000 + b"}"
+    too_deep = client.post(
+        "/v1/collections/shop/search/batch",
+        content=deep,
+        headers={"content-type": "application/json"},
+    )
+    assert too_deep.status_code == 400
+
+
+def test_json_bodies_of_any_route_that_nest_too_deeply_are_400(client) -> None:
+    deep = b'{"metadata": ' + b'{"a": ' * 50_000 + b"1" + b"}" * 50_000 + b"}"
+    headers = {"content-type": "application/json"}
+    for method, path in (("PATCH", "/v1/collections/shop/shapes/1"), ("POST", "/v1/collections")):
+        reply = client.request(method, path, content=deep, headers=headers)
+        assert reply.status_code == 400, reply.text
+        assert reply.json()["error"]["code"] == "bad_request"

@@ -54,6 +54,10 @@ def install_handlers(app: FastAPI) -> None:
         summary, problems = validation_problems(exc.errors())
         return error_response(422, "validation_error", summary, problems)
 
+    @app.exception_handler(RecursionError)
+    async def _too_deep(_request: Request, _exc: RecursionError) -> JSONResponse:
+        return error_response(400, "bad_request", "the request nests too deeply")
+
     @app.exception_handler(OperationalError)
     async def _database_error(_request: Request, exc: OperationalError) -> JSONResponse:
         logger.error("database error: %s", exc)

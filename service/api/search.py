@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import time
 from typing import Annotated
+from urllib.parse import quote
 
 import numpy as np
 from fastapi import APIRouter, Query, Request
@@ -19,7 +20,15 @@ from service.db.models import Shape
 from service.errors import ServiceError, not_found, not_indexed
 from service.index import BagIndex
 from service.queries import indexed_ids_matching
-from service.schemas import MAX_K, ErrorBody, SearchHit, SearchRequest, SearchResponse
+from service.schemas import (
+    MAX_K,
+    BatchSearchRequest,
+    BatchSearchResponse,
+    ErrorBody,
+    SearchHit,
+    SearchRequest,
+    SearchResponse,
+)
 from service.states import CollectionState
 from service.uploads import check_size, mesh_format
 
@@ -82,6 +91,66 @@ async def search(
     return reply
 
 
+BATCH_BODY = {
+    "requestBody": {
+        "required": True,
+        "content": {"application/json": {"schema": BatchSearchRequest.model_json_schema()}},
+    }
+}
+
+
+@router.post(
+    "/search/batch",
+    response_model=BatchSearchResponse,
+    openapi_extra=BATCH_BODY,
+    responses={code: {"model": ErrorBody} for code in (400, 404, 409, 422)},
+)
+async def search_batch(name: str, request: Request, services: ServicesDep) -> BatchSearchResponse:
+    """Many searches by stored shape or bag in one request, one result list each.
+
+    Body ``{"searches": [{"shape_id" | "vector", "k", "filter", "offset",
+    "max_distance", "exclude", "exclude_self", "with_features"}, ...]}`` (at most
+    100); those without a filter are ranked in one faiss call.
+    """
+    started = time.perf_counter()
+    fields = json_input.loads(
+        await request.body() or b"{}", "the body", value_code="validation_error"
+    )
+    if not isinstance(fields, dict):
+        raise ServiceError("bad_request", "the body must be a JSON object")
+    try:
+        batch = BatchSearchRequest.model_validate(fields)
+    except ValidationError as exc:
+        summary, problems = validation_problems(
+            exc.errors(include_url=False, include_context=False)
+        )
+        raise ServiceError("validation_error", summary, problems) from None
+    for position, body in enumerate(batch.searches):
+        if (body.shape_id is None) == (body.vector is None):
+            raise ServiceError(
+                "validation_error", f"search {position}: give exactly one of 'shape_id' or 'vector'"
+            )
+    reply = await run_in_threadpool(_search_batch, services, name, batch)
+    reply.timings["total_ms"] = (time.perf_counter() - started) * 1e3
+    return reply
+
+
+def _search_batch(services: Services, name: str, batch: BatchSearchRequest) -> BatchSearchResponse:
+    collection = _ready(services, name)
+    clock = time.perf_counter()
+    searches = [
+        (body, _query_bag(services, collection, body, None), body.k or DEFAULT_K)
+        for body in batch.searches
+    ]
+    lookup = (time.perf_counter() - clock) * 1e3
+    clock = time.perf_counter()
+    ranked = _rank(services, collection, searches)
+    timings = {"lookup_ms": lookup, "search_ms": (time.perf_counter() - clock) * 1e3}
+    return BatchSearchResponse(
+        results=[SearchResponse(results=hits, timings={}) for hits in ranked], timings=timings
+    )
+
+
 def _form_request(form) -> tuple[SearchRequest, UploadFile]:
     upload = form.get("file")
     if not isinstance(upload, UploadFile):
@@ -132,30 +201,75 @@ def _search(
     k: int,
 ) -> SearchResponse:
     timings: dict[str, float] = {}
-    collection = services.catalog.get(name)
-    if collection.state != CollectionState.READY:
-        raise ServiceError("collection_not_ready", f"collection {name!r} is {collection.state}")
-    allowed = None
-    if body.filter:
-        with services.sessions() as session:
-            allowed = indexed_ids_matching(session, collection.id, body.filter)
+    collection = _ready(services, name)
     clock = time.perf_counter()
     bag = _query_bag(services, collection, body, query)
     stage = "describe_ms" if query is not None else "lookup_ms"
     timings[stage] = (time.perf_counter() - clock) * 1e3
     clock = time.perf_counter()
+    (hits,) = _rank(services, collection, [(body, bag, k)])
+    timings["search_ms"] = (time.perf_counter() - clock) * 1e3
+    return SearchResponse(results=hits, timings=timings)
+
+
+def _ready(services: Services, name: str) -> CollectionInfo:
+    collection = services.catalog.get(name)
+    if collection.state != CollectionState.READY:
+        raise ServiceError("collection_not_ready", f"collection {name!r} is {collection.state}")
+    return collection
+
+
+Search = tuple[SearchRequest, np.ndarray, int]
+"""A search to rank: its request, its query bag (V,) and its k."""
+
+
+def _rank(services: Services, collection: CollectionInfo, searches: list[Search]) -> list[list]:
+    """Hits of each search; those without a filter share one faiss call."""
     index = services.indexes.get(collection.id)
-    hits: list[SearchHit] = []
-    if index is not None and (allowed is None or len(allowed) > 0):
+    if index is None:
+        return [[] for _ in searches]
+    for _, bag, _ in searches:
         if bag.shape[0] != index.dim:
             raise ServiceError(
                 "validation_error",
                 f"the vector has {bag.shape[0]} values; this collection's bags have {index.dim}",
             )
-        ids, distances = index.search(bag, k, allowed)
-        hits = _hits(index, ids, distances)
-    timings["search_ms"] = (time.perf_counter() - clock) * 1e3
-    return SearchResponse(results=hits, timings=timings)
+    ranked: list = [None] * len(searches)
+    plain = [i for i, (body, _, _) in enumerate(searches) if not body.filter]
+    if plain:
+        wanted = max(_wanted(*searches[i][::2]) for i in plain)
+        bags = np.stack([searches[i][1] for i in plain])
+        for i, raw in zip(plain, index.search_many(bags, wanted), strict=True):
+            ranked[i] = raw
+    for i, (body, bag, k) in enumerate(searches):
+        if body.filter:
+            with services.sessions() as session:
+                allowed = indexed_ids_matching(session, collection.id, body.filter)
+            empty = (np.empty(0, np.int64), np.empty(0, np.float32))
+            ranked[i] = index.search(bag, _wanted(body, k), allowed) if len(allowed) else empty
+    return [
+        _hits(index, collection.name, body, *_page(body, k, *raw))
+        for (body, _, k), raw in zip(searches, ranked, strict=True)
+    ]
+
+
+def _wanted(body: SearchRequest, k: int) -> int:
+    """Neighbours to fetch so that paging and exclusions still leave k."""
+    return k + body.offset + len(body.exclude) + int(body.exclude_self)
+
+
+def _page(
+    body: SearchRequest, k: int, ids: np.ndarray, distances: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Leave out excluded ids and far results, then skip ``offset`` and keep ``k``."""
+    left_out = set(body.exclude)
+    if body.exclude_self and body.shape_id is not None:
+        left_out.add(body.shape_id)
+    keep = np.array([shape_id not in left_out for shape_id in ids.tolist()], dtype=bool)
+    if body.max_distance is not None:
+        keep &= distances <= body.max_distance
+    ids, distances = ids[keep], distances[keep]
+    return ids[body.offset : body.offset + k], distances[body.offset : body.offset + k]
 
 
 def _query_bag(
@@ -200,12 +314,23 @@ def _stored_bag(services: Services, collection: CollectionInfo, shape_id: int) -
     raise not_indexed(shape_id, shape.state)
 
 
-def _hits(index: BagIndex, ids: np.ndarray, distances: np.ndarray) -> list[SearchHit]:
+def _hits(
+    index: BagIndex,
+    collection: str,
+    body: SearchRequest,
+    ids: np.ndarray,
+    distances: np.ndarray,
+) -> list[SearchHit]:
     hits = []
+    base = f"/v1/collections/{quote(collection, safe='')}/shapes"
     cards = index.cards(ids.tolist())
     for shape_id, distance, card in zip(ids.tolist(), distances.tolist(), cards, strict=True):
         if card is None:  # removed between the search and now
             continue
+        features = None
+        if body.with_features:
+            vector = index.vector(shape_id)
+            features = vector.tolist() if vector is not None else None
         hits.append(
             SearchHit(
                 id=shape_id,
@@ -213,6 +338,9 @@ def _hits(index: BagIndex, ids: np.ndarray, distances: np.ndarray) -> list[Searc
                 name=card.name,
                 distance=float(distance),
                 metadata=card.metadata,
+                thumbnail_url=f"{base}/{shape_id}/thumbnail",
+                view_url=f"{base}/{shape_id}/view",
+                features=features,
             )
         )
     return hits

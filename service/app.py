@@ -22,7 +22,7 @@ from service.index import IndexRegistry
 from service.jobs import JobQueue
 from service.lifecycle import Lifecycle
 from service.metrics import Metrics
-from service.middleware import ApiKeyGuard, BodyLimit, RequestMetrics
+from service.middleware import ApiKeyGuard, BodyLimit, RequestContext, RequestMetrics
 from service.settings import Settings
 from vhks import __version__
 
@@ -102,4 +102,5 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             expose_headers=["Location"],
         )
     app.add_middleware(RequestMetrics, metrics=metrics)
+    app.add_middleware(RequestContext)
     return app

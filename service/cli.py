@@ -34,6 +34,7 @@ def run_serve(args: argparse.Namespace) -> int:
         import uvicorn
 
         from service.app import create_app
+        from service.logs import log_config
         from service.settings import Settings
     except ImportError as exc:
         hint = "pip install 'vhks[service]'"
@@ -48,5 +49,6 @@ def run_serve(args: argparse.Namespace) -> int:
         http="h11",  # the parser that caps the size of a request's head
         h11_max_incomplete_event_size=settings.max_header_bytes,
         timeout_graceful_shutdown=settings.shutdown_timeout_s,
+        log_config=log_config(settings.log_format, args.log_level),
     )
     return 0

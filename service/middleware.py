@@ -4,11 +4,13 @@ from __future__ import annotations
 
 import hmac
 import json
+import logging
 import time
 
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from service.errors import ERRORS
+from service.logs import REQUEST_ID, request_id_from
 from service.metrics import Metrics
 from service.settings import Settings
 
@@ -16,6 +18,7 @@ MULTIPART_SLACK = 2**20
 """Bytes allowed above a file cap for the multipart framing and other fields."""
 
 
+access = logging.getLogger("service.access")
 WRITE_METHODS = frozenset({"POST", "PUT", "PATCH", "DELETE"})
 
 
@@ -139,7 +142,8 @@ async def _error(
     send: Send, code: str, message: str, details: object, extra: list | None = None
 ) -> None:
     """An error envelope sent straight from the middleware (the app never ran)."""
-    body = json.dumps({"error": {"code": code, "message": message, "details": details}})
+    error = {"code": code, "message": message, "details": details, "request_id": REQUEST_ID.get()}
+    body = json.dumps({"error": error})
     headers = [
         (b"content-type", b"application/json"),
         (b"content-length", str(len(body.encode())).encode()),
@@ -149,6 +153,45 @@ async def _error(
     status = ERRORS[code].status
     await send({"type": "http.response.start", "status": status, "headers": headers})
     await send({"type": "http.response.body", "body": body.encode()})
+
+
+class RequestContext:
+    """Give each request its id (``X-Request-ID`` in and out) and log one line per request."""
+
+    def __init__(self, app: ASGIApp) -> None:
+        self.app = app
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] != "http":
+            await self.app(scope, receive, send)
+            return
+        headers = dict(scope["headers"])
+        given = headers.get(b"x-request-id")
+        request_id = request_id_from(given.decode("latin-1") if given else None)
+        token = REQUEST_ID.set(request_id)
+        started = time.perf_counter()
+        status = {"code": 500}
+
+        async def tagged_send(message: Message) -> None:
+            if message["type"] == "http.response.start":
+                status["code"] = message["status"]
+                message["headers"] = [
+                    *message.get("headers", []),
+                    (b"x-request-id", request_id.encode()),
+                ]
+            await send(message)
+
+        try:
+            await self.app(scope, receive, tagged_send)
+        finally:
+            access.info(
+                "%s %s %d %.1f ms",
+                scope["method"],
+                scope["path"],
+                status["code"],
+                (time.perf_counter() - started) * 1e3,
+            )
+            REQUEST_ID.reset(token)
 
 
 class RequestMetrics:

@@ -38,11 +38,18 @@ class LiveServer:
         Extra ``VHKS_*`` settings.
     log : Path, optional
         The server's output (default ``data_dir / "server.log"``).
+    log_level : str
+        The server's ``--log-level``.
     """
 
     def __init__(
-        self, data_dir: Path, env: dict[str, str] | None = None, log: Path | None = None
+        self,
+        data_dir: Path,
+        env: dict[str, str] | None = None,
+        log: Path | None = None,
+        log_level: str = "warning",
     ) -> None:
+        self.log_level = log_level
         self.data_dir = data_dir
         self.env = env or {}
         self.port = free_port()
@@ -58,7 +65,7 @@ class LiveServer:
         env = os.environ | {"VHKS_WORKERS": "2", "VHKS_TEST_SERVER": str(self.port)} | self.env
         command = [sys.executable, "-m", "vhks", "serve", "--host", "127.0.0.1"]
         command += ["--port", str(self.port), "--data-dir", str(self.data_dir)]
-        command += ["--log-level", "warning"]
+        command += ["--log-level", self.log_level]
         self.data_dir.mkdir(parents=True, exist_ok=True)
         with open(self.log, "ab") as log:
             self.process = subprocess.Popen(

@@ -218,3 +218,23 @@ def test_json_bodies_of_any_route_that_nest_too_deeply_are_400(client) -> None:
         reply = client.request(method, path, content=deep, headers=headers)
         assert reply.status_code == 400, reply.text
         assert reply.json()["error"]["code"] == "bad_request"
+
+
+def test_request_ids_come_back_in_headers_errors_and_json_logs(tmp_path) -> None:
+    from live_server import LiveServer
+
+    server = LiveServer(tmp_path / "data", {"VHKS_LOG_FORMAT": "json"}, log_level="info").start()
+    try:
+        with server.client() as client:
+            mine = client.get("/v1/collections/nope", headers={"X-Request-ID": "abc-123"})
+            assert mine.headers["x-request-id"] == "abc-123"
+            assert mine.json()["error"]["request_id"] == "abc-123"
+            fresh = client.get("/healthz", headers={"X-Request-ID": "bad id with spaces"})
+            assert len(fresh.headers["x-request-id"]) == 32
+        lines = [
+            json.loads(line) for line in server.log.read_text().splitlines() if line.startswith("{")
+        ]
+        ours = [line for line in lines if line["request_id"] == "abc-123"]
+        assert ours and ours[0]["logger"] == "service.access" and "404" in ours[0]["message"]
+    finally:
+        server.stop()

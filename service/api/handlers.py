@@ -13,6 +13,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from service.db.session import database_error
 from service.errors import GENERIC_CODES, ServiceError
+from service.logs import REQUEST_ID
 
 logger = logging.getLogger(__name__)
 
@@ -20,8 +21,9 @@ logger = logging.getLogger(__name__)
 def error_response(
     status: int, code: str, message: str, details: Any = None, headers: dict | None = None
 ) -> JSONResponse:
-    """A JSON reply in the error envelope."""
-    body = {"error": {"code": code, "message": message, "details": details}}
+    """A JSON reply in the error envelope, with the request's id."""
+    error = {"code": code, "message": message, "details": details, "request_id": REQUEST_ID.get()}
+    body = {"error": error}
     return JSONResponse(body, status_code=status, headers=headers)
 
 

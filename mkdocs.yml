@@ -64,6 +64,7 @@ nav:
           - vhks.threads: reference/threads.md
           - vhks.errors: reference/errors.md
           - vhks.cli: reference/cli.md
+          - vhks.client: reference/client.md
   - Command line: cli.md
   - The service:
       - service/index.md

@@ -12,6 +12,7 @@ from fastapi.staticfiles import StaticFiles
 
 from service.api import collections, health, jobs, page, search, shapes
 from service.api.handlers import install_handlers
+from service.api.openapi import install_openapi, operation_id
 from service.blobs import BlobStore
 from service.catalog import Catalog
 from service.context import Services
@@ -83,9 +84,15 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         title="vhks",
         version=__version__,
         summary="Shape search by volumetric heat kernel signatures",
+        description="Upload meshes into collections, then find the stored shapes nearest "
+        "to a mesh, a stored shape or a bag of features. Errors share one envelope "
+        "(`ErrorBody`); writes and searches by file need the API key when one is set.",
         lifespan=lifespan,
+        generate_unique_id_function=operation_id,
+        docs_url=None,  # served by service.api.page from the package: no internet needed
     )
     install_handlers(app)
+    install_openapi(app)
     app.include_router(page.router)
     app.mount("/static", StaticFiles(packages=[("service", "static")]), name="static")
     for router in (health.router, collections.router, shapes.router, search.router, jobs.router):

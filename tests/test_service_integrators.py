@@ -238,3 +238,25 @@ def test_request_ids_come_back_in_headers_errors_and_json_logs(tmp_path) -> None
         assert ours and ours[0]["logger"] == "service.access" and "404" in ours[0]["message"]
     finally:
         server.stop()
+
+
+def test_openapi_names_operations_states_security_and_docs_work_offline(client) -> None:
+    spec = client.get("/openapi.json").json()
+    operations = {
+        o["operationId"]: o for methods in spec["paths"].values() for o in methods.values()
+    }
+    assert {"search", "search_batch", "upload_shape", "patch_shape", "upsert_shape"} <= set(
+        operations
+    )
+    assert set(spec["components"]["securitySchemes"]) == {"bearer", "apiKey"}
+    assert operations["upload_shape"]["security"] == [{"bearer": []}, {"apiKey": []}]
+    assert "401" in operations["upload_shape"]["responses"]
+    assert not any(
+        p["name"].lower() in ("authorization", "x-api-key")
+        for p in operations["upload_shape"].get("parameters", [])
+    )
+    assert "application/json" not in operations["get_shape_mesh"]["responses"]["200"]["content"]
+    page = client.get("/docs").text
+    assert "cdn" not in page and "/static/swagger/swagger-ui-bundle.js" in page
+    for asset in ("swagger-ui-bundle.js", "swagger-ui.css"):
+        assert client.get(f"/static/swagger/{asset}").status_code == 200

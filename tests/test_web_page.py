@@ -139,3 +139,19 @@ def test_the_page_talks_to_another_origin_through_cors(server, browser_page, tmp
     finally:
         remote.stop()
     assert httpx.get(f"{server.url}/v1/collections/remote-only").status_code == 404
+
+
+def test_the_api_docs_render_from_the_service_alone(server, browser_page) -> None:
+    blocked = []
+    browser_page.route(
+        "**/*",
+        lambda route: (
+            route.continue_()
+            if route.request.url.startswith(server.url)
+            else (blocked.append(route.request.url), route.abort())
+        ),
+    )
+    browser_page.goto(f"{server.url}/docs")
+    browser_page.wait_for_selector(".opblock", timeout=20_000)
+    assert browser_page.locator(".opblock").count() >= 20
+    assert blocked == []  # nothing was fetched from elsewhere

@@ -331,7 +331,11 @@ def get_shape(name: str, shape_id: ShapeId, services: ServicesDep) -> ShapeOut:
     return ShapeOut.build(_find_shape(services, name, shape_id), name)
 
 
-@router.get("/shapes/{shape_id}/mesh", responses=ERRORS)
+@router.get(
+    "/shapes/{shape_id}/mesh",
+    responses={200: {"content": {t: {} for t in MEDIA_TYPES.values()}}} | ERRORS,
+    response_class=Response,
+)
 def get_shape_mesh(name: str, shape_id: ShapeId, services: ServicesDep) -> Response:
     """The uploaded file, byte for byte."""
     shape = _find_shape(services, name, shape_id)

@@ -19,6 +19,7 @@ from sqlalchemy import select
 from sqlalchemy.orm import Session
 
 from service.db.models import Feature, Shape
+from service.filters import Filter, PayloadIndex, payload_index
 
 logger = logging.getLogger(__name__)
 
@@ -87,7 +88,10 @@ class BagIndex:
         self.threads = threads
         self._index = faiss.IndexIDMap2(faiss.IndexFlat(dim, faiss.METRIC_L1))
         self._cards: dict[int, ShapeCard] = {}
+        self._payload: PayloadIndex | None = None
+        """The cards' metadata for filters: built by the first filter, then kept up to date."""
         self._lock = ReadWriteLock()
+        self._payload_lock = threading.Lock()
 
     def __len__(self) -> int:
         return int(self._index.ntotal)
@@ -102,6 +106,9 @@ class BagIndex:
             self._index.remove_ids(ids)
             self._index.add_with_ids(bags, ids)
             self._cards.update(zip(ids.tolist(), cards, strict=True))
+            if self._payload is not None:
+                for shape_id, card in zip(ids.tolist(), cards, strict=True):
+                    self._payload.put(shape_id, card.metadata)
 
     def remove(self, ids: Sequence[int] | np.ndarray) -> None:
         """Drop bags by shape id (unknown ids are ignored)."""
@@ -110,12 +117,25 @@ class BagIndex:
             self._index.remove_ids(ids)
             for shape_id in ids.tolist():
                 self._cards.pop(shape_id, None)
+                if self._payload is not None:
+                    self._payload.remove(shape_id)
 
     def set_card(self, shape_id: int, card: ShapeCard) -> None:
         """Replace the card of a shape in the index (unknown ids are ignored)."""
         with self._lock.writing():
             if shape_id in self._cards:
                 self._cards[shape_id] = card
+                if self._payload is not None:
+                    self._payload.put(shape_id, card.metadata)
+
+    def matching(self, query: Filter) -> np.ndarray:
+        """Ids of the shapes whose metadata passes a filter, shape (m,), int64."""
+        # readers exclude changes; the payload's own lock orders filters building columns
+        with self._lock.reading(), self._payload_lock:
+            if self._payload is None:  # built once, by the first filtered search
+                items = [(shape_id, card.metadata) for shape_id, card in self._cards.items()]
+                self._payload = payload_index(items)
+            return self._payload.matching(query)
 
     def cards(self, ids: Sequence[int]) -> list[ShapeCard | None]:
         """The cards of shapes by id (None for shapes not in the index)."""
@@ -150,10 +170,10 @@ class BagIndex:
             Per query: int64 ids and float32 distances, shape (m,) each.
         """
         queries = np.ascontiguousarray(bags, dtype=np.float32).reshape(-1, self.dim)
-        params = None
+        params, bits = None, None
         if allowed is not None:
             params = faiss.SearchParameters()
-            params.sel = faiss.IDSelectorBatch(np.asarray(allowed, dtype=np.int64))
+            params.sel, bits = _selector(np.asarray(allowed, dtype=np.int64))
         if self.threads:  # OpenMP thread counts belong to the calling (request) thread
             faiss.omp_set_num_threads(self.threads)
         with self._lock.reading():
@@ -161,6 +181,7 @@ class BagIndex:
             if wanted == 0:
                 return [(np.empty(0, np.int64), np.empty(0, np.float32))] * len(queries)
             distances, ids = self._index.search(queries, wanted, params=params)
+        del bits  # the bitmap the selector read
         ranked = []
         for row_ids, row_distances in zip(ids, distances, strict=True):
             keep = row_ids >= 0
@@ -190,6 +211,21 @@ class BagIndex:
             m = min(k, number of candidates).
         """
         return self.search_many(np.asarray(bag)[None, :], k, allowed)[0]
+
+
+BITMAP_IDS = 2**27
+"""Largest id for which a filter is a bitmap (16 MiB at most) rather than a hash set."""
+
+
+def _selector(allowed: np.ndarray):
+    """A faiss id selector and the buffer it reads (keep it alive during the search)."""
+    top = int(allowed.max()) + 1 if len(allowed) else 1
+    if top > BITMAP_IDS or (allowed < 0).any():
+        return faiss.IDSelectorBatch(allowed), None
+    mask = np.zeros(top, dtype=bool)
+    mask[allowed] = True
+    bits = np.packbits(mask, bitorder="little")
+    return faiss.IDSelectorBitmap(top, faiss.swig_ptr(bits)), bits
 
 
 class IndexRegistry:

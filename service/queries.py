@@ -2,19 +2,12 @@
 
 from __future__ import annotations
 
-import re
-
-import numpy as np
 from sqlalchemy import func, select
 from sqlalchemy.orm import Session
 
 from service.db.models import Collection, Job, Shape
 from service.errors import ServiceError, not_found
 from service.states import ShapeState
-
-FILTER_KEY = re.compile(r"^[A-Za-z0-9_.-]{1,64}$")
-"""A metadata key a search filter may name."""
-MAX_FILTER_INT = 2**63 - 1
 
 
 def find_collection(session: Session, name: str) -> Collection:
@@ -98,35 +91,3 @@ def shapes_after(
     if external_id is not None:
         query = query.where(Shape.external_id == external_id)
     return list(session.scalars(query.order_by(Shape.id).limit(limit)))
-
-
-def indexed_ids_matching(session: Session, collection_id: int, conditions: dict) -> np.ndarray:
-    """Ids of the indexed shapes whose metadata equals every ``key: value`` of ``conditions``.
-
-    Returns
-    -------
-    np.ndarray of int64, shape (n,)
-
-    Raises
-    ------
-    ServiceError
-        ``validation_error`` for a key that is not a plain name or an integer
-        out of the 64-bit range.
-    """
-    query = select(Shape.id).where(
-        Shape.collection_id == collection_id, Shape.state == ShapeState.INDEXED
-    )
-    for key, value in conditions.items():
-        if not FILTER_KEY.match(key):
-            raise ServiceError("validation_error", f"filter key {key!r} is not a plain name")
-        path = f'$."{key}"'
-        extracted = func.json_extract(Shape.metadata_, path)
-        if isinstance(value, int) and not isinstance(value, bool) and abs(value) > MAX_FILTER_INT:
-            raise ServiceError("validation_error", f"filter value of {key!r} is out of range")
-        if value is None:
-            query = query.where(extracted.is_(None))
-        elif isinstance(value, bool):
-            query = query.where(func.json_type(Shape.metadata_, path) == str(value).lower())
-        else:
-            query = query.where(extracted == value)
-    return np.fromiter(session.scalars(query), dtype=np.int64)

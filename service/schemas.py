@@ -19,7 +19,6 @@ MAX_ID = 2**63 - 1
 RowId = Annotated[int, Field(ge=1, le=MAX_ID)]
 """A database id (faiss ids are int64)."""
 NAME_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9_.-]{0,63}$"
-MetadataValue = str | int | float | bool | None
 
 
 def iso(moment: datetime | None) -> str | None:
@@ -215,8 +214,11 @@ class SearchRequest(BaseModel):
     shape_id: RowId | None = None
     vector: list[float] | None = Field(None, max_length=65_536)
     k: int | None = Field(None, ge=1, le=MAX_K)
-    filter: dict[str, MetadataValue] | None = Field(
-        None, description="metadata equality filter: every key must match"
+    filter: dict[str, Any] | None = Field(
+        None,
+        description="metadata filter: {key: value, ...} (every key equal), or "
+        '{"must": [...], "should": [...], "must_not": [...]} of conditions '
+        '{"key", "match": {"value" | "any"}} or {"key", "range": {"gt", "gte", "lt", "lte"}}',
     )
     offset: int = Field(0, ge=0, le=MAX_OFFSET, description="results to skip (paging with k)")
     max_distance: float | None = Field(

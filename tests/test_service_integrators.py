@@ -260,3 +260,26 @@ def test_openapi_names_operations_states_security_and_docs_work_offline(client) 
     assert "cdn" not in page and "/static/swagger/swagger-ui-bundle.js" in page
     for asset in ("swagger-ui-bundle.js", "swagger-ui.css"):
         assert client.get(f"/static/swagger/{asset}").status_code == 200
+
+
+def test_structured_filters_over_http(client) -> None:
+    ids = [
+        _upload(client, _box(3.0 + 0.1 * i), metadata=json.dumps({"year": 2000 + i, "line": "L"}))[
+            "shape"
+        ]["id"]
+        for i in range(4)
+    ]
+    body = {
+        "shape_id": ids[0],
+        "k": 10,
+        "filter": {
+            "must": [{"key": "line", "match": {"value": "L"}}],
+            "must_not": [{"key": "year", "range": {"lt": 2002}}],
+        },
+    }
+    assert sorted(h["id"] for h in _search(client, **body)["results"]) == ids[2:]
+    bad = client.post(
+        "/v1/collections/shop/search",
+        json={"shape_id": ids[0], "filter": {"must": [{"key": "year", "range": {"over": 1}}]}},
+    )
+    assert bad.status_code == 422 and bad.json()["error"]["code"] == "validation_error"

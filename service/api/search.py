@@ -18,8 +18,8 @@ from service.catalog import CollectionInfo
 from service.context import Services, ServicesDep
 from service.db.models import Shape
 from service.errors import ServiceError, not_found, not_indexed
+from service.filters import parse_filter
 from service.index import BagIndex
-from service.queries import indexed_ids_matching
 from service.schemas import (
     MAX_K,
     BatchSearchRequest,
@@ -225,6 +225,8 @@ Search = tuple[SearchRequest, np.ndarray, int]
 
 def _rank(services: Services, collection: CollectionInfo, searches: list[Search]) -> list[list]:
     """Hits of each search; those without a filter share one faiss call."""
+    for body, _, _ in searches:
+        parse_filter(body.filter)  # a bad filter is refused even in an empty collection
     index = services.indexes.get(collection.id)
     if index is None:
         return [[] for _ in searches]
@@ -243,8 +245,7 @@ def _rank(services: Services, collection: CollectionInfo, searches: list[Search]
             ranked[i] = raw
     for i, (body, bag, k) in enumerate(searches):
         if body.filter:
-            with services.sessions() as session:
-                allowed = indexed_ids_matching(session, collection.id, body.filter)
+            allowed = index.matching(parse_filter(body.filter))
             empty = (np.empty(0, np.int64), np.empty(0, np.float32))
             ranked[i] = index.search(bag, _wanted(body, k), allowed) if len(allowed) else empty
     return [

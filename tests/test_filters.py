@@ -1,0 +1,99 @@
+"""Metadata filters in memory: the plain and the structured form, with known answers."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+pytest.importorskip("fastapi")
+
+from service.errors import ServiceError
+from service.filters import parse_filter, payload_index
+
+ROWS = [
+    (1, {"year": 2001, "color": "red", "tags": ["chair", "oak"], "ok": True}),
+    (2, {"year": 2007, "color": "blue", "tags": ["table"], "ok": False}),
+    (3, {"year": 2007.0, "color": "red", "price": 9.5}),
+    (4, {"year": "2007", "color": None}),
+    (5, {}),
+]
+
+
+def _ids(raw: dict) -> list[int]:
+    return sorted(payload_index(ROWS).matching(parse_filter(raw)).tolist())
+
+
+def test_the_plain_form_is_equality_on_every_key() -> None:
+    assert _ids({"year": 2007}) == [2, 3]  # a number equals its float, not its text
+    assert _ids({"year": "2007"}) == [4]
+    assert _ids({"color": "red", "year": 2001}) == [1]
+    assert _ids({"ok": True}) == [1]
+    assert _ids({"ok": 1}) == []  # booleans only match booleans
+    assert _ids({"color": None}) == [4, 5]  # null or missing
+    assert _ids({"tags": "oak"}) == [1]  # a list matches when an element does
+
+
+def test_the_structured_form_combines_must_should_and_must_not() -> None:
+    assert _ids({"must": [{"key": "year", "range": {"gte": 2001, "lt": 2007}}]}) == [1]
+    assert _ids({"must": [{"key": "year", "range": {"gte": 2007}}]}) == [2, 3]
+    assert _ids({"must": [{"key": "color", "match": {"any": ["red", "blue"]}}]}) == [1, 2, 3]
+    assert _ids({"should": [{"key": "tags", "match": {"value": "table"}},
+                            {"key": "price", "range": {"lt": 10}}]}) == [2, 3]  # fmt: skip
+    assert _ids({"must_not": [{"key": "color", "match": {"value": "red"}}]}) == [2, 4, 5]
+    combined = {
+        "must": [{"key": "color", "match": {"value": "red"}}],
+        "must_not": [{"key": "ok", "match": {"value": True}}],
+    }
+    assert _ids(combined) == [3]
+
+
+@pytest.mark.parametrize(
+    "raw",
+    [
+        {"must": [{"key": "a"}]},
+        {"must": [{"key": "a", "match": {"value": 1}, "range": {"gt": 1}}]},
+        {"must": [{"key": "a", "range": {"above": 1}}]},
+        {"must": [{"key": "a", "range": {"gt": "x"}}]},
+        {"must": [{"key": "bad key", "match": {"value": 1}}]},
+        {"a": {"nested": 1}},
+        {"a": 2**70},
+        {"must": [{"key": "a", "match": {"any": list(range(2000))}}]},
+    ],
+)
+def test_bad_filters_are_validation_errors(raw) -> None:
+    with pytest.raises(ServiceError) as error:
+        parse_filter(raw)
+    assert error.value.code == "validation_error"
+
+
+def test_a_filter_over_many_shapes_is_vectorized() -> None:
+    rng = np.random.default_rng(0)
+    rows = [(i, {"year": int(y), "color": ["red", "blue"][i % 2]}) for i, y in
+            enumerate(rng.integers(1990, 2025, 20_000))]  # fmt: skip
+    index = payload_index(rows)
+    query = parse_filter({"must": [{"key": "year", "range": {"gte": 2000}},
+                                   {"key": "color", "match": {"value": "red"}}]})  # fmt: skip
+    expected = [i for i, m in rows if m["year"] >= 2000 and m["color"] == "red"]
+    assert index.matching(query).tolist() == expected
+
+
+def test_changes_are_applied_in_place_and_match_a_fresh_index() -> None:
+    from service.filters import PayloadIndex
+
+    rng = np.random.default_rng(1)
+    live: dict[int, dict] = {}
+    index = PayloadIndex()
+    query = parse_filter({"must": [{"key": "n", "range": {"gte": 5}}],
+                          "must_not": [{"key": "tag", "match": {"value": "x"}}]})  # fmt: skip
+    index.matching(query)  # build the columns, then change everything many times
+    for _ in range(3000):
+        shape_id = int(rng.integers(0, 200))
+        if rng.random() < 0.3:
+            live.pop(shape_id, None)
+            index.remove(shape_id)
+        else:
+            live[shape_id] = {"n": int(rng.integers(0, 10)), "tag": str(rng.choice(["x", "y"]))}
+            index.put(shape_id, live[shape_id])
+    expected = sorted(i for i, m in live.items() if m["n"] >= 5 and m["tag"] != "x")
+    assert sorted(index.matching(query).tolist()) == expected
+    assert len(index) == len(live)

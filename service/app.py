@@ -10,7 +10,7 @@ from fastapi import FastAPI
 from fastapi.middleware.cors import CORSMiddleware
 from fastapi.staticfiles import StaticFiles
 
-from service.api import collections, health, jobs, page, search, shapes
+from service.api import collections, health, jobs, page, search, shapes, snapshots
 from service.api.handlers import install_handlers
 from service.api.openapi import install_openapi, operation_id
 from service.blobs import BlobStore
@@ -95,8 +95,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     install_openapi(app)
     app.include_router(page.router)
     app.mount("/static", StaticFiles(packages=[("service", "static")]), name="static")
-    for router in (health.router, collections.router, shapes.router, search.router, jobs.router):
-        app.include_router(router)
+    routers = (health, collections, shapes, search, jobs, snapshots)
+    for module in routers:
+        app.include_router(module.router)
     # outermost last: metrics see every reply; CORS headers go on the guards' replies too
     app.add_middleware(BodyLimit, settings=settings)
     app.add_middleware(ApiKeyGuard, settings=settings)

@@ -7,6 +7,8 @@ without the ``service`` extra; running the command without it says what to insta
 from __future__ import annotations
 
 import argparse
+import sys
+import tarfile
 
 from vhks.errors import VhksError
 
@@ -51,4 +53,31 @@ def run_serve(args: argparse.Namespace) -> int:
         timeout_graceful_shutdown=settings.shutdown_timeout_s,
         log_config=log_config(settings.log_format, args.log_level),
     )
+    return 0
+
+
+def add_restore_command(commands: argparse._SubParsersAction) -> None:
+    """Add ``vhks restore`` to the sub-parsers of the ``vhks`` command."""
+    sub = commands.add_parser(
+        "restore",
+        help="restore a snapshot of the service into an empty data folder",
+        description="Unpack a snapshot (POST /v1/snapshots) into an empty data folder; "
+        "`vhks serve --data-dir DIR` then serves the same collections, ids and results.",
+    )
+    sub.add_argument("snapshot", help="the snapshot file (.tar)")
+    sub.add_argument("--data-dir", default="var", help="an empty data folder (default var)")
+    sub.set_defaults(run=run_restore)
+
+
+def run_restore(args: argparse.Namespace) -> int:
+    """Run ``vhks restore``."""
+    from pathlib import Path
+
+    from service.snapshots import restore_snapshot
+
+    try:
+        files = restore_snapshot(Path(args.snapshot), Path(args.data_dir))
+    except (ValueError, OSError, tarfile.TarError) as exc:
+        raise VhksError(f"cannot restore {args.snapshot}: {exc}") from exc
+    sys.stdout.write(f"restored the database and {files} files into {args.data_dir}\n")
     return 0

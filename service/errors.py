@@ -46,6 +46,7 @@ ERRORS: dict[str, ErrorSpec] = {
     "collection_not_found": ErrorSpec(404, "no collection of that name"),
     "shape_not_found": ErrorSpec(404, "no shape of that id in the collection"),
     "job_not_found": ErrorSpec(404, "no job of that id"),
+    "snapshot_not_found": ErrorSpec(404, "no snapshot of that name"),
     "method_not_allowed": ErrorSpec(405, "the path does not take this method"),
     "conflict": ErrorSpec(409, "the request conflicts with the stored state"),
     "collection_exists": ErrorSpec(409, "a collection of that name exists"),

@@ -18,6 +18,7 @@ import logging
 import threading
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
+from pathlib import Path
 from typing import Literal
 
 from sqlalchemy import select, update
@@ -33,6 +34,7 @@ from service.errors import ServiceError, not_found
 from service.index import IndexRegistry, ShapeCard
 from service.json_input import check_metadata
 from service.queries import find_collection, find_shape, latest_job, shape_counts
+from service.snapshots import take_snapshot
 from service.states import CollectionState, JobKind, JobState, ShapeState
 from service.tasks import IngestResult, IngestTask, Task, VocabularyResult, VocabularyTask
 from service.uploads import Upload
@@ -331,6 +333,17 @@ class Lifecycle:
             self._indexes.remove(collection_id, [shape_id])
             if shared is None:
                 self._blobs.delete(digest)
+
+    # -- snapshots ------------------------------------------------------------------
+
+    def snapshot(self, database: Path, folder: Path) -> Path:
+        """Write a snapshot of the database and its files into ``folder``.
+
+        The upload lock is held while it is taken, so no delete removes a file
+        the copied database names; searches and job outcomes go on meanwhile.
+        """
+        with self._uploads:
+            return take_snapshot(database, self._blobs.root, folder)
 
     # -- jobs ---------------------------------------------------------------------
 

@@ -23,11 +23,14 @@ WRITE_METHODS = frozenset({"POST", "PUT", "PATCH", "DELETE"})
 
 
 def needs_key(method: str, path: str, content_type: str) -> bool:
-    """Whether a request costs writes or worker time: writes, and searches by file.
+    """Whether a request costs writes or worker time, or reads everything: writes, searches
+    by file, and snapshots.
 
     A search by stored shape or vector is a read; a search by file is described
     by a worker, so it is guarded like a write.
     """
+    if path.startswith("/v1/snapshots"):
+        return True  # a snapshot holds everything: reading one is guarded too
     if method not in WRITE_METHODS or not path.startswith("/v1/"):
         return False
     if path.rstrip("/").endswith("/search"):

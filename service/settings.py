@@ -88,6 +88,11 @@ class Settings(BaseSettings):
         return f"sqlite:///{(self.data_dir / 'vhks.db').as_posix()}"
 
     @property
+    def snapshot_dir(self) -> Path:
+        """Folder of the snapshots the API takes."""
+        return self.data_dir / "snapshots"
+
+    @property
     def blob_dir(self) -> Path:
         """Folder of the stored mesh files."""
         return self.data_dir / "blobs"

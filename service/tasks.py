@@ -65,7 +65,7 @@ class IngestResult:
     thumbnail : bytes
         PNG picture.
     view_mesh : bytes
-        The boundary as a binary PLY coloured by its first three VHKS values.
+        The boundary as a binary PLY coloured by its VHKS (principal components as RGB).
     geometry : dict
         JSON-ready mesh figures (counts, bounding box, area, closedness).
     description : dict

@@ -211,7 +211,7 @@ def _ingest(task: IngestTask) -> IngestResult:
 
 
 def _pictures(mesh, description) -> tuple[bytes, bytes]:
-    """A PNG thumbnail and the boundary coloured by its first three VHKS values (PLY)."""
+    """A PNG thumbnail and the boundary coloured by its VHKS (PLY)."""
     colors = descriptor_colors(mesh, description)
     coloured = trimesh.Trimesh(
         mesh.vertices,

@@ -149,6 +149,15 @@ def test_descriptor_colors_span_the_unit_cube(blob_description):
     assert np.all(colors.std(axis=0) > 0.1)
 
 
+def test_descriptor_colors_are_decorrelated(blob_description):
+    blob, description = blob_description
+    colors = descriptor_colors(blob, description)
+    raw = np.corrcoef(np.log(description.descriptor[:, :3]).T)
+    shown = np.corrcoef(colors.T)
+    assert np.min(np.abs(raw[np.triu_indices(3, 1)])) > 0.9  # neighbouring scales agree
+    assert np.max(np.abs(shown[np.triu_indices(3, 1)])) < 0.5
+
+
 def test_descriptor_colors_repeat_a_short_descriptor(blob_description):
     blob, description = blob_description
     single = dataclasses.replace(description, descriptor=description.descriptor[:, :1])

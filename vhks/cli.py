@@ -64,7 +64,7 @@ def build_parser() -> argparse.ArgumentParser:
             "render",
             help="draw a mesh offscreen to a PNG picture",
             description="Render a mesh with an orthographic camera fitted to it, shaded by "
-            "its normals and coloured by its first three VHKS values (as RGB) or plain.",
+            "its normals and coloured by its VHKS (principal components as RGB) or plain.",
         )
     )
     _add_plugin_commands(commands)
@@ -91,7 +91,7 @@ def _add_render(sub: argparse.ArgumentParser) -> None:
         "--color",
         choices=("descriptor", "normals"),
         default="descriptor",
-        help="descriptor: log VHKS at the first three times as RGB (describes the mesh); "
+        help="descriptor: principal components of the log VHKS as RGB (describes the mesh); "
         "normals: plain grey, shaded only (default descriptor)",
     )
     sub.add_argument(

@@ -13,8 +13,9 @@ with l pointing at the viewer and a the ambient share, times the
 interpolated per-vertex colour. Normals are smooth across gentle edges and
 flat across creases, so both a sphere and a box read correctly.
 
-[`descriptor_colors`][vhks.render.descriptor_colors] paints the boundary with the first three
-descriptor components as RGB, as Figure 3 of the VHKS paper does.
+[`descriptor_colors`][vhks.render.descriptor_colors] paints the boundary with its descriptor as
+RGB, as Figure 3 of the VHKS paper does: the first three principal components of the log
+VHKS, because the values at neighbouring times are nearly equal.
 """
 
 from __future__ import annotations
@@ -615,13 +616,30 @@ def thumbnail_png(mesh: trimesh.Trimesh, size: int = 128) -> bytes:
     return to_png(render(mesh, size, colors=colors, supersampling=2))
 
 
-def descriptor_colors(mesh: trimesh.Trimesh, description: Description) -> np.ndarray:
-    """Colour the boundary by the first three descriptor components, as RGB.
+def _principal_components(values: np.ndarray, count: int = 3) -> np.ndarray:
+    """Scores of (V, D) values on their first ``count`` principal axes, shape (V, min(count, D)).
 
-    Each vertex takes the descriptor of the nearest occupied cell centre.
-    Channel c is log h_c, stretched so that its 2nd–98th percentile over the
-    vertices spans [0, 1]; a descriptor with fewer than three components
-    repeats them.
+    Each axis is oriented so that its scores grow with the row mean (a stable sign).
+    """
+    centred = values - values.mean(axis=0)
+    if values.shape[1] == 1 or not np.any(centred):
+        return centred[:, :1]
+    _, _, axes = np.linalg.svd(centred, full_matrices=False)
+    scores = centred @ axes[:count].T
+    trend = centred.mean(axis=1)
+    signs = np.sign(scores.T @ trend)
+    return scores * np.where(signs == 0, 1.0, signs)
+
+
+def descriptor_colors(mesh: trimesh.Trimesh, description: Description) -> np.ndarray:
+    """Colour the boundary by its descriptor: the first three principal components as RGB.
+
+    Each vertex takes the descriptor of the nearest occupied cell centre. The
+    VHKS values at neighbouring time scales are strongly correlated, so their
+    logs are projected on their principal axes (over the vertices; each axis
+    oriented to grow with the mean log) and channel c shows component c,
+    stretched so that its 2nd–98th percentile spans [0, 1]. A descriptor with
+    fewer than three components repeats them.
 
     Parameters
     ----------
@@ -640,11 +658,13 @@ def descriptor_colors(mesh: trimesh.Trimesh, description: Description) -> np.nda
         raise ConfigError("the description has no cells or no descriptor components")
     centres = description.origin + description.voxels * description.pitch
     _, nearest = cKDTree(centres).query(np.asarray(mesh.vertices, dtype=np.float64))
-    channels = [c % description.descriptor.shape[1] for c in range(3)]
-    values = description.descriptor[nearest][:, channels]
+    values = description.descriptor[nearest]
     logs = np.log(np.maximum(values, np.finfo(np.float64).tiny))
-    low, high = np.percentile(logs, [2, 98], axis=0)
+    components = _principal_components(logs)
+    channels = [c % components.shape[1] for c in range(3)]
+    components = components[:, channels]
+    low, high = np.percentile(components, [2, 98], axis=0)
     span = high - low
-    stretched = (logs - low) / np.where(span > 0, span, 1.0)
+    stretched = (components - low) / np.where(span > 0, span, 1.0)
     # a constant channel carries no contrast: mid-grey rather than black
     return np.clip(np.where(span > 0, stretched, 0.5), 0.0, 1.0)

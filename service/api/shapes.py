@@ -408,7 +408,7 @@ def get_shape_view(
     services: ServicesDep,
     if_none_match: Annotated[str | None, Header()] = None,
 ) -> Response:
-    """The boundary as a binary PLY with vertex colours = its first three VHKS values as RGB.
+    """The boundary as a binary PLY, vertices coloured by the principal components of its VHKS.
 
     Its ``ETag`` is a hash of the bytes; ``If-None-Match`` with it answers 304.
     """

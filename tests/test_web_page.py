@@ -155,3 +155,36 @@ def test_the_api_docs_render_from_the_service_alone(server, browser_page) -> Non
     browser_page.wait_for_selector(".opblock", timeout=20_000)
     assert browser_page.locator(".opblock").count() >= 20
     assert blocked == []  # nothing was fetched from elsewhere
+
+
+def test_a_fresh_page_shows_the_stored_shapes_and_a_tile_becomes_the_query(
+    server, browser_page, tmp_path
+) -> None:
+    import httpx
+
+    httpx.post(f"{server.url}/v1/collections", json={"name": "grid", "config": SMALL})
+    files = _mesh_files(tmp_path)
+    for name in ("box", "torus", "blob"):
+        reply = httpx.post(
+            f"{server.url}/v1/collections/grid/shapes?wait=true",
+            files={"file": (f"{name}.stl", files[name].read_bytes())},
+            timeout=120,
+        )
+        assert reply.status_code == 201, reply.text
+    page = browser_page
+    page.goto(f"{server.url}/?collection=grid&tiles=2")  # two per page of the grid
+    page.wait_for_selector(".tile")
+    assert page.locator(".tile").count() == 2 and page.locator("#stored-more").is_visible()
+    page.click("#stored-more")
+    page.wait_for_function("document.querySelectorAll('.tile').length === 3")
+    assert page.locator("#stored-more").is_hidden()
+
+    page.locator(".tile", has_text="torus.stl").click()
+    page.wait_for_function("document.querySelector('#query-name').textContent === 'torus.stl'")
+    page.wait_for_function(
+        "document.querySelector('.card .card-title')?.textContent === 'torus.stl'", timeout=30_000
+    )
+    page.set_input_files("#query-file", str(files["broken"]))
+    page.wait_for_selector("#error:not([hidden])")
+    assert page.locator(".card").count() == 0  # the old results are gone with the bad query
+    assert page.locator(".tile").count() == 3  # the collection is still shown

@@ -81,6 +81,12 @@ export class Api {
     return this.request("GET", `/v1/jobs/${id}`);
   }
 
+  shapes(collection, limit, cursor) {
+    const query = new URLSearchParams({ state: "indexed", limit: String(limit) });
+    if (cursor) query.set("cursor", cursor);
+    return this.request("GET", `/v1/collections/${enc(collection)}/shapes?${query}`);
+  }
+
   shape(collection, id) {
     return this.request("GET", `/v1/collections/${enc(collection)}/shapes/${id}`);
   }

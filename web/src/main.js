@@ -7,10 +7,15 @@ const params = new URLSearchParams(window.location.search);
 const KEY_STORAGE = "vhks.apiKey";
 const api = new Api(params.get("api") || "", sessionStorage.getItem(KEY_STORAGE) || "");
 const RESULTS = 12;
+const TILES = Number(params.get("tiles")) || 24; // stored shapes per page of the grid
 const ARCHIVE = /\.(zip|tar|tgz|tar\.gz|tar\.bz2|tar\.xz)$/i;
 const $ = (selector) => document.querySelector(selector);
 
-const state = { collection: params.get("collection") || "default", viewers: {} };
+const state = {
+  collection: params.get("collection") || "default",
+  viewers: {},
+  storedCursor: null,
+};
 
 function askForKey() {
   $("#key-label").hidden = false;
@@ -79,6 +84,7 @@ async function searchByFile(file) {
     const reply = await api.searchByFile(state.collection, file, RESULTS);
     showResults(reply, `query ${file.name}`);
   } catch (error) {
+    $("#results").replaceChildren(); // the old results were not for this query
     showError(error);
     setStatus("");
   }
@@ -87,6 +93,7 @@ async function searchByFile(file) {
 async function searchByShape(hit) {
   clearError();
   setStatus(`searching like ${hit.name}…`);
+  showQueryShape(hit);
   selectResult(hit);
   try {
     const reply = await api.searchByShape(state.collection, hit.id, RESULTS);
@@ -125,6 +132,53 @@ function card(hit, rank) {
     .join(" · ");
   item.append(image, title, distance, metadata);
   item.addEventListener("click", () => searchByShape(hit));
+  return item;
+}
+
+// the shape searched by becomes the query: its name and its view in the query panel
+async function showQueryShape(hit) {
+  $("#query-name").textContent = label(hit);
+  const query = viewer("query");
+  if (!query) return;
+  try {
+    await query.show(await api.viewMesh(state.collection, hit.id), "ply");
+  } catch (error) {
+    showError(error);
+  }
+}
+
+function label(hit) {
+  return hit.external_id ? `${hit.external_id} · ${hit.name}` : hit.name;
+}
+
+// ---- the collection's shapes ---------------------------------------------------
+
+async function loadStored(reset) {
+  if (reset) {
+    state.storedCursor = null;
+    $("#stored-grid").replaceChildren();
+  }
+  const page = await api.shapes(state.collection, TILES, state.storedCursor);
+  $("#stored-grid").append(...page.items.map(tile));
+  state.storedCursor = page.next_cursor;
+  $("#stored-more").hidden = !page.next_cursor;
+  const shown = $("#stored-grid").children.length;
+  $("#stored-count").textContent = page.items.length || shown ? `(${shown} shown)` : "(none yet)";
+}
+
+function tile(shape) {
+  const item = document.createElement("button");
+  item.className = "tile";
+  item.dataset.shapeId = shape.id;
+  const image = document.createElement("img");
+  image.src = api.thumbnailUrl(state.collection, shape.id);
+  image.alt = shape.name;
+  image.loading = "lazy";
+  const title = document.createElement("div");
+  title.className = "card-title";
+  title.textContent = label(shape);
+  item.append(image, title);
+  item.addEventListener("click", () => searchByShape(shape));
   return item;
 }
 
@@ -193,6 +247,7 @@ async function follow(row, job) {
     row.dataset.state = "succeeded";
     row.querySelector(".job-state").textContent = "indexed";
     loadCollections().catch(showError);
+    loadStored(true).catch(showError);
   } else {
     fail(row, job.error ? job.error.message : "the job failed");
   }
@@ -241,10 +296,14 @@ function main() {
     state.collection = event.target.value;
     $("#results").replaceChildren();
     setStatus("");
+    loadStored(true).catch(showError);
   });
+  $("#stored-more").addEventListener("click", () => loadStored(false).catch(showError));
   dropZone($("#query-drop"), $("#query-file"), (files) => searchByFile(files[0]));
   dropZone($("#add-drop"), $("#add-files"), addFiles);
-  loadCollections().catch(showError);
+  loadCollections()
+    .then(() => loadStored(true))
+    .catch(showError);
   document.body.dataset.ready = "true";
 }
 

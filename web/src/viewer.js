@@ -15,10 +15,14 @@ export class Viewer {
     this.scene = new THREE.Scene();
     this.scene.background = new THREE.Color(0xf4f6f8);
     this.camera = new THREE.PerspectiveCamera(35, 1, 0.01, 100);
-    this.camera.position.set(3.0, 1.9, 3.6);
-    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x667788, 1.6));
+    // z up, as the meshes (and the thumbnails) are: orbit about the vertical axis
+    this.camera.up.set(0, 0, 1);
+    this.camera.position.set(3.6, -3.0, 1.9);
+    const sky = new THREE.HemisphereLight(0xffffff, 0x667788, 1.6);
+    sky.position.set(0, 0, 1); // the sky above a z-up scene
+    this.scene.add(sky);
     const light = new THREE.DirectionalLight(0xffffff, 1.6);
-    light.position.set(2, 3, 4);
+    light.position.set(2, 4, 3);
     this.camera.add(light);
     this.scene.add(this.camera);
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);

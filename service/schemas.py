@@ -31,19 +31,40 @@ def iso(moment: datetime | None) -> str | None:
 
 
 class ErrorDetail(BaseModel):
-    code: str
-    message: str
+    """What went wrong: a code of the error table, a message for people, context."""
+
+    code: str = Field(description="stable, for programs (see the error table)")
+    message: str = Field(description="for people; may change")
     details: Any = None
+    request_id: str | None = Field(None, description="the request's X-Request-ID")
 
 
 class ErrorBody(BaseModel):
     """The envelope of every error reply."""
 
+    model_config = ConfigDict(
+        json_schema_extra={
+            "examples": [
+                {
+                    "error": {
+                        "code": "shape_not_indexed",
+                        "message": "shape 12 is pending",
+                        "details": None,
+                        "request_id": "7f3c9a0e5d2b4c1e",
+                    }
+                }
+            ]
+        }
+    )
+
     error: ErrorDetail
 
 
 class CollectionCreate(BaseModel):
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(
+        extra="forbid",
+        json_schema_extra={"examples": [{"name": "chairs", "config": {"target_voxels": 10000}}]},
+    )
 
     name: str = Field(pattern=NAME_PATTERN, description="letters, digits, '_', '.', '-'")
     config: CollectionConfig = Field(default_factory=CollectionConfig)
@@ -173,7 +194,12 @@ class ShapeAccepted(BaseModel):
 class ShapePatch(BaseModel):
     """A change of a shape's metadata or external id."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(
+        extra="forbid",
+        json_schema_extra={
+            "examples": [{"metadata": {"color": "red"}, "mode": "merge", "external_id": "SKU-1"}]
+        },
+    )
 
     metadata: dict[str, Any] | None = Field(
         None, description="merged into the stored metadata, or replacing it (mode 'replace')"
@@ -209,7 +235,19 @@ class ArchiveAccepted(BaseModel):
 class SearchRequest(BaseModel):
     """JSON search: by a stored shape or by a bag."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(
+        extra="forbid",
+        json_schema_extra={
+            "examples": [
+                {
+                    "shape_id": 12,
+                    "k": 5,
+                    "exclude_self": True,
+                    "filter": {"must": [{"key": "year", "range": {"gte": 2000}}]},
+                }
+            ]
+        },
+    )
 
     shape_id: RowId | None = None
     vector: list[float] | None = Field(None, max_length=65_536)
@@ -234,6 +272,23 @@ class SearchRequest(BaseModel):
 
 
 class SearchHit(BaseModel):
+    model_config = ConfigDict(
+        json_schema_extra={
+            "examples": [
+                {
+                    "id": 7,
+                    "external_id": "SKU-7",
+                    "name": "chair.obj",
+                    "distance": 0.0812,
+                    "metadata": {"year": 2007},
+                    "thumbnail_url": "/v1/collections/chairs/shapes/7/thumbnail",
+                    "view_url": "/v1/collections/chairs/shapes/7/view",
+                    "features": None,
+                }
+            ]
+        }
+    )
+
     id: int
     external_id: str | None
     name: str
@@ -252,7 +307,19 @@ class SearchResponse(BaseModel):
 class BatchSearchRequest(BaseModel):
     """Several searches by stored shape or bag, answered in one request."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(
+        extra="forbid",
+        json_schema_extra={
+            "examples": [
+                {
+                    "searches": [
+                        {"shape_id": 12, "k": 3},
+                        {"shape_id": 13, "k": 3, "filter": {"color": "red"}},
+                    ]
+                }
+            ]
+        },
+    )
 
     searches: list[SearchRequest] = Field(min_length=1, max_length=MAX_BATCH)
 

@@ -35,6 +35,7 @@ from service.db.migrate import upgrade
 from service.db.models import Feature, Shape
 from service.db.session import make_engine
 from service.testing import LiveServer
+from vhks.client import Client
 from vhks.evaluation.report import Report, add_report_option, script_argv
 
 WORDS = 64
@@ -58,18 +59,11 @@ def ingestion(data: Path, workers: int) -> str:
     with tempfile.TemporaryDirectory() as folder:
         server = LiveServer(Path(folder), {"VHKS_WORKERS": str(workers)}).start()
         try:
-            with server.client() as client:
+            with Client(server.url) as client:
                 started = time.perf_counter()
-                jobs = []
-                for path in meshes:
-                    reply = client.post(
-                        "/v1/collections/default/shapes",
-                        files={"file": (path.name, path.read_bytes())},
-                    )
-                    reply.raise_for_status()
-                    jobs.append(reply.json()["job"]["id"])
+                jobs = [client.upload("default", path)["job"]["id"] for path in meshes]
                 uploaded = time.perf_counter() - started
-                states = _wait_jobs(client, jobs)
+                states = [client.wait_job(job_id, timeout=3600) for job_id in jobs]
                 elapsed = time.perf_counter() - started
                 seconds = [job["seconds"] for job in states if job["seconds"] is not None]
         finally:
@@ -81,14 +75,6 @@ def ingestion(data: Path, workers: int) -> str:
         f"(uploads {uploaded:.1f} s; describe per shape in a worker: median "
         f"{np.median(seconds):.2f} s, range {min(seconds):.2f}–{max(seconds):.2f} s)\n"
     )
-
-
-def _wait_jobs(client: httpx.Client, jobs: list[int]) -> list[dict]:
-    while True:
-        states = [client.get(f"/v1/jobs/{job}").json() for job in jobs]
-        if all(job["state"] in ("succeeded", "failed") for job in states):
-            return states
-        time.sleep(0.5)
 
 
 def fill_database(folder: Path, count: int, seed: int = 0) -> None:

@@ -282,6 +282,30 @@ class IndexRegistry:
         self.get(collection_id, dim).add(ids, matrix, cards)
         return len(ids)
 
+    def reload(self, session: Session, collection_id: int) -> None:
+        """Rebuild one collection's index from the database and swap it in at once.
+
+        Searches keep using the old index until the new one is complete.
+        """
+        rows = session.execute(
+            select(Feature.shape_id, Feature.dim, Feature.bag, Shape.name, Shape.external_id,
+                   Shape.metadata_)
+            .join(Shape, Shape.id == Feature.shape_id)
+            .where(Feature.collection_id == collection_id)
+        ).all()  # fmt: skip
+        if not rows:
+            self.drop(collection_id)
+            return
+        dim = rows[0][1]
+        fresh = BagIndex(dim, self.threads)
+        bags = np.frombuffer(b"".join(row[2] for row in rows), dtype=np.float32).reshape(-1, dim)
+        cards = [
+            ShapeCard(name, external_id, metadata or {}) for *_, name, external_id, metadata in rows
+        ]
+        fresh.add([row[0] for row in rows], bags, cards)
+        with self._lock:
+            self._indexes[collection_id] = fresh
+
     def get(self, collection_id: int, dim: int | None = None) -> BagIndex | None:
         """The index of a collection; created when ``dim`` is given and it is missing."""
         with self._lock:

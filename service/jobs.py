@@ -28,7 +28,13 @@ from service.lifecycle import ClaimedJob, Lifecycle
 from service.metrics import Metrics
 from service.settings import Settings
 from service.states import JobKind, JobState
-from service.tasks import IngestResult, QueryTask, ValidateTask, VocabularyResult
+from service.tasks import (
+    IngestResult,
+    QueryTask,
+    ReindexResult,
+    ValidateTask,
+    VocabularyResult,
+)
 from service.worker import JobError
 
 logger = logging.getLogger(__name__)
@@ -237,7 +243,8 @@ class JobQueue:
             future.add_done_callback(lambda _f: self._wake.set())
 
     def _timeout(self, kind: JobKind) -> float:
-        factor = VOCABULARY_TIMEOUT_FACTOR if kind == JobKind.VOCABULARY else 1
+        long_jobs = (JobKind.VOCABULARY, JobKind.REINDEX)
+        factor = VOCABULARY_TIMEOUT_FACTOR if kind in long_jobs else 1
         return self._settings.job_timeout_s * factor
 
     def _enforce_deadlines(self) -> None:
@@ -336,6 +343,8 @@ class JobQueue:
     def _record_success(self, entry: _Running, result: IngestResult | VocabularyResult) -> None:
         if isinstance(result, VocabularyResult):
             state = self._lifecycle.record_vocabulary(entry.job_id, result)
+        elif isinstance(result, ReindexResult):
+            state = self._lifecycle.record_reindex(entry.job_id, result)
         else:
             state = self._lifecycle.record_ingest(entry.job_id, result)
             if state == JobState.SUCCEEDED:

@@ -14,6 +14,8 @@ Two locks, always taken in this order, make its writes safe against each other:
 
 from __future__ import annotations
 
+import hashlib
+import io
 import logging
 import threading
 from collections.abc import Callable, Mapping
@@ -21,6 +23,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Literal
 
+import numpy as np
 from sqlalchemy import select, update
 from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session, sessionmaker
@@ -36,9 +39,19 @@ from service.json_input import check_metadata
 from service.queries import find_collection, find_shape, latest_job, shape_counts
 from service.snapshots import take_snapshot
 from service.states import CollectionState, JobKind, JobState, ShapeState
-from service.tasks import IngestResult, IngestTask, Task, VocabularyResult, VocabularyTask
+from service.tasks import (
+    IngestResult,
+    IngestTask,
+    ReindexResult,
+    ReindexTask,
+    ShapeSample,
+    Task,
+    VocabularyResult,
+    VocabularyTask,
+)
 from service.uploads import Upload
 from service.vocabularies import install_default_vocabulary, install_vocabulary
+from vhks.bof import Vocabulary
 
 logger = logging.getLogger(__name__)
 
@@ -334,6 +347,77 @@ class Lifecycle:
             if shared is None:
                 self._blobs.delete(digest)
 
+    # -- re-indexing ----------------------------------------------------------------
+
+    def start_reindex(self, collection_name: str) -> Job:
+        """Queue a job that fits words to the collection's samples and re-encodes its shapes.
+
+        Raises
+        ------
+        ServiceError
+            ``collection_not_found``, ``collection_not_ready``, or ``conflict`` when
+            a re-index is already queued or running, or no shape is indexed yet.
+        """
+        with transaction(self._sessions) as session:
+            collection = find_collection(session, collection_name)
+            if collection.state != CollectionState.READY:
+                raise ServiceError(
+                    "collection_not_ready", f"collection {collection_name!r} is {collection.state}"
+                )
+            busy = session.scalars(
+                select(Job.id).where(
+                    Job.collection_id == collection.id,
+                    Job.kind == JobKind.REINDEX,
+                    Job.state.in_((JobState.QUEUED, JobState.RUNNING)),
+                )
+            ).first()
+            if busy is not None:
+                raise ServiceError(
+                    "conflict", f"job {busy} re-indexes it already", {"job_id": busy}
+                )
+            indexed = session.scalars(
+                select(Feature.shape_id).where(Feature.collection_id == collection.id).limit(1)
+            ).first()
+            if indexed is None:
+                raise ServiceError("conflict", "no shape is indexed yet: nothing to fit words to")
+            job = Job(
+                id=next_id(session, Job),
+                kind=JobKind.REINDEX,
+                collection_id=collection.id,
+                state=JobState.QUEUED,
+            )
+            session.add(job)
+            session.flush()
+        self.on_queued()
+        return job
+
+    def record_reindex(self, job_id: int, result: ReindexResult) -> JobState | None:
+        """Store the new words and bags and swap the collection's index in one step.
+
+        Shapes indexed while the job ran are encoded here with the new words, from
+        their samples; searches use the old index until the new one replaces it.
+        """
+        with self._indexes.changes:
+            with transaction(self._sessions) as session:
+                job = session.get(Job, job_id)
+                collection = session.get(Collection, job.collection_id) if job else None
+                if collection is None or job.state != JobState.RUNNING:
+                    return None
+                install_vocabulary(collection, result.vocabulary, "collection")
+                collection.state = CollectionState.READY
+                words = Vocabulary.load(io.BytesIO(result.vocabulary))
+                features = session.scalars(
+                    select(Feature).where(Feature.collection_id == collection.id)
+                ).all()
+                for feature in features:
+                    feature.bag = result.bags.get(feature.shape_id) or _encode(words, feature)
+                _finish(job, JobState.SUCCEEDED, None)
+                collection_id = collection.id
+            with self._sessions() as session:
+                self._indexes.reload(session, collection_id)
+        self._catalog.invalidate()
+        return JobState.SUCCEEDED
+
     # -- snapshots ------------------------------------------------------------------
 
     def snapshot(self, database: Path, folder: Path) -> Path:
@@ -411,6 +495,10 @@ class Lifecycle:
         collection = session.get(Collection, job.collection_id)
         if kind == JobKind.VOCABULARY:
             return VocabularyTask(collection.config, timeout_s), None
+        if kind == JobKind.REINDEX:
+            words = (collection.vocabulary_info or {}).get("words", 64)
+            samples = tuple(_samples(session, collection.id))
+            return ReindexTask(samples, words, REINDEX_SEED, timeout_s), None
         shape = session.get(Shape, job.shape_id) if job.shape_id is not None else None
         if shape is None:
             return None, None
@@ -455,6 +543,19 @@ class Lifecycle:
                 if shape is None:
                     _finish(job, JobState.FAILED, DELETED)
                     return JobState.FAILED
+                collection = session.get(Collection, shape.collection_id)
+                if result.vocabulary_sha256 != hashlib.sha256(collection.vocabulary).hexdigest():
+                    # the words changed (a re-index) while the job ran: encode with the new ones
+                    words = Vocabulary.load(io.BytesIO(collection.vocabulary))
+                    sample = ShapeSample(
+                        shape.id,
+                        result.sample_descriptors,
+                        result.sample_weights,
+                        result.sample_size,
+                        result.descriptor_dim,
+                    )
+                    bag = _encode_sample(words, sample)
+                    result = replace(result, bag=bag, dim=len(bag) // 4)
                 _store_result(session, shape, result)
                 _finish(job, JobState.SUCCEEDED, None)
                 job.seconds = result.seconds
@@ -498,6 +599,41 @@ class Lifecycle:
         if vocabulary:
             self._catalog.invalidate()
         return JobState.FAILED
+
+
+REINDEX_SEED = 0
+"""Seed of a re-index's fit (the same samples give the same words)."""
+
+
+def _samples(session: Session, collection_id: int):
+    rows = session.execute(
+        select(
+            Feature.shape_id,
+            Feature.sample_descriptors,
+            Feature.sample_weights,
+            Feature.sample_size,
+            Feature.descriptor_dim,
+        ).where(Feature.collection_id == collection_id)
+    )
+    for shape_id, descriptors, weights, size, dim in rows:
+        yield ShapeSample(shape_id, descriptors, weights, size, dim)
+
+
+def _encode_sample(words: Vocabulary, sample: ShapeSample) -> bytes:
+    descriptors, weights = sample.arrays()
+    bag = words.encode(descriptors.astype(np.float64), weights.astype(np.float64))
+    return bag.astype(np.float32).tobytes()
+
+
+def _encode(words: Vocabulary, feature: Feature) -> bytes:
+    sample = ShapeSample(
+        feature.shape_id,
+        feature.sample_descriptors,
+        feature.sample_weights,
+        feature.sample_size,
+        feature.descriptor_dim,
+    )
+    return _encode_sample(words, sample)
 
 
 def _insert(session: Session, collection: Collection, digest: str, upload: Upload) -> Accepted:

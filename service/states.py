@@ -47,3 +47,5 @@ class JobKind(StrEnum):
     """Describe an uploaded shape and put its bag into the index."""
     VOCABULARY = "vocabulary"
     """Train the words of a collection created with ``vocabulary: synthetic``."""
+    REINDEX = "reindex"
+    """Fit words to the collection's own descriptor samples and re-encode every shape."""

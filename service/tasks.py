@@ -83,6 +83,8 @@ class IngestResult:
     view_mesh: bytes
     geometry: dict
     description: dict
+    vocabulary_sha256: str = ""
+    """Digest of the words the bag was encoded with."""
 
     @property
     def seconds(self) -> float:
@@ -175,5 +177,51 @@ class ValidateTask:
     timeout_s: float
 
 
-Task = IngestTask | VocabularyTask | QueryTask | ValidateTask
+@dataclass(frozen=True)
+class ShapeSample:
+    """A stored shape's descriptor sample: float32 bytes of (size, dim) and (size,)."""
+
+    shape_id: int
+    descriptors: bytes
+    weights: bytes
+    size: int
+    dim: int
+
+    def arrays(self) -> tuple[np.ndarray, np.ndarray]:
+        """Descriptors, shape (size, dim), and weights, shape (size,)."""
+        descriptors = np.frombuffer(self.descriptors, dtype=np.float32).reshape(self.size, self.dim)
+        return descriptors, np.frombuffer(self.weights, dtype=np.float32)
+
+
+@dataclass(frozen=True)
+class ReindexTask:
+    """Fit words to a collection's descriptor samples and encode every shape's sample.
+
+    Parameters
+    ----------
+    samples : tuple of ShapeSample
+        The indexed shapes' samples.
+    words : int
+        Vocabulary size V.
+    seed : int
+        Seed of the fit.
+    timeout_s : float
+        Wall-clock limit in seconds.
+    """
+
+    samples: tuple[ShapeSample, ...]
+    words: int
+    seed: int
+    timeout_s: float
+
+
+@dataclass(frozen=True)
+class ReindexResult:
+    """The new words (``.npz`` bytes) and each shape's new bag (float32 bytes)."""
+
+    vocabulary: bytes
+    bags: dict[int, bytes]
+
+
+Task = IngestTask | VocabularyTask | QueryTask | ValidateTask | ReindexTask
 """Anything a worker runs."""

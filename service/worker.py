@@ -8,6 +8,7 @@ takes a task of :mod:`service.tasks` and returns its result; errors come back as
 
 from __future__ import annotations
 
+import hashlib
 import io
 import logging
 import os
@@ -26,6 +27,8 @@ from service.tasks import (
     IngestTask,
     QueryResult,
     QueryTask,
+    ReindexResult,
+    ReindexTask,
     Task,
     ValidateTask,
     VocabularyResult,
@@ -207,6 +210,7 @@ def _ingest(task: IngestTask) -> IngestResult:
         view_mesh=view_mesh,
         geometry=geometry_summary(mesh),
         description=summary,
+        vocabulary_sha256=hashlib.sha256(task.vocabulary).hexdigest(),
     )
 
 
@@ -233,6 +237,30 @@ def _query(task: QueryTask) -> QueryResult:
 @_run.register
 def _validate(task: ValidateTask) -> None:
     load_mesh_bytes(task.data, task.file_type, MeshLimits(max_bytes=task.max_bytes))
+
+
+MAX_TRAINING = 200_000
+"""Descriptors a re-index fits its words to, drawn from the pooled samples."""
+
+
+@_run.register
+def _reindex(task: ReindexTask) -> ReindexResult:
+    arrays = [sample.arrays() for sample in task.samples]
+    descriptors = np.concatenate([d for d, _ in arrays]).astype(np.float64)
+    weights = np.concatenate([w for _, w in arrays]).astype(np.float64)
+    if len(descriptors) > MAX_TRAINING:
+        chosen = np.random.default_rng(task.seed).choice(len(descriptors), MAX_TRAINING, False)
+        descriptors, weights = descriptors[chosen], weights[chosen]
+    words = Vocabulary(task.words, seed=task.seed).fit(descriptors, weights)
+    bags = {
+        sample.shape_id: words.encode(*(a.astype(np.float64) for a in pair))
+        .astype(np.float32)
+        .tobytes()
+        for sample, pair in zip(task.samples, arrays, strict=True)
+    }
+    buffer = io.BytesIO()
+    words.save(buffer)
+    return ReindexResult(buffer.getvalue(), bags)
 
 
 @_run.register

@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+import hashlib
+import io
 from dataclasses import replace
 
 import numpy as np
 import pytest
 import trimesh
+from sqlalchemy import select
 
 from service.blobs import BlobStore
 from service.catalog import Catalog
@@ -24,7 +27,7 @@ from service.vocabularies import default_vocabulary_bytes
 from service.worker import JobError, run
 
 SMALL = CollectionConfig(target_voxels=600, k_max=40)
-TIMEOUTS = {JobKind.INGEST: 60.0, JobKind.VOCABULARY: 600.0}
+TIMEOUTS = {kind: 60.0 for kind in JobKind} | {JobKind.VOCABULARY: 600.0}
 DIM = 64
 
 
@@ -48,6 +51,13 @@ class Domain:
         with self.sessions() as session:
             return session.get(model, key)
 
+    def words(self, collection: str) -> bytes:
+        """The stored words of a collection, as a worker gets them."""
+        with self.sessions() as session:
+            return session.scalars(
+                select(Collection.vocabulary).where(Collection.name == collection)
+            ).one()
+
     def claim(self, limit: int = 10):
         return self.lifecycle.claim(limit, [], TIMEOUTS)
 
@@ -65,7 +75,7 @@ def _upload(mesh: trimesh.Trimesh, name: str = "box.stl", **fields):
     return read_upload(_stl(mesh), name, None, 2**20, **fields)
 
 
-def _result(bag: np.ndarray) -> IngestResult:
+def _result(bag: np.ndarray, words: bytes = b"") -> IngestResult:
     sample = np.ones((4, 6), dtype=np.float32)
     return IngestResult(
         bag=bag.astype(np.float32).tobytes(),
@@ -78,6 +88,7 @@ def _result(bag: np.ndarray) -> IngestResult:
         view_mesh=b"ply",
         geometry={"faces": 12},
         description={"seconds": 0.5, "voxels": 600},
+        vocabulary_sha256=hashlib.sha256(words).hexdigest(),
     )
 
 
@@ -120,7 +131,8 @@ def test_an_upload_is_stored_queued_indexed_then_deleted(domain) -> None:
     assert domain.claim() == []  # nothing else is queued
 
     bag = _bag(0)
-    assert domain.lifecycle.record_ingest(claimed.job_id, _result(bag)) == JobState.SUCCEEDED
+    result = _result(bag, domain.words("parts"))
+    assert domain.lifecycle.record_ingest(claimed.job_id, result) == JobState.SUCCEEDED
     shape = domain.get(Shape, accepted.shape.id)
     assert shape.state == ShapeState.INDEXED and shape.description["voxels"] == 600
     index = domain.indexes.get(shape.collection_id)
@@ -214,7 +226,8 @@ def test_deleting_a_collection_drops_its_index_and_unshared_files(domain) -> Non
     domain.lifecycle.accept("b", shared)
     ball = domain.lifecycle.accept("a", only_a)
     for claimed in domain.claim():
-        domain.lifecycle.record_ingest(claimed.job_id, _result(_bag(claimed.job_id)))
+        words = claimed.task.vocabulary
+        domain.lifecycle.record_ingest(claimed.job_id, _result(_bag(claimed.job_id), words))
     collection_a = in_a.shape.collection_id
     assert len(domain.indexes.get(collection_a)) == 2
 
@@ -267,3 +280,33 @@ def test_a_missing_file_fails_its_job_clearly_and_a_reupload_restores_it(domain)
     assert domain.blobs.read(accepted.shape.sha256) == upload.data
     (claimed,) = domain.claim()
     assert claimed.task.mesh == upload.data
+
+
+def test_a_result_encoded_with_words_replaced_meanwhile_is_encoded_again(domain) -> None:
+    from service.tasks import ReindexResult
+    from vhks.bof import Vocabulary
+
+    domain.lifecycle.create_collection("parts", SMALL)
+    domain.lifecycle.accept("parts", _upload(trimesh.creation.box((1.0, 2.0, 3.0))))
+    (first,) = domain.claim()
+    domain.lifecycle.record_ingest(first.job_id, _result(_bag(0), domain.words("parts")))
+    late = domain.lifecycle.accept("parts", _upload(trimesh.creation.icosphere()))
+    (ingest,) = domain.claim()  # runs with the default words
+
+    reindex = domain.lifecycle.start_reindex("parts")
+    (claimed,) = domain.claim()
+    assert claimed.job_id == reindex.id and len(claimed.task.samples) == 1
+    rng = np.random.default_rng(0)
+    words = Vocabulary(DIM, seed=0).fit(rng.random((500, 6)) + 0.1)
+    buffer = io.BytesIO()
+    words.save(buffer)
+    bags = {first_shape: _bag(5).astype(np.float32).tobytes() for first_shape in [1]}
+    state = domain.lifecycle.record_reindex(claimed.job_id, ReindexResult(buffer.getvalue(), bags))
+    assert state == JobState.SUCCEEDED
+
+    stale = replace(_result(_bag(1)), vocabulary_sha256="old words")
+    assert domain.lifecycle.record_ingest(ingest.job_id, stale) == JobState.SUCCEEDED
+    index = domain.indexes.get(late.shape.collection_id)
+    sample = np.ones((4, 6))
+    expected = words.encode(sample, np.full(4, 0.25)).astype(np.float32)
+    np.testing.assert_allclose(index.vector(late.shape.id), expected, rtol=1e-6)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import io
 import json
+import time
 import zipfile
 
 import pytest
@@ -283,3 +284,40 @@ def test_structured_filters_over_http(client) -> None:
         json={"shape_id": ids[0], "filter": {"must": [{"key": "year", "range": {"over": 1}}]}},
     )
     assert bad.status_code == 422 and bad.json()["error"]["code"] == "validation_error"
+
+
+def test_a_collection_reindexed_with_its_own_words_keeps_searching(client) -> None:
+    client.post("/v1/collections", json={"name": "own", "config": SMALL})
+    ids = []
+    for i in range(4):
+        mesh = trimesh.creation.box((1.0, 1.0 + 0.4 * i, 0.5 + 0.2 * i)).export(file_type="stl")
+        reply = client.post(
+            "/v1/collections/own/shapes?wait=true", files={"file": (f"{i}.stl", mesh)}
+        )
+        ids.append(reply.json()["shape"]["id"])
+    before = client.get(f"/v1/collections/own/shapes/{ids[0]}/features").json()["bag"]
+    started = client.post("/v1/collections/own/vocabulary")
+    assert started.status_code == 202, started.text
+    assert started.headers["location"] == f"/v1/jobs/{started.json()['job']['id']}"
+    again = client.post("/v1/collections/own/vocabulary")
+    assert again.status_code in (202, 409)  # 409 while the first is queued or running
+    job_id = started.json()["job"]["id"]
+    for _ in range(600):
+        job = client.get(f"/v1/jobs/{job_id}").json()
+        if job["state"] in ("succeeded", "failed"):
+            break
+        time.sleep(0.2)
+    assert job["state"] == "succeeded" and job["kind"] == "reindex", job
+    collection = client.get("/v1/collections/own").json()
+    assert collection["vocabulary"]["source"] == "collection"
+    after = client.get(f"/v1/collections/own/shapes/{ids[0]}/features").json()["bag"]
+    assert after != before and abs(sum(after) - 1) < 1e-4
+    for shape_id in ids:
+        hits = client.post("/v1/collections/own/search", json={"shape_id": shape_id, "k": 1})
+        assert hits.json()["results"][0]["id"] == shape_id
+    mesh = trimesh.creation.icosphere().export(file_type="stl")
+    query = client.post("/v1/collections/own/search", files={"file": ("q.stl", mesh)})
+    assert query.status_code == 200 and len(query.json()["results"]) == 4
+    empty = client.post("/v1/collections", json={"name": "bare", "config": SMALL})
+    assert empty.status_code == 201
+    assert client.post("/v1/collections/bare/vocabulary").status_code == 409

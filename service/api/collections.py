@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 from fastapi import APIRouter, Response
+from fastapi.responses import JSONResponse
+from pydantic import BaseModel
 from sqlalchemy import select
 
 from service.context import ServicesDep, WriteAccess
 from service.db.models import Collection
 from service.queries import find_collection, shape_counts
-from service.schemas import CollectionCreate, CollectionList, CollectionOut, ErrorBody
+from service.schemas import CollectionCreate, CollectionList, CollectionOut, ErrorBody, JobOut
 
 router = APIRouter(prefix="/v1/collections", tags=["collections"])
 ERRORS = {404: {"model": ErrorBody}, 409: {"model": ErrorBody}, 422: {"model": ErrorBody}}
@@ -44,6 +46,27 @@ def get_collection(name: str, services: ServicesDep) -> CollectionOut:
         return CollectionOut.build(
             collection, shape_counts(session, [collection.id])[collection.id]
         )
+
+
+class ReindexAccepted(BaseModel):
+    """The job that re-indexes the collection (poll ``GET /v1/jobs/{id}``)."""
+
+    job: JobOut
+
+
+@router.post(
+    "/{name}/vocabulary", status_code=202, response_model=ReindexAccepted, responses=ERRORS
+)
+def reindex_collection(name: str, services: ServicesDep, _auth: None = WriteAccess) -> JSONResponse:
+    """Fit words to the collection's own descriptor samples and re-encode every shape.
+
+    Nothing is described again: each shape's stored sample is encoded with the
+    new words, and the index is swapped at once when the job ends (searches use
+    the old bags meanwhile). 409 while another re-index is queued or running.
+    """
+    job = services.lifecycle.start_reindex(name)
+    body = ReindexAccepted(job=JobOut.build(job, name)).model_dump(mode="json")
+    return JSONResponse(body, status_code=202, headers={"Location": f"/v1/jobs/{job.id}"})
 
 
 @router.delete("/{name}", status_code=204, responses=ERRORS)

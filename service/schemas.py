@@ -61,6 +61,8 @@ class ErrorBody(BaseModel):
 
 
 class CollectionCreate(BaseModel):
+    """A new collection: its name and the descriptor settings its shapes are described with."""
+
     model_config = ConfigDict(
         extra="forbid",
         json_schema_extra={"examples": [{"name": "chairs", "config": {"target_voxels": 10000}}]},
@@ -71,6 +73,8 @@ class CollectionCreate(BaseModel):
 
 
 class CollectionOut(BaseModel):
+    """A collection: its settings, state, shape counts by state and vocabulary."""
+
     name: str
     state: CollectionState
     config: dict
@@ -93,10 +97,14 @@ class CollectionOut(BaseModel):
 
 
 class CollectionList(BaseModel):
+    """Every collection, by name."""
+
     items: list[CollectionOut]
 
 
 class JobOut(BaseModel):
+    """A durable job: what it does, its state, attempts, error and timing."""
+
     id: int
     kind: JobKind
     state: JobState
@@ -127,6 +135,8 @@ class JobOut(BaseModel):
 
 
 class ShapeOut(BaseModel):
+    """A stored shape: its file, metadata, state, solid and description summaries."""
+
     id: int
     collection: str
     name: str
@@ -211,11 +221,15 @@ class ShapePatch(BaseModel):
 
 
 class ShapePage(BaseModel):
+    """A page of shapes in upload order; pass ``next_cursor`` back as ``cursor``."""
+
     items: list[ShapeOut]
     next_cursor: str | None
 
 
 class ArchiveItem(BaseModel):
+    """A file of an archive that was accepted."""
+
     file: str
     shape: ShapeOut
     job: JobOut | None
@@ -223,11 +237,15 @@ class ArchiveItem(BaseModel):
 
 
 class ArchiveRejected(BaseModel):
+    """A file of an archive that was refused, and why."""
+
     file: str
     error: ErrorDetail
 
 
 class ArchiveAccepted(BaseModel):
+    """Reply to an archive upload: the accepted files and the refused ones."""
+
     items: list[ArchiveItem]
     rejected: list[ArchiveRejected]
 
@@ -272,6 +290,8 @@ class SearchRequest(BaseModel):
 
 
 class SearchHit(BaseModel):
+    """One result: a stored shape, its L1 distance and what a results page shows of it."""
+
     model_config = ConfigDict(
         json_schema_extra={
             "examples": [
@@ -300,6 +320,8 @@ class SearchHit(BaseModel):
 
 
 class SearchResponse(BaseModel):
+    """The results of one search, nearest first, and its timings in milliseconds."""
+
     results: list[SearchHit]
     timings: dict[str, float]
 

@@ -18,6 +18,8 @@ router = APIRouter(prefix="/v1/jobs", tags=["jobs"])
 
 
 class JobList(BaseModel):
+    """The newest jobs, newest first."""
+
     items: list[JobOut]
 
 

@@ -32,7 +32,12 @@ def install_openapi(app: FastAPI) -> None:
             description=app.description,
             routes=app.routes,
         )
-        document.setdefault("components", {})["securitySchemes"] = SECURITY_SCHEMES
+        components = document.setdefault("components", {})
+        components["securitySchemes"] = SECURITY_SCHEMES
+        _errors_are_envelopes(document)
+        for name, schema in components.get("schemas", {}).items():
+            if name.startswith("Body_"):
+                schema.setdefault("description", "multipart form of " + name[len("Body_") :])
         for methods in document.get("paths", {}).values():
             for operation in methods.values():
                 _state_security(operation)
@@ -61,3 +66,17 @@ def _state_security(operation: dict) -> None:
                 },
             },
         )
+
+
+def _errors_are_envelopes(document: dict) -> None:
+    """Every 422 of this service is the error envelope, not the framework's own schema."""
+    envelope = "#/components/schemas/ErrorBody"
+    for methods in document.get("paths", {}).values():
+        for operation in methods.values():
+            reply = operation.get("responses", {}).get("422")
+            if reply is not None:
+                reply["description"] = "a field is missing, of the wrong type or out of range"
+                reply["content"] = {"application/json": {"schema": {"$ref": envelope}}}
+    schemas = document.get("components", {}).get("schemas", {})
+    for name in ("HTTPValidationError", "ValidationError"):
+        schemas.pop(name, None)

@@ -30,6 +30,8 @@ class SnapshotOut(BaseModel):
 
 
 class SnapshotList(BaseModel):
+    """The snapshots taken, newest first."""
+
     items: list[SnapshotOut]
 
 

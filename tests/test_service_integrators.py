@@ -260,7 +260,7 @@ def test_openapi_names_operations_states_security_and_docs_work_offline(client) 
     schemas = spec["components"]["schemas"]
     assert all(schema.get("description") for schema in schemas.values())
     assert "HTTPValidationError" not in json.dumps(spec)  # every 422 is the error envelope
-    assert schemas["SearchRequest"]["examples"] and schemas["ErrorBody"]["examples"]
+    assert schemas["ShapePatch"]["examples"] and schemas["ErrorBody"]["examples"]
     page = client.get("/docs").text
     assert "cdn" not in page and "/static/swagger/swagger-ui-bundle.js" in page
     for asset in ("swagger-ui-bundle.js", "swagger-ui.css"):

@@ -77,6 +77,13 @@ def test_archives_upserts_and_deletes(vhks) -> None:
     assert missing.value.status == 404 and missing.value.code == "shape_not_found"
 
 
+def test_reindex_returns_its_job(vhks) -> None:
+    job = vhks.reindex("client")
+    assert job["kind"] == "reindex"
+    assert vhks.wait_job(job["id"])["state"] == "succeeded"
+    assert vhks.collection("client")["vocabulary"]["source"] == "collection"
+
+
 def test_errors_carry_the_envelope(vhks) -> None:
     with pytest.raises(ApiError) as bad:
         vhks.upload("client", b"not a mesh", format="stl")

@@ -113,6 +113,10 @@ class Client:
         """A collection's config, state, counts and vocabulary."""
         return self._json("GET", f"/v1/collections/{_segment(name)}")
 
+    def reindex(self, name: str) -> dict:
+        """Start re-indexing a collection with words fitted to its own shapes: the job."""
+        return self._json("POST", f"/v1/collections/{_segment(name)}/vocabulary")["job"]
+
     def delete_collection(self, name: str) -> None:
         """Delete a collection with everything in it."""
         self._json("DELETE", f"/v1/collections/{_segment(name)}")

@@ -97,3 +97,18 @@ def test_changes_are_applied_in_place_and_match_a_fresh_index() -> None:
     expected = sorted(i for i, m in live.items() if m["n"] >= 5 and m["tag"] != "x")
     assert sorted(index.matching(query).tolist()) == expected
     assert len(index) == len(live)
+
+
+def test_a_filtered_search_returns_only_allowed_ids_whatever_their_size() -> None:
+    from service.index import BagIndex, ShapeCard
+
+    index = BagIndex(4)
+    ids = np.arange(1, 41)
+    bags = np.random.default_rng(2).random((40, 4)).astype(np.float32)
+    index.add(ids, bags, [ShapeCard(str(i), None, {"n": int(i)}) for i in ids])
+    for allowed in ([6], [1, 2], [40], [3, 17, 33]):
+        found, _ = index.search(bags[0], 10, np.array(allowed))
+        assert sorted(found.tolist()) == sorted(allowed)
+    small = index.matching(parse_filter({"must": [{"key": "n", "range": {"lt": 3}}]}))
+    found, _ = index.search(bags[0], 10, small)
+    assert sorted(found.tolist()) == [1, 2]

@@ -10,7 +10,7 @@ install: $(STAMP)
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --upgrade pip
-	$(BIN)/pip install -e '.[service,test,plots,docs,client]'
+	$(BIN)/pip install -e '.[service,test,plots,docs,client,cluster]'
 	touch $(STAMP)
 
 lint: install

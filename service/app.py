@@ -18,7 +18,7 @@ from service.catalog import Catalog
 from service.context import Services
 from service.db import migrate
 from service.db.session import make_engine, make_session_factory
-from service.executor import ProcessExecutor
+from service.executor import DaskExecutor, ProcessExecutor
 from service.index import IndexRegistry
 from service.jobs import JobQueue
 from service.lifecycle import Lifecycle
@@ -26,8 +26,21 @@ from service.metrics import Metrics
 from service.middleware import ApiKeyGuard, BodyLimit, RequestContext, RequestMetrics
 from service.settings import Settings
 from vhks import __version__
+from vhks.errors import ConfigError
 
 logger = logging.getLogger(__name__)
+
+
+def _executors(settings: Settings) -> tuple:
+    """Where jobs run, and where searches by file and upload checks run."""
+    if settings.executor == "dask":
+        if not settings.dask_scheduler:
+            raise ConfigError("VHKS_EXECUTOR=dask needs VHKS_DASK_SCHEDULER (tcp://host:8786)")
+        jobs = DaskExecutor(settings.dask_scheduler)
+        queries = DaskExecutor(settings.dask_scheduler, settings.query_workers)
+        return jobs, queries
+    jobs = ProcessExecutor(settings.workers, settings.job_memory_mb)
+    return jobs, ProcessExecutor(settings.query_workers, settings.job_memory_mb)
 
 
 def _start(settings: Settings, metrics: Metrics) -> Services:
@@ -39,8 +52,7 @@ def _start(settings: Settings, metrics: Metrics) -> Services:
     indexes = IndexRegistry(settings.search_threads)
     catalog = Catalog(sessions)
     lifecycle = Lifecycle(sessions, blobs, indexes, catalog)
-    executor = ProcessExecutor(settings.workers, settings.job_memory_mb)
-    query_executor = ProcessExecutor(settings.query_workers, settings.job_memory_mb)
+    executor, query_executor = _executors(settings)
     queue = JobQueue(sessions, executor, query_executor, lifecycle, settings, metrics)
     services = Services(
         settings, engine, sessions, blobs, indexes, catalog, lifecycle, queue, metrics

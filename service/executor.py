@@ -1,7 +1,8 @@
-"""Where jobs run: a small executor interface and its process-pool implementation.
+"""Where jobs run: a small executor interface, a local process pool, and a Dask cluster.
 
-The job queue (:mod:`service.jobs`) only needs :class:`Executor`; a distributed
-executor can replace :class:`ProcessExecutor` behind the same four methods.
+The job queue (:mod:`service.jobs`) only needs :class:`Executor`:
+:class:`ProcessExecutor` (the default, ``VHKS_EXECUTOR=process``) or
+:class:`DaskExecutor` (``VHKS_EXECUTOR=dask`` with ``VHKS_DASK_SCHEDULER``).
 """
 
 from __future__ import annotations
@@ -97,3 +98,79 @@ def _kill_workers(pool: ProcessPoolExecutor) -> None:
         for process in list((getattr(pool, "_processes", None) or {}).values()):
             process.kill()
     pool.shutdown(wait=False, cancel_futures=True)
+
+
+def _one_thread_plugin():
+    """A Dask worker plugin: one BLAS/OpenMP thread per task thread (see vhks.threads)."""
+    from distributed import WorkerPlugin
+
+    class OneThread(WorkerPlugin):
+        name = "vhks-one-thread"
+
+        def setup(self, worker) -> None:
+            from vhks.threads import limit_threads
+
+            limit_threads(1)
+
+    return OneThread()
+
+
+class DaskExecutor:
+    """Jobs on a Dask ``distributed`` cluster (workers started with ``--nthreads 1``).
+
+    Tasks and their results travel by value (a task holds its mesh bytes), so
+    workers need the ``vhks`` package but no access to the service's disk. A
+    worker that dies is replaced by its nanny and its task rescheduled; when the
+    scheduler gives up (``KilledWorker``) the job sees a dead worker, as with the
+    process pool.
+
+    Parameters
+    ----------
+    address : str
+        The scheduler, e.g. ``tcp://scheduler:8786``.
+    capacity : int, optional
+        Calls that run at once; default the cluster's worker threads when it connects.
+    """
+
+    def __init__(self, address: str, capacity: int | None = None) -> None:
+        from distributed import Client
+
+        self._client = Client(address, set_as_default=False, timeout=30)
+        self._client.register_plugin(_one_thread_plugin())
+        self._executor = self._client.get_executor(pure=False)
+        self.capacity = capacity or max(1, sum(self._client.nthreads().values()))
+
+    def submit(self, fn: Callable[..., Any], /, *args: Any) -> Future:
+        """Schedule ``fn(*args)`` on the cluster."""
+        return _translated(self._executor.submit(fn, *args))
+
+    def kill(self) -> None:
+        """Restart the cluster's workers (their running calls fail)."""
+        self._client.restart(wait_for_workers=False)
+
+    def shutdown(self) -> None:
+        """Disconnect from the cluster (it keeps running)."""
+        self._client.close()
+
+
+def _translated(remote: Future) -> Future:
+    """A future whose ``KilledWorker`` reads as a broken pool, as the dispatcher expects."""
+    from distributed import KilledWorker
+
+    local: Future = Future()
+
+    def done(finished: Future) -> None:
+        if finished.cancelled():
+            local.cancel()
+            local.set_running_or_notify_cancel()
+            return
+        error = finished.exception()
+        if isinstance(error, KilledWorker):
+            local.set_exception(BrokenProcessPool(f"the Dask worker died: {error}"))
+        elif error is not None:
+            local.set_exception(error)
+        else:
+            local.set_result(finished.result())
+
+    remote.add_done_callback(done)
+    return local

@@ -35,6 +35,12 @@ class Settings(BaseSettings):
     validate_timeout_s: float = Field(
         30.0, gt=0, description="limit of checking that an upload is a readable mesh"
     )
+    executor: Literal["process", "dask"] = Field(
+        "process", description="where jobs run: local worker processes, or a Dask cluster"
+    )
+    dask_scheduler: str | None = Field(
+        None, description="the Dask scheduler's address (with executor 'dask')"
+    )
     job_timeout_s: float = Field(300.0, gt=0, description="wall-clock limit of one job")
     job_memory_mb: int = Field(
         4096, ge=0, description="address-space cap of a worker process in MiB (0: none)"

@@ -79,6 +79,8 @@ def initialize(memory_mb: int) -> None:
         limit = memory_mb * 2**20
         resource.setrlimit(resource.RLIMIT_AS, (limit, limit))
     signal.signal(signal.SIGALRM, _on_alarm)
+    global _ALARM
+    _ALARM = True
 
 
 PARENT_POLL_S = 1.0
@@ -125,9 +127,16 @@ def _on_alarm(_signum, _frame) -> None:
     raise _DeadlineError
 
 
+_ALARM = False
+"""Whether this process set up the job alarm (our pool's workers do; a Dask worker, whose
+tasks run in threads, does not: the dispatcher's deadline restarts its workers instead)."""
+
+
 def _guarded(timeout_s: float, work, *args):
     """Run ``work(*args)`` under a wall-clock limit, mapping errors to JobError."""
-    signal.setitimer(signal.ITIMER_REAL, timeout_s)
+    alarm = _ALARM and threading.current_thread() is threading.main_thread()
+    if alarm:
+        signal.setitimer(signal.ITIMER_REAL, timeout_s)
     try:
         return work(*args)
     except _DeadlineError:
@@ -142,7 +151,8 @@ def _guarded(timeout_s: float, work, *args):
         logger.exception("job failed")
         raise JobError("internal_error", without_paths(f"{type(exc).__name__}: {exc}")) from None
     finally:
-        signal.setitimer(signal.ITIMER_REAL, 0)
+        if alarm:
+            signal.setitimer(signal.ITIMER_REAL, 0)
 
 
 ABSOLUTE_PATH = re.compile(r"(?<![\w.:/])/(?:[^\s/'\":]+/)+([^\s/'\":]*)")

@@ -1,0 +1,88 @@
+"""The service on a Dask cluster: jobs and searches by file run on its workers."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from service.testing import free_port
+
+from live_server import LiveServer, mesh_bytes, sample_shapes
+
+pytest.importorskip("fastapi")
+pytest.importorskip("distributed")
+
+SMALL = {"target_voxels": 2000, "k_max": 60}
+
+
+@pytest.fixture(scope="module")
+def scheduler():
+    """A Dask scheduler and one worker (one thread), started as an operator would."""
+    port = free_port()
+    address = f"tcp://127.0.0.1:{port}"
+    bin_dir = Path(sys.executable).parent
+    quiet = {"stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL}
+    processes = [
+        subprocess.Popen(
+            [str(bin_dir / "dask"), "scheduler", "--host", "127.0.0.1", "--port", str(port),
+             "--no-dashboard"], **quiet,
+        ),
+        subprocess.Popen(
+            [str(bin_dir / "dask"), "worker", address, "--nthreads", "1", "--nworkers", "1",
+             "--memory-limit", "3GiB", "--no-dashboard"], **quiet,
+        ),
+    ]  # fmt: skip
+    from distributed import Client
+
+    with Client(address, timeout=60) as client:
+        client.wait_for_workers(1, timeout=60)
+    yield address
+    for process in processes:
+        process.terminate()
+    for process in processes:
+        process.wait(timeout=30)
+
+
+def test_uploads_and_searches_by_file_run_on_the_cluster(scheduler, tmp_path) -> None:
+    env = {"VHKS_EXECUTOR": "dask", "VHKS_DASK_SCHEDULER": scheduler}
+    server = LiveServer(tmp_path / "data", env).start()
+    shapes = sample_shapes()
+    try:
+        assert server.worker_pids() == []  # no local worker processes
+        with server.client() as client:
+            client.post("/v1/collections", json={"name": "dask", "config": SMALL})
+            ids = {}
+            for name in ("box", "torus"):
+                reply = client.post(
+                    "/v1/collections/dask/shapes?wait=true",
+                    files={"file": (f"{name}.stl", mesh_bytes(shapes[name]))},
+                )
+                assert reply.status_code == 201, reply.text
+                ids[name] = reply.json()["shape"]["id"]
+            found = client.post(
+                "/v1/collections/dask/search",
+                files={"file": ("q.stl", mesh_bytes(shapes["torus"]))},
+            )
+            assert found.status_code == 200, found.text
+            assert found.json()["results"][0]["id"] == ids["torus"]
+            bad = client.post(
+                "/v1/collections/dask/shapes", files={"file": ("x.stl", b"not a mesh")}
+            )
+            assert bad.status_code == 422 and bad.json()["error"]["code"] == "invalid_mesh"
+    finally:
+        server.stop()
+
+
+def test_a_dask_setting_without_a_scheduler_is_refused(tmp_path) -> None:
+    log = tmp_path / "server.log"
+    server = LiveServer(tmp_path / "data", {"VHKS_EXECUTOR": "dask"}, log=log)
+    with pytest.raises(RuntimeError):
+        server.start()
+    deadline = time.monotonic() + 5
+    while "VHKS_DASK_SCHEDULER" not in log.read_text() and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert "VHKS_DASK_SCHEDULER" in log.read_text()

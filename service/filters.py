@@ -9,7 +9,8 @@ structured one, in the style of Qdrant, combines conditions::
 where a condition is ``{"key": K, "match": {"value": V}}``, ``{"key": K, "match":
 {"any": [V, ...]}}`` or ``{"key": K, "range": {"gt" | "gte" | "lt" | "lte": number}}``.
 Every ``must`` holds, at least one ``should`` (when given), no ``must_not``. A list in
-the metadata matches when one of its elements does. Numbers compare as numbers
+the metadata matches a ``match`` when one of its elements does; a ``range`` tests single
+numbers only. Numbers compare as numbers
 (``1 == 1.0``), booleans only with booleans.
 
 :class:`PayloadIndex` answers a filter with vectorized numpy over an inverted
@@ -125,9 +126,14 @@ def _invalid(message: str) -> ServiceError:
 
 
 def _term(value: Scalar) -> tuple:
-    """A value as a key of the inverted index: numbers by value, booleans apart."""
+    """A value as a key of the inverted index: numbers by value, booleans apart.
+
+    Integers beyond 2^53 keep their exact value (a float would merge neighbours).
+    """
     if isinstance(value, bool):
         return ("bool", value)
+    if isinstance(value, int) and abs(value) > 2**53:
+        return ("number", value)
     if isinstance(value, int | float):
         return ("number", float(value))
     if value is None:

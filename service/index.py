@@ -88,8 +88,6 @@ class BagIndex:
         self.threads = threads
         self._index = faiss.IndexIDMap2(faiss.IndexFlat(dim, faiss.METRIC_L1))
         self._cards: dict[int, ShapeCard] = {}
-        self._max_id = 0
-        """The largest id ever added (the bitmap of a filter spans up to it)."""
         self._payload: PayloadIndex | None = None
         """The cards' metadata for filters: built by the first filter, then kept up to date."""
         self._lock = ReadWriteLock()
@@ -107,8 +105,6 @@ class BagIndex:
         with self._lock.writing():
             self._index.remove_ids(ids)
             self._index.add_with_ids(bags, ids)
-            if len(ids):
-                self._max_id = max(self._max_id, int(ids.max()))
             self._cards.update(zip(ids.tolist(), cards, strict=True))
             if self._payload is not None:
                 for shape_id, card in zip(ids.tolist(), cards, strict=True):
@@ -174,20 +170,20 @@ class BagIndex:
             Per query: int64 ids and float32 distances, shape (m,) each.
         """
         queries = np.ascontiguousarray(bags, dtype=np.float32).reshape(-1, self.dim)
-        params, selector, bits = None, None, None
-        if allowed is not None:
-            # both the selector and its bitmap must outlive the search (SWIG keeps no reference)
-            selector, bits = _selector(np.asarray(allowed, dtype=np.int64), self._max_id)
-            params = faiss.SearchParameters()
-            params.sel = selector
         if self.threads:  # OpenMP thread counts belong to the calling (request) thread
             faiss.omp_set_num_threads(self.threads)
         with self._lock.reading():
             wanted = min(k + TIE_MARGIN, len(self))
             if wanted == 0:
                 return [(np.empty(0, np.int64), np.empty(0, np.float32))] * len(queries)
+            params, selector, bits = None, None, None
+            if allowed is not None:
+                # the selector and its bitmap must outlive the search (SWIG keeps no reference)
+                selector, bits = _selector(np.asarray(allowed, dtype=np.int64))
+                params = faiss.SearchParameters()
+                params.sel = selector
             distances, ids = self._index.search(queries, wanted, params=params)
-        del selector, bits  # read by the search, released after it
+            del selector, bits
         ranked = []
         for row_ids, row_distances in zip(ids, distances, strict=True):
             keep = row_ids >= 0
@@ -219,23 +215,23 @@ class BagIndex:
         return self.search_many(np.asarray(bag)[None, :], k, allowed)[0]
 
 
-BITMAP_IDS = 2**27
-"""Largest id for which a filter is a bitmap (16 MiB at most) rather than a hash set."""
+BITMAP_IDS = 2**24
+"""Largest id for which a filter is a bitmap (2 MiB, from a 16 MiB mask) rather than a hash set."""
 
 
-def _selector(allowed: np.ndarray, largest_id: int):
+def _selector(allowed: np.ndarray):
     """A faiss id selector and the buffer it reads (keep it alive during the search).
 
-    faiss reads a bitmap without bounds checks, so it covers every id the index
-    holds (``largest_id``), not only the allowed ones.
+    ``IDSelectorBitmap`` takes the bitmap's length in bytes and treats ids past it
+    as not members.
     """
-    top = max(int(allowed.max()) if len(allowed) else 0, largest_id) + 1
+    top = int(allowed.max()) + 1 if len(allowed) else 1
     if top > BITMAP_IDS or (allowed < 0).any():
         return faiss.IDSelectorBatch(allowed), None
     mask = np.zeros(top, dtype=bool)
     mask[allowed] = True
     bits = np.packbits(mask, bitorder="little")
-    return faiss.IDSelectorBitmap(top, faiss.swig_ptr(bits)), bits
+    return faiss.IDSelectorBitmap(len(bits), faiss.swig_ptr(bits)), bits
 
 
 class IndexRegistry:

@@ -58,6 +58,11 @@ class _Running:
         return self.claimed.kind
 
 
+def _broke(future: Future) -> bool:
+    """Whether a finished call failed because its worker died (a cancelled one did not)."""
+    return not future.cancelled() and isinstance(future.exception(), BrokenProcessPool)
+
+
 class JobQueue:
     """Dispatches durable jobs to an executor and records their outcome.
 
@@ -100,7 +105,8 @@ class JobQueue:
         self._running: dict[int, _Running] = {}
         self._wake = threading.Event()
         self._stop = threading.Event()
-        self._waiters: dict[int, threading.Event] = {}
+        self._waiters: dict[int, tuple[threading.Event, int]] = {}
+        """Per job: the event its waiters block on, and how many they are."""
         self._waiters_lock = threading.Lock()
         self._thread: threading.Thread | None = None
         self.healthy = True
@@ -139,16 +145,28 @@ class JobQueue:
     def wait(self, job_id: int, timeout: float) -> bool:
         """Block until a job has finished; False when ``timeout`` seconds passed first."""
         with self._waiters_lock:
-            event = self._waiters.setdefault(job_id, threading.Event())
+            event, count = self._waiters.get(job_id, (threading.Event(), 0))
+            self._waiters[job_id] = (event, count + 1)
+        deadline = time.monotonic() + timeout
         try:
-            with self._sessions() as session:
-                job = session.get(Job, job_id)
-                if job is None or JobState(job.state).finished:
-                    return True
-            return event.wait(timeout)
+            # the event is a fast path; a job can also end outside the dispatcher (a delete,
+            # a failed vocabulary), so the database is looked at again every second
+            while True:
+                with self._sessions() as session:
+                    job = session.get(Job, job_id)
+                    if job is None or JobState(job.state).finished:
+                        return True
+                left = deadline - time.monotonic()
+                if left <= 0:
+                    return False
+                event.wait(min(left, 1.0))
         finally:
             with self._waiters_lock:
-                self._waiters.pop(job_id, None)
+                event, count = self._waiters[job_id]
+                if count > 1:
+                    self._waiters[job_id] = (event, count - 1)
+                else:
+                    del self._waiters[job_id]
 
     # -- queries (not stored) ---------------------------------------------
 
@@ -266,7 +284,7 @@ class JobQueue:
 
     def _collect(self) -> None:
         done = [r for r in self._running.values() if r.future.done()]
-        broken = [r for r in done if isinstance(r.future.exception(), BrokenProcessPool)]
+        broken = [r for r in done if _broke(r.future)]
         if broken:
             done = self._broken_pool(broken)
         for entry in done:
@@ -291,7 +309,7 @@ class JobQueue:
         others = [r.future for r in self._running.values() if not r.future.done()]
         wait(others, timeout=2)  # they break with the pool
         done = [r for r in self._running.values() if r.future.done()]
-        broken = [r for r in done if isinstance(r.future.exception(), BrokenProcessPool)]
+        broken = [r for r in done if _broke(r.future)]
         if len(broken) > 1:
             logger.warning(
                 "a worker died with jobs %s in flight; each runs again alone",
@@ -356,6 +374,6 @@ class JobQueue:
         self._suspects.discard(job_id)  # it ended
         self._metrics.jobs_finished.labels(kind=kind, state=state).inc()
         with self._waiters_lock:
-            event = self._waiters.get(job_id)
-        if event is not None:
-            event.set()
+            waiting = self._waiters.get(job_id)
+        if waiting is not None:
+            waiting[0].set()

@@ -304,12 +304,12 @@ class Lifecycle:
                 {"shape_id": same_bytes.id},
             )
         if same_bytes is not None:
+            if current is not None and current.id != same_bytes.id:  # frees the external id
+                self.delete_shape(collection_name, current.id)
             metadata = upload.metadata if upload.metadata_given else None
             shape = self.update_shape(
                 collection_name, same_bytes.id, metadata, True, external_id, True
             )
-            if current is not None and current.id != same_bytes.id:
-                self.delete_shape(collection_name, current.id)
             accepted = self.accept(collection_name, upload)  # restores a lost file, requeues
             return Accepted(shape, accepted.job, "updated")
         if current is not None:
@@ -358,7 +358,7 @@ class Lifecycle:
             ``collection_not_found``, ``collection_not_ready``, or ``conflict`` when
             a re-index is already queued or running, or no shape is indexed yet.
         """
-        with transaction(self._sessions) as session:
+        with self._uploads, transaction(self._sessions) as session:  # check, then insert
             collection = find_collection(session, collection_name)
             if collection.state != CollectionState.READY:
                 raise ServiceError(

@@ -7,6 +7,7 @@ import json
 import logging
 import time
 
+from starlette.datastructures import Headers
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from service.errors import ERRORS
@@ -19,6 +20,7 @@ MULTIPART_SLACK = 2**20
 
 
 access = logging.getLogger("service.access")
+logger = logging.getLogger(__name__)
 WRITE_METHODS = frozenset({"POST", "PUT", "PATCH", "DELETE"})
 
 
@@ -64,8 +66,7 @@ class ApiKeyGuard:
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] == "http" and self.key is not None:
-            raw = scope["headers"]
-            headers = {k.decode("latin-1").lower(): v.decode("latin-1") for k, v in raw}
+            headers = Headers(scope=scope)  # the first of repeated headers, as the app reads
             guarded = needs_key(scope["method"], scope["path"], headers.get("content-type", ""))
             given = presented_key(headers.get("authorization"), headers.get("x-api-key"))
             if guarded and not key_matches(given, self.key):
@@ -142,7 +143,12 @@ async def _unauthorized(send: Send) -> None:
 
 
 async def _error(
-    send: Send, code: str, message: str, details: object, extra: list | None = None
+    send: Send,
+    code: str,
+    message: str,
+    details: object,
+    extra: list | None = None,
+    status: int | None = None,
 ) -> None:
     """An error envelope sent straight from the middleware (the app never ran)."""
     error = {"code": code, "message": message, "details": details, "request_id": REQUEST_ID.get()}
@@ -153,7 +159,7 @@ async def _error(
         (b"connection", b"close"),  # the unread body must not be taken for the next request
         *(extra or []),
     ]
-    status = ERRORS[code].status
+    status = status or ERRORS[code].status
     await send({"type": "http.response.start", "status": status, "headers": headers})
     await send({"type": "http.response.body", "body": body.encode()})
 
@@ -177,7 +183,7 @@ class RequestContext:
 
         async def tagged_send(message: Message) -> None:
             if message["type"] == "http.response.start":
-                status["code"] = message["status"]
+                status["code"], status["started"] = message["status"], True
                 message["headers"] = [
                     *message.get("headers", []),
                     (b"x-request-id", request_id.encode()),
@@ -186,6 +192,12 @@ class RequestContext:
 
         try:
             await self.app(scope, receive, tagged_send)
+        except Exception:  # a defect: answer here, where the request id is still known
+            logger.exception("unhandled error")
+            if status.get("started"):
+                raise
+            status["code"] = 500
+            await _error(tagged_send, "internal_error", "internal server error", None, status=500)
         finally:
             access.info(
                 "%s %s %d %.1f ms",

@@ -310,3 +310,19 @@ def test_a_result_encoded_with_words_replaced_meanwhile_is_encoded_again(domain)
     sample = np.ones((4, 6))
     expected = words.encode(sample, np.full(4, 0.25)).astype(np.float32)
     np.testing.assert_allclose(index.vector(late.shape.id), expected, rtol=1e-6)
+
+
+def test_a_cancelled_call_is_requeued_and_the_dispatcher_goes_on() -> None:
+    from concurrent.futures import Future
+    from types import SimpleNamespace
+
+    from service.jobs import JobQueue, _Running
+
+    requeued: list[int] = []
+    lifecycle = SimpleNamespace(on_queued=None, requeue=lambda i, charge=True: requeued.append(i))
+    queue = JobQueue(None, None, None, lifecycle, None, None)
+    cancelled: Future = Future()
+    cancelled.cancel()
+    queue._running[5] = _Running(SimpleNamespace(job_id=5, kind=JobKind.INGEST), cancelled, 1e18)
+    queue._collect()
+    assert requeued == [5] and queue._running == {}

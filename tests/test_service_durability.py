@@ -193,6 +193,15 @@ def test_api_key_guards_writes_and_cors_answers_allowed_origins(tmp_path) -> Non
             assert "access-control-allow-origin" not in other.headers
             by_file = client.post("/v1/collections/x/search", files={"file": ("b.stl", box)})
             assert by_file.status_code == 401  # worker compute, not a read
+            twice = client.post(  # the app reads the first Content-Type, and so does the guard
+                "/v1/collections/x/search",
+                content=b"--x--",
+                headers=[
+                    ("Content-Type", "multipart/form-data; boundary=x"),
+                    ("Content-Type", "application/json"),
+                ],
+            )
+            assert twice.status_code == 401
             by_vector = client.post("/v1/collections/x/search", json={"vector": [1.0]})
             assert by_vector.status_code == 200  # an empty collection: no results
             cross = client.post(

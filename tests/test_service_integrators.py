@@ -325,3 +325,33 @@ def test_a_collection_reindexed_with_its_own_words_keeps_searching(client) -> No
     empty = client.post("/v1/collections", json={"name": "bare", "config": SMALL})
     assert empty.status_code == 201
     assert client.post("/v1/collections/bare/vocabulary").status_code == 409
+
+
+def test_upsert_gives_the_external_id_to_stored_bytes_that_had_none(client) -> None:
+    holder = client.put(
+        "/v1/collections/shop/shapes/by-external-id/MOVE", files={"file": ("a.stl", _box(4.0))}
+    )
+    assert holder.status_code == 202, holder.text
+    other = _upload(client, _box(4.1))["shape"]["id"]  # no external id
+    moved = client.put(
+        "/v1/collections/shop/shapes/by-external-id/MOVE", files={"file": ("b.stl", _box(4.1))}
+    )
+    assert moved.status_code == 200, moved.text
+    assert moved.json()["shape"]["id"] == other and moved.json()["shape"]["external_id"] == "MOVE"
+    gone = client.get(f"/v1/collections/shop/shapes/{holder.json()['shape']['id']}")
+    assert gone.status_code == 404
+
+
+def test_an_archive_damaged_past_its_headers_keeps_what_was_accepted(client) -> None:
+    buffer = io.BytesIO()
+    with zipfile.ZipFile(buffer, "w", zipfile.ZIP_STORED) as archive:
+        archive.writestr("a.stl", _box(4.2))
+        archive.writestr("b.stl", _box(4.3))
+    data = bytearray(buffer.getvalue())
+    start = data.find(b"b.stl") + len(b"b.stl") + 40  # inside b.stl's stored bytes
+    data[start] ^= 0xFF
+    reply = client.post("/v1/collections/shop/archives", files={"file": ("d.zip", bytes(data))})
+    assert reply.status_code == 202, reply.text
+    body = reply.json()
+    assert [item["file"] for item in body["items"]] == ["a.stl"]
+    assert body["rejected"][0]["error"]["code"] == "invalid_archive"

@@ -15,7 +15,7 @@ from starlette.datastructures import UploadFile
 from service import json_input
 from service.api.handlers import validation_problems
 from service.catalog import CollectionInfo
-from service.context import Services, ServicesDep
+from service.context import Services, ServicesDep, require_api_key
 from service.db.models import Shape
 from service.errors import ServiceError, not_found, not_indexed
 from service.filters import parse_filter
@@ -79,6 +79,10 @@ async def search(
     started = time.perf_counter()
     content_type = request.headers.get("content-type", "")
     if content_type.startswith("multipart/form-data"):
+        # worker compute: the key, when one is set (the middleware checked it already)
+        require_api_key(
+            services, request.headers.get("authorization"), request.headers.get("x-api-key")
+        )
         form = await request.form()
         body, upload = _form_request(form)
         data = await upload.read()

@@ -161,7 +161,16 @@ def upload_archive(
     )
     archive = read_archive(data, limits)
     items, rejected = [], []
-    for path, payload in archive.entries():  # one entry in memory at a time
+    entries = archive.entries()  # one entry in memory at a time
+    while True:
+        try:
+            path, payload = next(entries)
+        except StopIteration:
+            break
+        except ServiceError as exc:  # damaged past the headers: keep what was accepted
+            detail = ErrorDetail(code=exc.code, message=exc.message, details=exc.details)
+            rejected.append(ArchiveRejected(file="(the rest of the archive)", error=detail))
+            break
         try:
             accepted = _accept_entry(services, name, archive, path, payload)
         except ServiceError as exc:

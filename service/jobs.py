@@ -13,9 +13,11 @@ from __future__ import annotations
 import logging
 import threading
 import time
+from collections.abc import Callable
 from concurrent.futures import CancelledError, Future, wait
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
+from functools import partial
 
 import numpy as np
 from sqlalchemy.orm import Session, sessionmaker
@@ -111,6 +113,8 @@ class JobQueue:
         self._thread: threading.Thread | None = None
         self.healthy = True
         """False while the dispatcher's last step failed (e.g. its storage is down)."""
+        self._unwritten: list[Callable[[], object]] = []
+        """Outcomes the database refused (e.g. a full disk), written again at every step."""
         self._suspects: set[int] = set()
         """Jobs in flight when a worker died beside them: they run alone until they end."""
 
@@ -225,10 +229,11 @@ class JobQueue:
             self._wake.wait(timeout=0.5)
             self._wake.clear()
             try:
+                self._retry_writes()
                 self._collect()
                 self._enforce_deadlines()
                 self._dispatch()
-                self.healthy = True
+                self.healthy = not self._unwritten
             except Exception:  # the dispatcher must outlive any one bad job
                 logger.exception("dispatcher step failed")
                 self.healthy = False
@@ -278,9 +283,23 @@ class JobQueue:
             del self._running[entry.job_id]
             if entry in overdue:
                 limit = entry.claimed.task.timeout_s
-                self._record_failure(entry, "timeout", f"the job ran past its limit of {limit:g} s")
+                message = f"the job ran past its limit of {limit:g} s"
+                self._write(partial(self._record_failure, entry, "timeout", message))
             else:  # killed for another job's sake: not charged
-                self._lifecycle.requeue(entry.job_id, charge=False)
+                self._write(partial(self._lifecycle.requeue, entry.job_id, charge=False))
+
+    def _write(self, write: Callable[[], object]) -> None:
+        """Record an outcome now, or keep it and try again at every step until it is stored."""
+        try:
+            write()
+        except Exception:
+            logger.exception("could not record a job's outcome; trying again")
+            self._unwritten.append(write)
+
+    def _retry_writes(self) -> None:
+        pending, self._unwritten = self._unwritten, []
+        for write in pending:
+            self._write(write)
 
     def _collect(self) -> None:
         done = [r for r in self._running.values() if r.future.done()]
@@ -317,7 +336,7 @@ class JobQueue:
             )
             for entry in broken:
                 del self._running[entry.job_id]
-                self._lifecycle.requeue(entry.job_id, charge=False)
+                self._write(partial(self._lifecycle.requeue, entry.job_id, charge=False))
                 self._suspects.add(entry.job_id)
             return [r for r in done if r not in broken]
         return done

@@ -423,11 +423,10 @@ class Lifecycle:
     def snapshot(self, database: Path, folder: Path) -> Path:
         """Write a snapshot of the database and its files into ``folder``.
 
-        The upload lock is held while it is taken, so no delete removes a file
-        the copied database names; searches and job outcomes go on meanwhile.
+        The upload lock is held while the database is copied and its files are
+        linked, so no delete removes a file the copy names; not while it is packed.
         """
-        with self._uploads:
-            return take_snapshot(database, self._blobs.root, folder)
+        return take_snapshot(database, self._blobs.root, folder, hold=self._uploads)
 
     # -- jobs ---------------------------------------------------------------------
 

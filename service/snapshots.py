@@ -1,8 +1,9 @@
 """Snapshots: the database and the stored files in one tar file, taken while the service runs.
 
 The database is copied with SQLite's online backup (a consistent copy while
-others read and write); the mesh files it names are added after it. The upload
-lock is held meanwhile, so no delete can remove a file the copy names. Restoring
+others read and write) and the mesh files it names are hard-linked beside it,
+under the upload lock, so no delete can remove a file the copy names; the tar is
+then written without the lock. Restoring
 unpacks a snapshot into an empty data folder; the service started on it applies
 any newer migrations and rebuilds its indexes.
 """
@@ -10,9 +11,12 @@ any newer migrations and rebuilds its indexes.
 from __future__ import annotations
 
 import logging
+import os
+import shutil
 import sqlite3
 import tarfile
 import tempfile
+from contextlib import AbstractContextManager, nullcontext
 from datetime import UTC, datetime
 from pathlib import Path, PurePosixPath
 
@@ -45,8 +49,20 @@ def sqlite_path(url: str) -> Path:
     return Path(parsed.database)
 
 
-def take_snapshot(database: Path, blob_dir: Path, folder: Path) -> Path:
+def take_snapshot(
+    database: Path, blob_dir: Path, folder: Path, hold: AbstractContextManager | None = None
+) -> Path:
     """Write a snapshot of the database and the files it names into ``folder``.
+
+    Parameters
+    ----------
+    database, blob_dir : Path
+        The live database file and blob folder.
+    folder : Path
+        Where the snapshot goes.
+    hold : context manager, optional
+        Held only while the database is copied and its files are linked (a few
+        milliseconds per thousand files), not while the tar is written.
 
     Returns
     -------
@@ -56,21 +72,32 @@ def take_snapshot(database: Path, blob_dir: Path, folder: Path) -> Path:
     folder.mkdir(parents=True, exist_ok=True)
     target = folder / datetime.now(UTC).strftime(NAME_FORMAT)
     with tempfile.TemporaryDirectory(dir=folder) as scratch:
-        copy = Path(scratch) / DATABASE
-        _backup(database, copy)
-        digests = _stored_digests(copy)
+        frozen = Path(scratch)
+        with hold or nullcontext():
+            _backup(database, frozen / DATABASE)
+            digests = _stored_digests(frozen / DATABASE)
+            for digest in sorted(digests):
+                _link(blob_dir / digest[:2] / digest, frozen / BLOBS / digest[:2] / digest)
         partial = target.with_suffix(".partial")
         with tarfile.open(partial, "w") as archive:
-            archive.add(copy, arcname=DATABASE)
-            for digest in sorted(digests):
-                blob = blob_dir / digest[:2] / digest
-                if blob.is_file():
-                    archive.add(blob, arcname=f"{BLOBS}/{digest[:2]}/{digest}")
-                else:
-                    logger.warning("snapshot: the file of %s is missing", digest[:12])
+            archive.add(frozen / DATABASE, arcname=DATABASE)
+            for blob in sorted((frozen / BLOBS).glob("*/*")):
+                archive.add(blob, arcname=f"{BLOBS}/{blob.parent.name}/{blob.name}")
         partial.rename(target)
     logger.info("snapshot %s: %d files", target.name, len(digests))
     return target
+
+
+def _link(blob: Path, frozen: Path) -> None:
+    """Keep a stored file for the snapshot: a hard link (instant), else a copy."""
+    if not blob.is_file():
+        logger.warning("snapshot: the file of %s is missing", blob.name[:12])
+        return
+    frozen.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        os.link(blob, frozen)
+    except OSError:  # another file system
+        shutil.copy2(blob, frozen)
 
 
 def _backup(source: Path, target: Path) -> None:

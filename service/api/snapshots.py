@@ -47,7 +47,7 @@ def _out(path) -> SnapshotOut:
 def create_snapshot(services: ServicesDep, _auth: None = WriteAccess) -> SnapshotOut:
     """Take a snapshot: the database (SQLite online backup) and the files it names.
 
-    Uploads and deletes wait while it is taken; searches go on.
+    Uploads and deletes wait only while the database is copied and its files linked.
     """
     database = sqlite_path(services.settings.sqlalchemy_url)
     try:

@@ -6,6 +6,7 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
+from service.describing import describe_config
 from vhks import DescribeConfig
 from vhks.describe import NORMALIZATIONS, SIGNATURES
 from vhks.errors import ConfigError
@@ -71,11 +72,4 @@ class CollectionConfig(BaseModel):
 
     def describe_config(self) -> DescribeConfig:
         """The :class:`vhks.DescribeConfig` these settings stand for."""
-        return DescribeConfig(
-            target_voxels=self.target_voxels,
-            times=tuple(self.times) if self.times is not None else None,
-            k_max=self.k_max,
-            truncation_tol=self.truncation_tol,
-            signature=self.signature,
-            normalization=self.normalization,
-        )
+        return describe_config(self)

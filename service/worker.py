@@ -21,7 +21,7 @@ from functools import singledispatch
 import numpy as np
 import trimesh
 
-from service.config import CollectionConfig
+from service.describing import describe_config
 from service.tasks import (
     IngestResult,
     IngestTask,
@@ -284,4 +284,4 @@ def _train(task: VocabularyTask) -> VocabularyResult:
 
 
 def _describe_config(config: dict) -> DescribeConfig:
-    return CollectionConfig.model_validate(config).describe_config()
+    return describe_config(config)

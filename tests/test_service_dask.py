@@ -86,3 +86,15 @@ def test_a_dask_setting_without_a_scheduler_is_refused(tmp_path) -> None:
     while "VHKS_DASK_SCHEDULER" not in log.read_text() and time.monotonic() < deadline:
         time.sleep(0.1)
     assert "VHKS_DASK_SCHEDULER" in log.read_text()
+
+
+def test_the_job_code_imports_without_the_service_extra() -> None:
+    # what a Dask worker runs: vhks and the cluster extra, no web framework, ORM or pydantic
+    blocked = ("fastapi", "starlette", "pydantic", "pydantic_settings", "sqlalchemy", "faiss")
+    code = (
+        "import sys\n"
+        f"for name in {blocked!r}: sys.modules[name] = None\n"
+        "import service.worker, service.executor, service.tasks\n"
+    )
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr

@@ -1,0 +1,26 @@
+"""A collection's stored settings as :class:`vhks.DescribeConfig` (no web imports).
+
+Worker processes, local or on a Dask cluster, import this and not the pydantic
+models of :mod:`service.config`, so a worker needs only the ``vhks`` package.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+from vhks import DescribeConfig
+
+
+def describe_config(settings: Mapping) -> DescribeConfig:
+    """The descriptor settings a collection's config (a validated ``CollectionConfig``
+    as a dict, or the model itself) stands for."""
+    get = settings.get if isinstance(settings, Mapping) else lambda key: getattr(settings, key)
+    times = get("times")
+    return DescribeConfig(
+        target_voxels=get("target_voxels"),
+        times=tuple(times) if times is not None else None,
+        k_max=get("k_max"),
+        truncation_tol=get("truncation_tol"),
+        signature=get("signature"),
+        normalization=get("normalization"),
+    )

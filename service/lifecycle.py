@@ -36,7 +36,7 @@ from service.db.session import next_id, transaction
 from service.errors import ServiceError, not_found
 from service.index import IndexRegistry, ShapeCard
 from service.json_input import check_metadata
-from service.queries import find_collection, find_shape, latest_job, shape_counts
+from service.queries import find_collection, find_shape, latest_job, shape_counts, shape_with
 from service.snapshots import take_snapshot
 from service.states import CollectionState, JobKind, JobState, ShapeState
 from service.tasks import (
@@ -220,9 +220,7 @@ class Lifecycle:
                     "collection_failed", f"collection {collection_name!r} has no vocabulary"
                 )
             digest = sha256_hex(upload.data)
-            existing = session.scalars(
-                select(Shape).where(Shape.collection_id == collection.id, Shape.sha256 == digest)
-            ).first()
+            existing = shape_with(session, collection.id, sha256=digest)
             if existing is not None:
                 if not self._blobs.exists(digest):  # lost from the store: this upload restores it
                     logger.warning("restoring the missing file of shape %d", existing.id)
@@ -292,10 +290,8 @@ class Lifecycle:
         digest = sha256_hex(upload.data)
         with self._sessions() as session:
             collection = find_collection(session, collection_name)
-            current = _by_external_id(session, collection.id, external_id)
-            same_bytes = session.scalars(
-                select(Shape).where(Shape.collection_id == collection.id, Shape.sha256 == digest)
-            ).first()
+            current = shape_with(session, collection.id, external_id=external_id)
+            same_bytes = shape_with(session, collection.id, sha256=digest)
         if same_bytes is not None and same_bytes.external_id not in (None, external_id):
             raise ServiceError(
                 "conflict",
@@ -682,23 +678,13 @@ def _ignored(shape: Shape, upload: Upload) -> list[str]:
     return ignored
 
 
-def _by_external_id(session: Session, collection_id: int, external_id: str) -> Shape | None:
-    return session.scalars(
-        select(Shape).where(Shape.collection_id == collection_id, Shape.external_id == external_id)
-    ).first()
-
-
 def _check_external_id(session: Session, collection: Collection, external_id: str) -> None:
-    clash = session.scalars(
-        select(Shape.id).where(
-            Shape.collection_id == collection.id, Shape.external_id == external_id
-        )
-    ).first()
+    clash = shape_with(session, collection.id, external_id=external_id)
     if clash is not None:
         raise ServiceError(
             "external_id_exists",
-            f"shape {clash} of collection {collection.name!r} has external_id {external_id!r}",
-            {"shape_id": clash},
+            f"shape {clash.id} of collection {collection.name!r} has external_id {external_id!r}",
+            {"shape_id": clash.id},
         )
 
 

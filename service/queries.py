@@ -68,12 +68,26 @@ def shape_by_external_id(session: Session, collection_name: str, external_id: st
         ``collection_not_found`` or ``shape_not_found``.
     """
     collection = find_collection(session, collection_name)
-    shape = session.scalars(
-        select(Shape).where(Shape.collection_id == collection.id, Shape.external_id == external_id)
-    ).first()
+    shape = shape_with(session, collection.id, external_id=external_id)
     if shape is None:
         raise ServiceError("shape_not_found", f"no shape with external_id {external_id!r}")
     return shape
+
+
+def shape_with(
+    session: Session,
+    collection_id: int,
+    *,
+    external_id: str | None = None,
+    sha256: str | None = None,
+) -> Shape | None:
+    """The shape of a collection with this external id, or with these bytes (by digest)."""
+    query = select(Shape).where(Shape.collection_id == collection_id)
+    if external_id is not None:
+        query = query.where(Shape.external_id == external_id)
+    if sha256 is not None:
+        query = query.where(Shape.sha256 == sha256)
+    return session.scalars(query.limit(1)).first()
 
 
 def shapes_after(

@@ -10,7 +10,7 @@ install: $(STAMP)
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --upgrade pip
-	$(BIN)/pip install -e '.[service,test,plots,docs,client,cluster]'
+	$(BIN)/pip install -e '.[service,test,plots,docs,client,cluster,postgres]'
 	touch $(STAMP)
 
 lint: install

@@ -24,6 +24,7 @@ from service.jobs import JobQueue
 from service.lifecycle import Lifecycle
 from service.metrics import Metrics
 from service.middleware import ApiKeyGuard, BodyLimit, RequestContext, RequestMetrics
+from service.replicas import ChangeFollower, ReplicaIdentity
 from service.settings import Settings
 from vhks import __version__
 from vhks.errors import ConfigError
@@ -51,15 +52,28 @@ def _start(settings: Settings, metrics: Metrics) -> Services:
     blobs = BlobStore(settings.blob_dir)
     indexes = IndexRegistry(settings.search_threads)
     catalog = Catalog(sessions)
-    lifecycle = Lifecycle(sessions, blobs, indexes, catalog)
+    me = ReplicaIdentity()
+    lifecycle = Lifecycle(sessions, blobs, indexes, catalog, me, engine)
+    follower = ChangeFollower(
+        sessions,
+        indexes,
+        catalog,
+        me,
+        interval_s=settings.follow_interval_s,
+        retention_s=settings.change_retention_s,
+        on_orphans=lambda: lifecycle.requeue_orphans(settings.replica_lease_s),
+        lease_s=settings.replica_lease_s,
+    )
     executor, query_executor = _executors(settings)
     queue = JobQueue(sessions, executor, query_executor, lifecycle, settings, metrics)
     services = Services(
-        settings, engine, sessions, blobs, indexes, catalog, lifecycle, queue, metrics
+        settings, engine, sessions, blobs, indexes, catalog, lifecycle, queue, metrics, follower
     )
+    follower.register()  # before the load: what commits during it is applied after
     lifecycle.install_missing_vocabularies()
     with sessions() as session:
         indexes.load(session)
+    follower.start()
     queue.start()
     return services
 
@@ -90,6 +104,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             yield
         finally:
             services.queue.stop()
+            services.follower.stop()
             services.engine.dispose()
 
     app = FastAPI(

@@ -18,6 +18,7 @@ from service.jobs import JobQueue
 from service.lifecycle import Lifecycle
 from service.metrics import Metrics
 from service.middleware import key_matches, presented_key
+from service.replicas import ChangeFollower
 from service.settings import Settings
 
 
@@ -34,6 +35,7 @@ class Services:
     lifecycle: Lifecycle
     queue: JobQueue
     metrics: Metrics
+    follower: ChangeFollower
     waiting: threading.BoundedSemaphore | None = None
     """Request threads allowed to block on a worker at once (``max_waiting``)."""
 

@@ -5,7 +5,8 @@ serves, so an accepted upload survives a crash. One dispatcher thread claims
 queued jobs (``queued → running``), hands their tasks to the :class:`Executor`,
 and hands each outcome to the :class:`~service.lifecycle.Lifecycle`, which
 records it. This module keeps dispatch, deadlines and retries only. At start,
-jobs left ``running`` by a crash go back to ``queued``.
+jobs left ``running`` by a replica that crashed go back to ``queued``; at a
+clean stop, this replica's running jobs do.
 """
 
 from __future__ import annotations
@@ -121,19 +122,24 @@ class JobQueue:
     # -- life cycle -------------------------------------------------------
 
     def start(self) -> None:
-        """Requeue jobs a crash left running, then start the dispatcher thread."""
-        requeued = self._lifecycle.requeue_running()
-        if requeued:
-            logger.warning("requeued %d jobs left running by an earlier process", requeued)
+        """Requeue the jobs of replicas that stopped (a crash), then start the dispatcher."""
+        self._lifecycle.requeue_orphans(self._settings.replica_lease_s)
         self._thread = threading.Thread(target=self._loop, name="vhks-dispatcher", daemon=True)
         self._thread.start()
 
     def stop(self) -> None:
-        """Stop dispatching; running jobs stay ``running`` and are requeued at next start."""
+        """Stop dispatching and give the running jobs back to the queue (not charged)."""
         self._stop.set()
         self._wake.set()
         if self._thread is not None:
             self._thread.join(timeout=10)
+        try:
+            released = self._lifecycle.release()
+        except Exception:  # the database is down: they are requeued when this replica is gone
+            logger.exception("could not give back the running jobs")
+        else:
+            if released:
+                logger.info("gave %d running jobs back to the queue", released)
         self._executor.shutdown()
         self._query_executor.shutdown()
 

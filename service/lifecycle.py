@@ -6,10 +6,16 @@ Two locks, always taken in this order, make its writes safe against each other:
 ``uploads``
     Serializes "look for these bytes, then insert them" (an upload is idempotent
     by content) with the deletes that may remove a mesh file two shapes share.
+    It is a :class:`~service.replicas.SharedLock`: on PostgreSQL every replica
+    of the database honours it.
 ``indexes.changes``
     Held across "commit a change of indexed shapes, then apply it to the
     in-memory index", so a delete and a finishing job cannot interleave and
     leave a deleted shape searchable.
+
+Each such commit also logs a row of ``changes`` (:func:`~service.replicas.record_change`),
+which the other replicas follow. A job is claimed by one replica (``claimed_by``)
+and only that replica records its outcome.
 """
 
 from __future__ import annotations
@@ -17,26 +23,26 @@ from __future__ import annotations
 import hashlib
 import io
 import logging
-import threading
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Literal
 
 import numpy as np
-from sqlalchemy import select, update
+from sqlalchemy import Engine, case, delete, or_, select, update
 from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session, sessionmaker
 
 from service.blobs import BlobStore, sha256_hex
 from service.catalog import Catalog
 from service.config import CollectionConfig
-from service.db.models import Collection, Feature, Job, Picture, Shape, utcnow
+from service.db.models import Collection, Feature, Job, Picture, Replica, Shape, utcnow
 from service.db.session import next_id, transaction
 from service.errors import ServiceError, not_found
 from service.index import IndexRegistry, ShapeCard
 from service.json_input import check_metadata
 from service.queries import find_collection, find_shape, latest_job, shape_counts, shape_with
+from service.replicas import ReplicaIdentity, SharedLock, is_dead, record_change
 from service.snapshots import take_snapshot
 from service.states import CollectionState, JobKind, JobState, ShapeState
 from service.tasks import (
@@ -106,6 +112,10 @@ class Lifecycle:
         Search indexes, kept equal to the indexed shapes.
     catalog : Catalog
         Cached collections, invalidated on every change of one.
+    me : ReplicaIdentity, optional
+        This replica (a new identity when not given).
+    engine : Engine, optional
+        The database, for the upload lock the replicas share (PostgreSQL).
     """
 
     def __init__(
@@ -114,12 +124,15 @@ class Lifecycle:
         blobs: BlobStore,
         indexes: IndexRegistry,
         catalog: Catalog,
+        me: ReplicaIdentity | None = None,
+        engine: Engine | None = None,
     ) -> None:
         self._sessions = sessions
         self._blobs = blobs
         self._indexes = indexes
         self._catalog = catalog
-        self._uploads = threading.RLock()  # re-entered by an upsert's steps
+        self.me = me or ReplicaIdentity()
+        self._uploads = SharedLock(engine, UPLOADS_LOCK)  # re-entered by an upsert's steps
         self.on_queued: Callable[[], None] = lambda: None
         """Called after a commit that queued jobs (the dispatcher sets it to its wake-up)."""
 
@@ -158,6 +171,7 @@ class Lifecycle:
                         )
                     )
                 counts = shape_counts(session, [collection.id])[collection.id]
+                record_change(session, self.me.id, collection.id)
         except IntegrityError:  # created by a concurrent request
             raise exists from None
         self._catalog.invalidate()
@@ -194,6 +208,7 @@ class Lifecycle:
                 session.delete(collection)
                 session.flush()
                 shared = set(session.scalars(select(Shape.sha256).where(Shape.sha256.in_(digests))))
+                record_change(session, self.me.id, collection_id)
             self._catalog.invalidate()
             self._indexes.drop(collection_id)
             for digest in digests - shared:
@@ -265,6 +280,7 @@ class Lifecycle:
                         _check_external_id(session, shape.collection, external_id)
                     shape.external_id = external_id
                 card = ShapeCard(shape.name, shape.external_id, shape.metadata_ or {})
+                record_change(session, self.me.id, shape.collection_id, shape.id)
             self._indexes.set_card(shape.collection_id, shape.id, card)
         return shape
 
@@ -339,6 +355,7 @@ class Lifecycle:
                 session.delete(shape)
                 session.flush()
                 shared = session.scalars(select(Shape.id).where(Shape.sha256 == digest)).first()
+                record_change(session, self.me.id, collection_id, shape_id)
             self._indexes.remove(collection_id, [shape_id])
             if shared is None:
                 self._blobs.delete(digest)
@@ -395,9 +412,9 @@ class Lifecycle:
         """
         with self._indexes.changes:
             with transaction(self._sessions) as session:
-                job = session.get(Job, job_id)
+                job = self._claimed(session, job_id)
                 collection = session.get(Collection, job.collection_id) if job else None
-                if collection is None or job.state != JobState.RUNNING:
+                if collection is None:
                     return None
                 install_vocabulary(collection, result.vocabulary, "collection")
                 collection.state = CollectionState.READY
@@ -409,6 +426,7 @@ class Lifecycle:
                     feature.bag = result.bags.get(feature.shape_id) or _encode(words, feature)
                 _finish(job, JobState.SUCCEEDED, None)
                 collection_id = collection.id
+                record_change(session, self.me.id, collection_id)
             with self._sessions() as session:
                 self._indexes.reload(session, collection_id)
         self._catalog.invalidate()
@@ -426,14 +444,51 @@ class Lifecycle:
 
     # -- jobs ---------------------------------------------------------------------
 
-    def requeue_running(self) -> int:
-        """Put jobs a crash left ``running`` back in the queue; returns how many."""
+    def requeue_orphans(self, lease_s: float = 10.0) -> int:
+        """Put the jobs of replicas that stopped back in the queue; returns how many.
+
+        A replica is gone when its heartbeat is older than ``lease_s``, when its
+        process on this host has exited (a restart after a crash finds its jobs at
+        once), or when it left no row (it stopped, or predates replicas).
+        """
+        now = utcnow()
+        with transaction(self._sessions) as session:
+            replicas = session.scalars(select(Replica)).all()
+            dead = [r.id for r in replicas if is_dead(r, self.me, lease_s, now)]
+            live = [r.id for r in replicas if r.id not in dead] + [self.me.id]
+            requeued = session.execute(
+                update(Job)
+                .where(Job.state == JobState.RUNNING)
+                .where(or_(Job.claimed_by.is_(None), Job.claimed_by.not_in(live)))
+                .values(state=JobState.QUEUED, started_at=None, claimed_by=None)
+            ).rowcount
+            if dead:
+                session.execute(delete(Replica).where(Replica.id.in_(dead)))
+        if requeued:
+            logger.warning("requeued %d jobs of replicas that stopped", requeued)
+            self.on_queued()
+        return requeued
+
+    def release(self) -> int:
+        """Give back every job this replica runs (it is stopping): queued again, not charged."""
         with transaction(self._sessions) as session:
             return session.execute(
                 update(Job)
-                .where(Job.state == JobState.RUNNING)
-                .values(state=JobState.QUEUED, started_at=None)
+                .where(Job.state == JobState.RUNNING, Job.claimed_by == self.me.id)
+                .values(
+                    state=JobState.QUEUED,
+                    started_at=None,
+                    claimed_by=None,
+                    attempts=case((Job.attempts > 0, Job.attempts - 1), else_=0),
+                )
             ).rowcount
+
+    def _claimed(self, session: Session, job_id: int) -> Job | None:
+        """The job, locked, when it runs under this replica's claim; else None."""
+        job = session.get(Job, job_id, with_for_update=True)
+        if job is None or job.state != JobState.RUNNING or job.claimed_by != self.me.id:
+            return None
+        return job
 
     def claim(
         self,
@@ -456,8 +511,10 @@ class Lifecycle:
         )
         if only is not None:
             query = query.where(Job.id.in_(only))
+        # several dispatchers: each takes rows no other one holds
+        query = query.order_by(Job.id).limit(limit).with_for_update(skip_locked=True, of=Job)
         with transaction(self._sessions) as session:
-            jobs = session.scalars(query.order_by(Job.id).limit(limit)).all()
+            jobs = session.scalars(query).all()
             for job in jobs:
                 kind = JobKind(job.kind)
                 task, digest = self._task(session, job, kind, timeouts[kind])
@@ -465,6 +522,7 @@ class Lifecycle:
                     _finish(job, JobState.FAILED, DELETED)
                     continue
                 job.state, job.started_at = JobState.RUNNING, utcnow()
+                job.claimed_by = self.me.id
                 job.attempts += 1
                 claimed = ClaimedJob(job.id, kind, job.collection_id, job.attempts, task)
                 pending.append((claimed, digest))
@@ -513,9 +571,9 @@ class Lifecycle:
         ``charge=False`` gives the attempt back: the job was stopped for another's sake.
         """
         with transaction(self._sessions) as session:
-            job = session.get(Job, job_id)
-            if job is not None and job.state == JobState.RUNNING:
-                job.state, job.started_at = JobState.QUEUED, None
+            job = self._claimed(session, job_id)
+            if job is not None:
+                job.state, job.started_at, job.claimed_by = JobState.QUEUED, None, None
                 if not charge:
                     job.attempts = max(job.attempts - 1, 0)
         self.on_queued()
@@ -530,8 +588,8 @@ class Lifecycle:
         """
         with self._indexes.changes:
             with transaction(self._sessions) as session:
-                job = session.get(Job, job_id)
-                if job is None or job.state != JobState.RUNNING:
+                job = self._claimed(session, job_id)
+                if job is None:
                     return None
                 # NULL once the shape is deleted
                 shape = session.get(Shape, job.shape_id) if job.shape_id is not None else None
@@ -556,6 +614,7 @@ class Lifecycle:
                 job.seconds = result.seconds
                 card = ShapeCard(shape.name, shape.external_id, shape.metadata_ or {})
                 collection_id, shape_id = shape.collection_id, shape.id
+                record_change(session, self.me.id, collection_id, shape_id)
             bag = result.bag_array()
             self._indexes.add(collection_id, shape_id, bag, card)
         return JobState.SUCCEEDED
@@ -563,12 +622,13 @@ class Lifecycle:
     def record_vocabulary(self, job_id: int, result: VocabularyResult) -> JobState | None:
         """Store a collection's trained words and mark it ready (its uploads can run)."""
         with transaction(self._sessions) as session:
-            job = session.get(Job, job_id)
+            job = self._claimed(session, job_id)
             collection = session.get(Collection, job.collection_id) if job is not None else None
-            if collection is None or job.state != JobState.RUNNING:
+            if collection is None:
                 return None
             install_vocabulary(collection, result.vocabulary, "synthetic")
             _finish(job, JobState.SUCCEEDED, None)
+            record_change(session, self.me.id, collection.id)
         self._catalog.invalidate()
         self.on_queued()
         return JobState.SUCCEEDED
@@ -580,12 +640,13 @@ class Lifecycle:
         uploads waiting for it (they could never run).
         """
         with transaction(self._sessions) as session:
-            job = session.get(Job, job_id)
-            if job is None or job.state != JobState.RUNNING:
+            job = self._claimed(session, job_id)
+            if job is None:
                 return None
             _finish(job, JobState.FAILED, {"code": code, "message": message})
             if job.kind == JobKind.VOCABULARY:
                 _fail_collection(session, job.collection_id, message)
+                record_change(session, self.me.id, job.collection_id)
             elif job.shape_id is not None:
                 shape = session.get(Shape, job.shape_id)
                 if shape is not None:
@@ -595,6 +656,9 @@ class Lifecycle:
             self._catalog.invalidate()
         return JobState.FAILED
 
+
+UPLOADS_LOCK = 0x76686B73
+"""Number of the PostgreSQL advisory lock that stands for the upload lock ("vhks")."""
 
 REINDEX_SEED = 0
 """Seed of a re-index's fit (the same samples give the same words)."""

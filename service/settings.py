@@ -24,6 +24,28 @@ class Settings(BaseSettings):
     database_url: str | None = Field(
         None, description="SQLAlchemy URL; default sqlite:///<data_dir>/vhks.db"
     )
+    blob_store: Path | None = Field(
+        None,
+        description="folder of the stored meshes; default <data_dir>/blobs (replicas share one)",
+    )
+    follow_interval_s: float = Field(
+        0.25,
+        gt=0,
+        le=10,
+        description="seconds between polls of the changes other replicas commit",
+    )
+    replica_lease_s: float = Field(
+        10.0,
+        ge=2,
+        description="seconds without a heartbeat after which a replica's running jobs are "
+        "queued again",
+    )
+    change_retention_s: float = Field(
+        3600.0,
+        ge=60,
+        description="age after which logged changes are deleted (a replica further behind "
+        "rebuilds its indexes)",
+    )
     workers: int = Field(2, ge=1, le=64, description="worker processes that describe meshes")
     query_workers: int = Field(
         1,
@@ -101,4 +123,4 @@ class Settings(BaseSettings):
     @property
     def blob_dir(self) -> Path:
         """Folder of the stored mesh files."""
-        return self.data_dir / "blobs"
+        return self.blob_store or self.data_dir / "blobs"

@@ -181,8 +181,11 @@ def test_a_requeued_job_runs_again_with_one_more_attempt(domain) -> None:
     domain.lifecycle.requeue(first.job_id)
     (second,) = domain.claim()
     assert second.job_id == first.job_id and second.attempts == 2
-    assert domain.lifecycle.requeue_running() == 1
+    assert domain.lifecycle.requeue_orphans() == 0  # its own claim, alive
+    successor = Lifecycle(domain.sessions, domain.blobs, domain.indexes, Catalog(domain.sessions))
+    assert successor.requeue_orphans() == 1  # the first replica left no heartbeat
     assert domain.get(Job, first.job_id).state == JobState.QUEUED
+    assert domain.lifecycle.record_failure(first.job_id, "timeout", "late") is None
 
 
 def test_uploads_wait_for_the_words_and_fail_with_a_collection_whose_words_failed(domain) -> None:

@@ -22,10 +22,11 @@ def healthz() -> dict:
 
 @router.get("/readyz")
 def readyz(services: ServicesDep) -> JSONResponse:
-    """200 once the indexes are loaded, the dispatcher runs, and the database and file store
-    take writes."""
+    """200 once the indexes are loaded and follow the other replicas' changes, the dispatcher
+    runs, and the database and file store take writes."""
     checks = {
         "indexes": services.indexes.loaded,
+        "changes": services.follower.caught_up,
         "dispatcher": services.queue.alive and services.queue.healthy,
         "database": database_writable(services.engine),
         "storage": services.blobs.probe(),

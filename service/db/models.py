@@ -131,6 +131,8 @@ class Job(Base):
         ForeignKey("shapes.id", ondelete="SET NULL"), index=True
     )
     state: Mapped[str] = mapped_column(String(16), default=JobState.QUEUED)
+    claimed_by: Mapped[str | None] = mapped_column(String(36))
+    """The replica whose dispatcher runs it (while ``running``)."""
     attempts: Mapped[int] = mapped_column(Integer, default=0)
     error: Mapped[dict | None] = mapped_column(JSON)
     seconds: Mapped[float | None] = mapped_column(Float)
@@ -146,3 +148,36 @@ class IdSequence(Base):
 
     name: Mapped[str] = mapped_column(String(32), primary_key=True)
     last: Mapped[int] = mapped_column(Integer)
+
+
+class Change(Base):
+    """One committed change of what searches see, for other replicas to follow.
+
+    Ids come from :func:`~service.db.session.next_id`, whose row lock orders the
+    writers: ids are gap-free and committed in their order, so a follower that
+    has applied id n needs exactly the rows after n.
+    """
+
+    __tablename__ = "changes"
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    collection_id: Mapped[int] = mapped_column(Integer)
+    shape_id: Mapped[int | None] = mapped_column(Integer)
+    """The shape whose bag or card changed; None when the collection itself changed."""
+    origin: Mapped[str] = mapped_column(String(36))
+    """The replica that made the change (it applied it already)."""
+    created_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+
+
+class Replica(Base):
+    """A running ``vhks serve`` process: where it runs, and when it was last seen."""
+
+    __tablename__ = "replicas"
+
+    id: Mapped[str] = mapped_column(String(36), primary_key=True)
+    host: Mapped[str] = mapped_column(String(255))
+    pid: Mapped[int] = mapped_column(Integer)
+    started_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+    seen_at: Mapped[datetime] = mapped_column(DateTime(timezone=True), default=utcnow)
+    applied: Mapped[int] = mapped_column(Integer, default=0)
+    """The last change it has applied to its indexes."""

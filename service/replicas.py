@@ -1,0 +1,322 @@
+"""Several ``vhks serve`` replicas over one database: each follows the others' changes.
+
+Every replica holds its own in-memory indexes and catalog. A write that changes
+what searches see commits a row of ``changes`` in its own transaction
+(:func:`record_change`); the :class:`ChangeFollower` of every other replica polls
+those rows and brings its indexes to the stored state of each shape or
+collection they name. Following by state, not by replaying operations, makes
+applying a change twice or late harmless.
+
+The follower also keeps this replica's row of ``replicas`` fresh (its
+heartbeat), so that the jobs of a replica that died go back to the queue
+(:meth:`~service.lifecycle.Lifecycle.requeue_orphans`) and no live one's do.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import socket
+import threading
+import time
+import uuid
+from dataclasses import dataclass, field
+from datetime import UTC, datetime, timedelta
+
+import numpy as np
+from sqlalchemy import Engine, delete, func, select, text
+from sqlalchemy.orm import Session, sessionmaker
+
+from service.catalog import Catalog
+from service.db.models import Change, Collection, Feature, Replica, Shape, utcnow
+from service.db.session import next_id, transaction
+from service.index import IndexRegistry, ShapeCard
+
+logger = logging.getLogger(__name__)
+
+BATCH = 1000
+"""Changes read per poll."""
+HEARTBEAT_S = 1.0
+"""How often a replica writes that it is alive."""
+PRUNE_EVERY_S = 60.0
+"""How often old changes are deleted."""
+
+
+@dataclass(frozen=True)
+class ReplicaIdentity:
+    """Who a replica is: a new id per process, its host and pid."""
+
+    id: str = field(default_factory=lambda: str(uuid.uuid4()))
+    host: str = field(default_factory=socket.gethostname)
+    pid: int = field(default_factory=os.getpid)
+
+
+def record_change(
+    session: Session, origin: str, collection_id: int, shape_id: int | None = None
+) -> None:
+    """Log, in the caller's transaction, that a shape's bag or card (or a collection) changed.
+
+    Call it last in the transaction: the id's row lock is held until the commit.
+    """
+    session.add(
+        Change(
+            id=next_id(session, Change),
+            collection_id=collection_id,
+            shape_id=shape_id,
+            origin=origin,
+            created_at=utcnow(),
+        )
+    )
+    session.flush()
+
+
+def aware(moment: datetime) -> datetime:
+    """A stored time as timezone-aware UTC (SQLite gives back naive values)."""
+    return moment if moment.tzinfo is not None else moment.replace(tzinfo=UTC)
+
+
+def pid_alive(pid: int) -> bool:
+    """Whether a process of this host has this pid."""
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # it exists, as another user
+        return True
+    return True
+
+
+def is_dead(replica: Replica, me: ReplicaIdentity, lease_s: float, now: datetime) -> bool:
+    """Whether a replica stopped: not seen for ``lease_s``, or its process on this host is gone."""
+    if replica.id == me.id:
+        return False
+    if aware(replica.seen_at) < now - timedelta(seconds=lease_s):
+        return True
+    return replica.host == me.host and not pid_alive(replica.pid)
+
+
+class SharedLock:
+    """A re-entrant lock that every replica of one database honours.
+
+    On PostgreSQL the outermost acquisition also takes a session-level advisory
+    lock on its own connection; on SQLite, whose file one machine serves, the
+    process lock is all there is.
+
+    Parameters
+    ----------
+    engine : Engine
+        The shared database.
+    key : int
+        The advisory lock's number.
+    """
+
+    def __init__(self, engine: Engine | None, key: int) -> None:
+        self._engine = engine
+        self._key = key
+        self._local = threading.RLock()
+        self._depth = 0
+        self._connection = None
+
+    def __enter__(self) -> SharedLock:
+        self._local.acquire()
+        if self._depth == 0 and self._engine is not None:
+            if self._engine.dialect.name == "postgresql":
+                try:
+                    connection = self._engine.connect()
+                    connection.execute(text("SELECT pg_advisory_lock(:key)"), {"key": self._key})
+                except Exception:
+                    self._local.release()
+                    raise
+                self._connection = connection
+        self._depth += 1
+        return self
+
+    def __exit__(self, *_exc) -> None:
+        self._depth -= 1
+        try:
+            if self._depth == 0 and self._connection is not None:
+                connection, self._connection = self._connection, None
+                try:
+                    connection.execute(text("SELECT pg_advisory_unlock(:key)"), {"key": self._key})
+                    connection.commit()
+                finally:
+                    connection.close()  # a broken connection's lock ends with its session
+        finally:
+            self._local.release()
+
+
+class ChangeFollower:
+    """Applies the changes other replicas commit, and keeps this replica's heartbeat.
+
+    Parameters
+    ----------
+    sessions : sessionmaker
+        The shared database.
+    indexes : IndexRegistry
+        This replica's indexes.
+    catalog : Catalog
+        This replica's view of the collections.
+    me : ReplicaIdentity
+        This replica.
+    interval_s : float
+        Seconds between polls.
+    retention_s : float
+        Age after which changes are deleted; a replica further behind rebuilds its indexes.
+    on_orphans : callable, optional
+        Called every ``lease_s / 2`` to requeue the jobs of dead replicas.
+    lease_s : float
+        Seconds without a heartbeat after which a replica counts as dead.
+    """
+
+    def __init__(
+        self,
+        sessions: sessionmaker[Session],
+        indexes: IndexRegistry,
+        catalog: Catalog,
+        me: ReplicaIdentity,
+        interval_s: float = 0.25,
+        retention_s: float = 3600.0,
+        on_orphans=None,
+        lease_s: float = 10.0,
+    ) -> None:
+        self._sessions = sessions
+        self._indexes = indexes
+        self._catalog = catalog
+        self.me = me
+        self.interval_s = interval_s
+        self.retention_s = retention_s
+        self.lease_s = lease_s
+        self._on_orphans = on_orphans
+        self.applied = 0
+        """The last change id this replica's indexes include."""
+        self._last_ok = 0.0
+        self._last_heartbeat = 0.0
+        self._last_prune = time.monotonic()
+        self._last_orphans = 0.0
+        self._stop = threading.Event()
+        self._thread: threading.Thread | None = None
+
+    # -- life cycle -------------------------------------------------------------
+
+    def register(self) -> None:
+        """Record this replica and start from the newest change (call before loading)."""
+        with transaction(self._sessions) as session:
+            self.applied = session.scalar(select(func.coalesce(func.max(Change.id), 0)))
+            session.add(Replica(id=self.me.id, host=self.me.host, pid=self.me.pid,
+                                applied=self.applied))  # fmt: skip
+
+    def start(self) -> None:
+        """Catch up once, then follow in a thread."""
+        self.step()
+        self._thread = threading.Thread(target=self._loop, name="vhks-follower", daemon=True)
+        self._thread.start()
+
+    def stop(self) -> None:
+        """Stop following and remove this replica's row (its jobs are free to others)."""
+        self._stop.set()
+        if self._thread is not None:
+            self._thread.join(timeout=10)
+        try:
+            with transaction(self._sessions) as session:
+                session.execute(delete(Replica).where(Replica.id == self.me.id))
+        except Exception:  # the database is down: the row expires with its lease
+            logger.exception("could not remove replica %s", self.me.id)
+
+    @property
+    def caught_up(self) -> bool:
+        """Whether the last poll succeeded recently and found nothing left to read."""
+        return time.monotonic() - self._last_ok < max(2.0, 4 * self.interval_s)
+
+    def _loop(self) -> None:
+        while not self._stop.wait(self.interval_s):
+            try:
+                self.step()
+            except Exception:  # keep following once the database is back
+                logger.exception("following the other replicas' changes failed")
+
+    # -- one poll ---------------------------------------------------------------
+
+    def step(self) -> int:
+        """Apply every change committed since the last one applied; returns how many."""
+        now = time.monotonic()
+        applied = 0
+        while True:
+            with self._sessions() as session:
+                rows = session.execute(
+                    select(Change.id, Change.collection_id, Change.shape_id, Change.origin)
+                    .where(Change.id > self.applied)
+                    .order_by(Change.id)
+                    .limit(BATCH)
+                ).all()
+                if rows and rows[0].id != self.applied + 1:  # pruned before we read them
+                    logger.warning("replica fell behind the change log; rebuilding its indexes")
+                    self._rebuild(session)
+                else:
+                    self._apply(session, rows)
+            if rows:
+                self.applied = rows[-1].id
+                applied += len(rows)
+            if len(rows) < BATCH:
+                break
+        self._housekeeping(now)
+        self._last_ok = time.monotonic()
+        return applied
+
+    def _apply(self, session: Session, rows) -> None:
+        theirs = [r for r in rows if r.origin != self.me.id]
+        collections = {r.collection_id for r in theirs if r.shape_id is None}
+        shapes = {
+            (r.collection_id, r.shape_id)
+            for r in theirs
+            if r.shape_id is not None and r.collection_id not in collections
+        }
+        with self._indexes.changes:
+            for collection_id in sorted(collections):
+                self._indexes.reload(session, collection_id)
+            for collection_id, shape_id in sorted(shapes):
+                self._follow_shape(session, collection_id, shape_id)
+        if collections:
+            self._catalog.invalidate()
+
+    def _follow_shape(self, session: Session, collection_id: int, shape_id: int) -> None:
+        row = session.execute(
+            select(Feature.dim, Feature.bag, Shape.name, Shape.external_id, Shape.metadata_)
+            .join(Shape, Shape.id == Feature.shape_id)
+            .where(Feature.shape_id == shape_id)
+        ).first()
+        if row is None:
+            self._indexes.remove(collection_id, [shape_id])
+            return
+        card = ShapeCard(row.name, row.external_id, row.metadata_ or {})
+        bag = np.frombuffer(row.bag, dtype=np.float32)
+        index = self._indexes.get(collection_id)
+        held = index.vector(shape_id) if index is not None else None
+        if held is not None and np.array_equal(held, bag):
+            self._indexes.set_card(collection_id, shape_id, card)
+        else:
+            self._indexes.add(collection_id, shape_id, bag, card)
+
+    def _rebuild(self, session: Session) -> None:
+        with self._indexes.changes:
+            known = set(self._indexes.sizes()) | set(session.scalars(select(Collection.id)))
+            for collection_id in sorted(known):
+                self._indexes.reload(session, collection_id)
+        self._catalog.invalidate()
+
+    def _housekeeping(self, now: float) -> None:
+        if now - self._last_heartbeat >= HEARTBEAT_S:
+            with transaction(self._sessions) as session:
+                session.merge(Replica(id=self.me.id, host=self.me.host, pid=self.me.pid,
+                                      seen_at=utcnow(), applied=self.applied))  # fmt: skip
+            self._last_heartbeat = now
+        if self._on_orphans is not None and now - self._last_orphans >= self.lease_s / 2:
+            self._on_orphans()
+            self._last_orphans = now
+        if now - self._last_prune >= PRUNE_EVERY_S:
+            cutoff = utcnow() - timedelta(seconds=self.retention_s)
+            with transaction(self._sessions) as session:
+                newest = session.scalar(select(func.max(Change.id)))
+                # the newest row stays: next_id continues from it
+                old = delete(Change).where(Change.created_at < cutoff, Change.id != newest)
+                session.execute(old)
+            self._last_prune = now

@@ -100,6 +100,8 @@ def _check_text(text: str, where: str, code: str) -> None:
         text.encode("utf-8")
     except UnicodeEncodeError:
         raise ServiceError(code, f"{where} holds a lone surrogate (not valid Unicode)") from None
+    if "\x00" in text:  # no database text type stores it (PostgreSQL refuses it)
+        raise ServiceError(code, f"{where} holds a NUL character")
 
 
 def _reject_constant(name: str) -> None:

@@ -19,6 +19,8 @@ MAX_ID = 2**63 - 1
 RowId = Annotated[int, Field(ge=1, le=MAX_ID)]
 """A database id (faiss ids are int64)."""
 NAME_PATTERN = r"^[A-Za-z0-9][A-Za-z0-9_.-]{0,63}$"
+TEXT_PATTERN = r"^[^\x00]*$"
+"""Text a database stores: no NUL character."""
 
 
 def iso(moment: datetime | None) -> str | None:
@@ -216,7 +218,10 @@ class ShapePatch(BaseModel):
     )
     mode: Literal["merge", "replace"] = "merge"
     external_id: str | None = Field(
-        None, max_length=255, description="set it; null removes it; absent keeps it"
+        None,
+        max_length=255,
+        pattern=TEXT_PATTERN,
+        description="set it; null removes it; absent keeps it",
     )
 
 

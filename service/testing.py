@@ -2,7 +2,8 @@
 
 ``LiveServer(data_dir).start()`` runs ``vhks serve`` on 127.0.0.1 and a free
 port with its own data folder, waits for ``/readyz``, and can be killed with
-SIGKILL and started again on the same folder (crash tests).
+SIGKILL and started again on the same folder (crash tests). ``DaskCluster``
+starts a Dask scheduler and workers as an operator would.
 """
 
 from __future__ import annotations
@@ -141,3 +142,83 @@ class LiveServer:
     def client(self, **kwargs) -> httpx.Client:
         """An HTTP client for this server."""
         return httpx.Client(base_url=self.url, timeout=120, **kwargs)
+
+
+def _children(pid: int) -> list[int]:
+    """Pids of the live child processes of ``pid``."""
+    found = []
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                stat = (entry / "stat").read_text().rsplit(")", 1)[1].split()
+            except OSError:
+                continue
+            if int(stat[1]) == pid and stat[0] != "Z":
+                found.append(int(entry.name))
+    return found
+
+
+class DaskCluster:
+    """A Dask scheduler and one-thread workers on 127.0.0.1, each its own process.
+
+    Parameters
+    ----------
+    workers : int
+        Worker processes (each under a nanny, which restarts it when it dies).
+    memory_limit : str
+        Each worker's memory limit.
+    """
+
+    def __init__(self, workers: int = 2, memory_limit: str = "3GiB") -> None:
+        self.workers = workers
+        self.memory_limit = memory_limit
+        self.port = free_port()
+        self.scheduler: subprocess.Popen | None = None
+        self.nannies: list[subprocess.Popen] = []
+
+    @property
+    def address(self) -> str:
+        return f"tcp://127.0.0.1:{self.port}"
+
+    def _dask(self, *args: str) -> subprocess.Popen:
+        command = [str(Path(sys.executable).parent / "dask"), *args, "--no-dashboard"]
+        quiet = {"stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL}
+        return subprocess.Popen(command, start_new_session=True, **quiet)
+
+    def start(self) -> DaskCluster:
+        """Start the scheduler and the workers; wait until every worker has joined."""
+        from distributed import Client
+
+        self.scheduler = self._dask("scheduler", "--host", "127.0.0.1", "--port", str(self.port))
+        for _ in range(self.workers):
+            self.nannies.append(
+                self._dask("worker", self.address, "--nthreads", "1", "--nworkers", "1",
+                           "--memory-limit", self.memory_limit)
+            )  # fmt: skip
+        with Client(self.address, timeout=STARTUP_S) as client:
+            client.wait_for_workers(self.workers, timeout=STARTUP_S)
+        return self
+
+    def worker_pids(self) -> list[int]:
+        """Pids of the worker processes (the nannies' children)."""
+        return [pid for nanny in self.nannies for pid in _children(nanny.pid)]
+
+    def kill_workers(self) -> list[int]:
+        """kill -9 every worker process (their nannies start new ones); returns their pids."""
+        pids = self.worker_pids()
+        for pid in pids:
+            os.kill(pid, signal.SIGKILL)
+        return pids
+
+    def stop(self) -> None:
+        """Stop the workers, then the scheduler."""
+        for process in [*self.nannies, self.scheduler]:
+            if process is not None and process.poll() is None:
+                os.killpg(process.pid, signal.SIGTERM)
+        for process in [*self.nannies, self.scheduler]:
+            if process is None:
+                continue
+            try:
+                process.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                os.killpg(process.pid, signal.SIGKILL)

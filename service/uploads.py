@@ -64,13 +64,17 @@ def read_upload(
     check_size(len(data), max_bytes)
     if not data:
         raise ServiceError("invalid_mesh", "the mesh file is empty")
-    name = PurePosixPath(filename or f"upload.{file_type}").name
+    name = PurePosixPath(filename or f"upload.{file_type}").name[-MAX_NAME_CHARS:]
     _check_text(name, "the file name")
     if external_id is not None:
         _check_text(external_id, "external_id")
     return Upload(
         data, name, file_type, external_id, check_metadata(metadata or {}), metadata is not None
     )
+
+
+MAX_NAME_CHARS = 255
+"""A file name is kept to its last 255 characters (the extension stays)."""
 
 
 def _check_text(text: str, what: str) -> None:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pytest
 import trimesh
@@ -45,11 +47,56 @@ def rotate_90(mesh: trimesh.Trimesh, axes: tuple[int, int]) -> trimesh.Trimesh:
 
 
 @pytest.fixture(scope="session")
-def server(tmp_path_factory):
-    """A real service on 127.0.0.1 with a fresh data dir, shared by the API tests."""
+def postgres(tmp_path_factory):
+    """A real PostgreSQL server (the pgserver wheel) on a Unix socket; ``postgres(name)`` gives
+    the SQLAlchemy URL of a new, empty database."""
+    pgserver = pytest.importorskip(
+        "pgserver", reason="pgserver (a PostgreSQL server wheel) is missing: make install"
+    )
+    pytest.importorskip("psycopg", reason="psycopg is missing: make install (postgres extra)")
+    server = pgserver.get_server(tmp_path_factory.mktemp("postgres"), cleanup_mode="stop")
+    made = itertools.count()
+
+    def database(name: str = "vhks") -> str:
+        name = f"{name}_{next(made)}"
+        server.psql(f"CREATE DATABASE {name};")
+        return server.get_uri(name).replace("postgresql://", "postgresql+psycopg://", 1)
+
+    yield database
+    server.cleanup()
+
+
+@pytest.fixture(scope="session")
+def dask_cluster():
+    """A Dask scheduler and two one-thread workers, each its own process, as an operator
+    starts them; yields the scheduler's address."""
+    pytest.importorskip("distributed", reason="distributed is missing: make install")
+    from service.testing import DaskCluster
+
+    cluster = DaskCluster(workers=2).start()
+    yield cluster
+    cluster.stop()
+
+
+SERVER_BACKENDS = ("sqlite", "postgresql+dask")
+"""Every API test runs against the single-machine default and against the cluster parts."""
+
+
+@pytest.fixture(scope="session", params=SERVER_BACKENDS)
+def server(request, tmp_path_factory):
+    """A real service on 127.0.0.1 with a fresh data dir, shared by the API tests: SQLite and
+    local workers, or PostgreSQL and a Dask cluster."""
     from live_server import LiveServer
 
-    live = LiveServer(tmp_path_factory.mktemp("service"), {"VHKS_MAX_UPLOAD_BYTES": str(2**20)})
+    env = {"VHKS_MAX_UPLOAD_BYTES": str(2**20)}
+    if request.param == "postgresql+dask":
+        env |= {
+            "VHKS_DATABASE_URL": request.getfixturevalue("postgres")("api"),
+            "VHKS_EXECUTOR": "dask",
+            "VHKS_DASK_SCHEDULER": request.getfixturevalue("dask_cluster").address,
+        }
+    live = LiveServer(tmp_path_factory.mktemp("service"), env)
+    live.backend = request.param
     live.start()
     yield live
     live.stop()

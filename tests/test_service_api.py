@@ -467,3 +467,34 @@ def test_odd_inputs_get_clear_errors_not_500s(client, collection, shapes) -> Non
     _error(client.post(f"{base}/archives", files={"file": ("c.tgz", b"\x1f\x8b" + b"0" * 64)}), 400)
     as_file = {"file": ("q.stl", shapes["box"]), "filter": ("f.json", b"{}")}
     _error(client.post(f"{base}/search", files=as_file), 400, "bad_request")
+
+
+def test_text_no_database_can_store_is_refused_and_long_names_are_cut(client) -> None:
+    import trimesh
+
+    client.post("/v1/collections", json={"name": "texts", "config": SMALL})
+    box = mesh_bytes(trimesh.creation.box((1.0, 1.3, 2.0)))
+    long_name = "x" * 300 + ".stl"
+    stored = client.post("/v1/collections/texts/shapes", files={"file": (long_name, box)})
+    assert stored.status_code == 202, stored.text
+    assert stored.json()["shape"]["name"] == long_name[-255:]
+    nul_value = {"metadata": json.dumps({"a": "x\u0000y"})}
+    nul_key = {"metadata": json.dumps({"a\u0000": 1})}
+    for data in (nul_value, nul_key):
+        refused = client.post(
+            "/v1/collections/texts/shapes", files={"file": ("m.stl", box)}, data=data
+        )
+        assert "NUL" in _error(refused, 400, "invalid_metadata")["message"]
+    shape_id = stored.json()["shape"]["id"]
+    refusals = [
+        client.post(
+            "/v1/collections/texts/shapes",
+            files={"file": ("e.stl", box)},
+            data={"external_id": "a\x00b"},
+        ),
+        client.get("/v1/collections/texts/shapes/by-external-id/a%00b"),
+        client.get("/v1/collections/texts/shapes", params={"external_id": "a\x00b"}),
+        client.patch(f"/v1/collections/texts/shapes/{shape_id}", json={"external_id": "a\x00"}),
+    ]
+    for refused in refusals:
+        assert "external_id" in _error(refused, 422, "validation_error")["message"]

@@ -5,11 +5,8 @@ from __future__ import annotations
 import subprocess
 import sys
 import time
-from pathlib import Path
 
 import pytest
-
-from service.testing import free_port
 
 from live_server import LiveServer, mesh_bytes, sample_shapes
 
@@ -19,36 +16,8 @@ pytest.importorskip("distributed")
 SMALL = {"target_voxels": 2000, "k_max": 60}
 
 
-@pytest.fixture(scope="module")
-def scheduler():
-    """A Dask scheduler and one worker (one thread), started as an operator would."""
-    port = free_port()
-    address = f"tcp://127.0.0.1:{port}"
-    bin_dir = Path(sys.executable).parent
-    quiet = {"stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL}
-    processes = [
-        subprocess.Popen(
-            [str(bin_dir / "dask"), "scheduler", "--host", "127.0.0.1", "--port", str(port),
-             "--no-dashboard"], **quiet,
-        ),
-        subprocess.Popen(
-            [str(bin_dir / "dask"), "worker", address, "--nthreads", "1", "--nworkers", "1",
-             "--memory-limit", "3GiB", "--no-dashboard"], **quiet,
-        ),
-    ]  # fmt: skip
-    from distributed import Client
-
-    with Client(address, timeout=60) as client:
-        client.wait_for_workers(1, timeout=60)
-    yield address
-    for process in processes:
-        process.terminate()
-    for process in processes:
-        process.wait(timeout=30)
-
-
-def test_uploads_and_searches_by_file_run_on_the_cluster(scheduler, tmp_path) -> None:
-    env = {"VHKS_EXECUTOR": "dask", "VHKS_DASK_SCHEDULER": scheduler}
+def test_uploads_and_searches_by_file_run_on_the_cluster(dask_cluster, tmp_path) -> None:
+    env = {"VHKS_EXECUTOR": "dask", "VHKS_DASK_SCHEDULER": dask_cluster.address}
     server = LiveServer(tmp_path / "data", env).start()
     shapes = sample_shapes()
     try:

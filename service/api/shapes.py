@@ -29,6 +29,7 @@ from service.queries import (
 )
 from service.schemas import (
     MAX_ID,
+    TEXT_PATTERN,
     ArchiveAccepted,
     ArchiveItem,
     ArchiveRejected,
@@ -84,7 +85,7 @@ def upload_shape(
     services: ServicesDep,
     file: Annotated[UploadFile, File(description="mesh file: off, obj, ply, stl or glb")],
     metadata: Annotated[str | None, Form(description="JSON object")] = None,
-    external_id: Annotated[str | None, Form(max_length=255)] = None,
+    external_id: Annotated[str | None, Form(max_length=255, pattern=TEXT_PATTERN)] = None,
     format: Annotated[str | None, Form(description="when the file name has no extension")] = None,
     wait: Annotated[bool, Query(description="block until the shape is indexed")] = False,
     _auth: None = WriteAccess,
@@ -236,7 +237,7 @@ def list_shapes(
     limit: Annotated[int, Query(ge=1, le=1000)] = 100,
     cursor: str | None = None,
     state: ShapeState | None = None,
-    external_id: Annotated[str | None, Query(max_length=255)] = None,
+    external_id: Annotated[str | None, Query(max_length=255, pattern=TEXT_PATTERN)] = None,
 ) -> ShapePage:
     """Shapes in upload order, a page at a time (pass ``next_cursor`` back as ``cursor``);
     ``external_id`` keeps the shape of that external id."""
@@ -267,7 +268,9 @@ def _find_shape(services: Services, name: str, shape_id: int) -> Shape:
 
 @router.get("/shapes/by-external-id/{external_id}", response_model=ShapeOut, responses=ERRORS)
 def get_shape_by_external_id(
-    name: str, external_id: Annotated[str, FastApiPath(max_length=255)], services: ServicesDep
+    name: str,
+    external_id: Annotated[str, FastApiPath(max_length=255, pattern=TEXT_PATTERN)],
+    services: ServicesDep,
 ) -> ShapeOut:
     """The shape a client keys by ``external_id`` (e.g. its SKU)."""
     with services.sessions() as session:
@@ -282,7 +285,7 @@ def get_shape_by_external_id(
 )
 def upsert_shape(
     name: str,
-    external_id: Annotated[str, FastApiPath(max_length=255)],
+    external_id: Annotated[str, FastApiPath(max_length=255, pattern=TEXT_PATTERN)],
     services: ServicesDep,
     file: Annotated[UploadFile, File(description="mesh file: off, obj, ply, stl or glb")],
     metadata: Annotated[

@@ -158,6 +158,13 @@ def _children(pid: int) -> list[int]:
     return found
 
 
+def _cmdline(pid: int) -> bytes:
+    try:
+        return (Path("/proc") / str(pid) / "cmdline").read_bytes()
+    except OSError:
+        return b""
+
+
 class DaskCluster:
     """A Dask scheduler and one-thread workers on 127.0.0.1, each its own process.
 
@@ -200,8 +207,9 @@ class DaskCluster:
         return self
 
     def worker_pids(self) -> list[int]:
-        """Pids of the worker processes (the nannies' children)."""
-        return [pid for nanny in self.nannies for pid in _children(nanny.pid)]
+        """Pids of the worker processes (the nannies' spawned children)."""
+        pids = [pid for nanny in self.nannies for pid in _children(nanny.pid)]
+        return [pid for pid in pids if b"spawn_main" in _cmdline(pid)]
 
     def kill_workers(self) -> list[int]:
         """kill -9 every worker process (their nannies start new ones); returns their pids."""

@@ -329,3 +329,28 @@ def test_a_cancelled_call_is_requeued_and_the_dispatcher_goes_on() -> None:
     queue._running[5] = _Running(SimpleNamespace(job_id=5, kind=JobKind.INGEST), cancelled, 1e18)
     queue._collect()
     assert requeued == [5] and queue._running == {}
+
+
+def test_a_live_replica_keeps_its_jobs_and_a_silent_one_loses_them(domain) -> None:
+    from datetime import timedelta
+
+    from service.db.models import Replica, utcnow
+    from service.db.session import transaction
+    from service.replicas import ReplicaIdentity
+
+    domain.lifecycle.create_collection("parts", SMALL)
+    domain.lifecycle.accept("parts", _upload(trimesh.creation.box((1.0, 2.0, 3.0))))
+    elsewhere = ReplicaIdentity(host="another-host", pid=1)
+    runner = Lifecycle(domain.sessions, domain.blobs, domain.indexes, Catalog(domain.sessions),
+                       elsewhere)  # fmt: skip
+    (claimed,) = runner.claim(1, [], TIMEOUTS)
+    with transaction(domain.sessions) as session:
+        session.add(Replica(id=elsewhere.id, host=elsewhere.host, pid=1, applied=0))
+    assert domain.lifecycle.requeue_orphans(lease_s=10) == 0  # seen just now
+    assert domain.lifecycle.record_failure(claimed.job_id, "timeout", "not mine") is None
+    with transaction(domain.sessions) as session:
+        session.get(Replica, elsewhere.id).seen_at = utcnow() - timedelta(seconds=11)
+    assert domain.lifecycle.requeue_orphans(lease_s=10) == 1
+    assert domain.get(Job, claimed.job_id).state == JobState.QUEUED
+    assert domain.get(Replica, elsewhere.id) is None
+    assert runner.record_failure(claimed.job_id, "timeout", "too late") is None  # not its claim

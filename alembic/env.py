@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from logging.config import fileConfig
 
+from sqlalchemy import text
+
 from alembic import context
 from service.db.models import Base
 from service.db.session import make_engine
@@ -14,6 +16,8 @@ if config.config_file_name is not None and config.attributes.get("configure_logg
     fileConfig(config.config_file_name, disable_existing_loggers=False)
 
 target_metadata = Base.metadata
+MIGRATE_LOCK = 0x76686B6D
+"""The PostgreSQL advisory lock that migrations hold ("vhkm")."""
 
 
 def _url() -> str:
@@ -37,6 +41,10 @@ def run_migrations_online() -> None:
             connection=connection, target_metadata=target_metadata, render_as_batch=True
         )
         with context.begin_transaction():
+            if connection.dialect.name == "postgresql":  # replicas starting together: one at a time
+                connection.execute(
+                    text("SELECT pg_advisory_xact_lock(:key)"), {"key": MIGRATE_LOCK}
+                )
             context.run_migrations()
     engine.dispose()
 

@@ -231,3 +231,15 @@ def test_a_dask_worker_killed_9_mid_job_is_retried_and_the_job_succeeds(
     finally:
         server.stop()
         _until(lambda: len(dask_cluster.worker_pids()) == dask_cluster.workers, 60)
+
+
+def test_replicas_migrating_an_empty_database_at_once_all_succeed(postgres) -> None:
+    import subprocess
+    import sys
+
+    url = postgres("together")
+    code = f"from service.db.migrate import upgrade; upgrade({url!r})"
+    starts = [subprocess.Popen([sys.executable, "-c", code], stderr=subprocess.PIPE)
+              for _ in range(4)]  # fmt: skip
+    errors = [start.communicate(timeout=120)[1] for start in starts]
+    assert [start.returncode for start in starts] == [0] * 4, errors[-1].decode()[-2000:]

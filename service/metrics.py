@@ -35,6 +35,14 @@ class Metrics:
             registry=self.registry,
         )
         self.jobs = Gauge("vhks_jobs", "jobs by state", ["state"], registry=self.registry)
+        self.change_lag = Gauge(
+            "vhks_change_lag",
+            "changes committed by any replica that this replica's indexes do not include yet",
+            registry=self.registry,
+        )
+        self.replicas = Gauge(
+            "vhks_replicas", "replicas with a row in the database", registry=self.registry
+        )
         self.indexed = Gauge(
             "vhks_indexed_shapes",
             "bags in the search index",

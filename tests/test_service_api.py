@@ -75,6 +75,7 @@ def test_health_ready_metrics_and_openapi(client) -> None:
     metrics = client.get("/metrics")
     assert metrics.status_code == 200
     assert "vhks_http_requests_total" in metrics.text and "vhks_jobs" in metrics.text
+    assert "vhks_change_lag 0.0" in metrics.text and "vhks_replicas 1.0" in metrics.text
     spec = client.get("/openapi.json").json()
     assert "/v1/collections/{name}/search" in spec["paths"]
     assert client.get("/docs").status_code == 200

@@ -7,7 +7,7 @@ from fastapi.responses import JSONResponse
 from sqlalchemy import func, select
 
 from service.context import ServicesDep
-from service.db.models import Collection, Job
+from service.db.models import Change, Collection, Job, Replica
 from service.db.session import database_writable
 from service.states import JobState
 
@@ -38,11 +38,15 @@ def readyz(services: ServicesDep) -> JSONResponse:
 
 @router.get("/metrics", response_class=Response)
 def metrics(services: ServicesDep) -> Response:
-    """Prometheus text exposition: requests, latencies, jobs, index sizes."""
+    """Prometheus text exposition: requests, latencies, jobs, index sizes, replica lag."""
     metrics = services.metrics
     with services.sessions() as session:
         jobs = dict(session.execute(select(Job.state, func.count()).group_by(Job.state)).all())
         names = dict(session.execute(select(Collection.id, Collection.name)).all())
+        newest = session.scalar(select(func.coalesce(func.max(Change.id), 0)))
+        replicas = session.scalar(select(func.count()).select_from(Replica))
+    metrics.change_lag.set(max(newest - services.follower.applied, 0))
+    metrics.replicas.set(replicas)
     for state in JobState:
         metrics.jobs.labels(state=state).set(jobs.get(state, 0))
     metrics.indexed.clear()  # collections deleted since the last scrape drop out

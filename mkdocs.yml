@@ -73,6 +73,7 @@ nav:
       - Settings: service/settings.md
       - Limits and failures: service/limits.md
       - Operating it: service/operating.md
+      - Running on a cluster: service/cluster.md
   - Search page: search-page.md
   - Data: data.md
   - Benchmarks:

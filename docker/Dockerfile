@@ -1,4 +1,5 @@
 # The vhks service, as `make serve` runs it: migrate, then `vhks serve`.
+# The same image runs Dask workers (`dask worker ...`) in docker/compose.cluster.yaml.
 #   docker build -f docker/Dockerfile -t vhks .
 #   docker run -p 8000:8000 -v vhks-var:/app/var vhks
 FROM python:3.11-slim
@@ -13,7 +14,7 @@ COPY pyproject.toml README.md alembic.ini ./
 COPY vhks ./vhks
 COPY service ./service
 COPY alembic ./alembic
-RUN pip install -e '.[service]'
+RUN pip install -e '.[service,cluster,postgres]'
 
 VOLUME ["/app/var"]
 EXPOSE 8000

@@ -1,4 +1,4 @@
-"""Content-addressed storage of uploaded mesh files under ``<data_dir>/blobs``."""
+"""Content-addressed storage of uploaded mesh files, in a folder that replicas may share."""
 
 from __future__ import annotations
 
@@ -7,6 +7,7 @@ import hashlib
 import logging
 import os
 import tempfile
+import time
 from pathlib import Path
 
 from service.errors import ServiceError
@@ -14,7 +15,9 @@ from service.errors import ServiceError
 logger = logging.getLogger(__name__)
 
 TEMPORARY_PREFIX = ".partial-"
-"""Name prefix of a file being written; a crash can leave one, removed at the next start."""
+"""Name prefix of a file being written; a crash can leave one, removed at a later start."""
+STALE_PARTIAL_S = 600.0
+"""A partial file this old is left over (no upload writes for that long)."""
 FULL_DISK = (errno.ENOSPC, errno.EDQUOT)
 
 
@@ -46,8 +49,15 @@ class BlobStore:
         self._remove_partial_files()
 
     def _remove_partial_files(self) -> None:
+        # replicas share the folder: a fresh partial file may be another one's write
+        stale = time.time() - STALE_PARTIAL_S
         for partial in self.root.glob(f"*/{TEMPORARY_PREFIX}*"):
-            partial.unlink(missing_ok=True)
+            try:
+                if partial.stat().st_mtime > stale:
+                    continue
+                partial.unlink()
+            except FileNotFoundError:
+                continue
             logger.warning("removed %s, left by an interrupted write", partial.name)
 
     def path(self, digest: str) -> Path:

@@ -194,6 +194,7 @@ class ChangeFollower:
         self._last_prune = time.monotonic()
         self._last_orphans = 0.0
         self._stop = threading.Event()
+        self._applied = threading.Condition()
         self._thread: threading.Thread | None = None
 
     # -- life cycle -------------------------------------------------------------
@@ -221,6 +222,22 @@ class ChangeFollower:
                 session.execute(delete(Replica).where(Replica.id == self.me.id))
         except Exception:  # the database is down: the row expires with its lease
             logger.exception("could not remove replica %s", self.me.id)
+
+    def wait_applied(self, timeout: float) -> bool:
+        """Block until this replica's indexes include every change committed so far.
+
+        Returns False when ``timeout`` seconds passed first.
+        """
+        with self._sessions() as session:
+            newest = session.scalar(select(func.coalesce(func.max(Change.id), 0)))
+        deadline = time.monotonic() + timeout
+        with self._applied:
+            while self.applied < newest:
+                left = deadline - time.monotonic()
+                if left <= 0:
+                    return False
+                self._applied.wait(left)
+        return True
 
     @property
     def caught_up(self) -> bool:
@@ -254,7 +271,9 @@ class ChangeFollower:
                 else:
                     self._apply(session, rows)
             if rows:
-                self.applied = rows[-1].id
+                with self._applied:
+                    self.applied = rows[-1].id
+                    self._applied.notify_all()
                 applied += len(rows)
             if len(rows) < BATCH:
                 break

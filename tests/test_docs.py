@@ -30,3 +30,21 @@ def test_the_settings_page_lists_every_setting() -> None:
     page = (DOCS / "service" / "settings.md").read_text(encoding="utf-8")
     listed = set(re.findall(r"^\| `VHKS_([A-Z0-9_]+)` \|", page, flags=re.MULTILINE))
     assert listed == {name.upper() for name in Settings.model_fields}
+
+
+def test_the_compose_files_set_only_real_settings_and_the_cluster_has_its_parts() -> None:
+    import yaml
+
+    from service.settings import Settings
+
+    known = {f"VHKS_{name.upper()}" for name in Settings.model_fields}
+    docker = Path(__file__).resolve().parents[1] / "docker"
+    for compose in docker.glob("compose*.yaml"):
+        text = compose.read_text(encoding="utf-8")
+        assert set(re.findall(r"\b(VHKS_[A-Z0-9_]+):", text)) <= known, compose.name
+    services = yaml.safe_load((docker / "compose.cluster.yaml").read_text())["services"]
+    assert {"postgres", "dask-scheduler", "dask-worker", "proxy"} <= set(services)
+    replicas = [name for name in services if name.startswith("api-")]
+    assert len(replicas) == 2
+    proxy = (docker / "nginx.cluster.conf").read_text(encoding="utf-8")
+    assert all(f"server {name}:8000" in proxy for name in replicas)

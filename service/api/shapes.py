@@ -107,7 +107,9 @@ def upload_shape(
         # a bounded number of request threads may block; beyond, answer 202 at once
         if services.waiting.acquire(blocking=False):
             try:
-                services.queue.wait(accepted.job.id, _wait_limit(services))
+                if services.queue.wait(accepted.job.id, _wait_limit(services)):
+                    # another replica may have run it: search here once its change is applied
+                    services.follower.wait_applied(timeout=5.0)
             finally:
                 services.waiting.release()
             accepted = _refresh(services, accepted.shape.id) or accepted

@@ -34,6 +34,8 @@ from service.testing import DaskCluster, LiveServer
 from vhks.client import Client
 from vhks.evaluation.report import Report, add_report_option, script_argv
 
+BIG = 1000
+"""Id of the synthetic collection (the migrations create ``default`` with id 1)."""
 SEARCHES = 400
 CHANGES = 60
 
@@ -53,16 +55,19 @@ def postgres_server(folder: Path):
     return server, database
 
 
-def ingest(env: dict, folder: Path, meshes: list[Path]) -> tuple[float, int]:
-    """Seconds from the first upload to the last job done, and shapes indexed."""
+def ingest(env: dict, folder: Path, meshes: list[Path]) -> tuple[float, int, float]:
+    """Seconds from the first upload to the last job done, shapes indexed, and the jobs'
+    summed seconds (claim to outcome)."""
     server = LiveServer(folder, env).start()
     try:
         with Client(server.url, timeout=600) as client:
             client.create_collection("tosca")
             started = time.perf_counter()
             jobs = [client.upload("tosca", path)["job"]["id"] for path in meshes]
-            states = [client.wait_job(job_id, timeout=3600)["state"] for job_id in jobs]
-            return time.perf_counter() - started, states.count("succeeded")
+            done = [client.wait_job(job_id, timeout=3600) for job_id in jobs]
+            seconds = time.perf_counter() - started
+            indexed = [job["state"] for job in done].count("succeeded")
+            return seconds, indexed, sum(job["seconds"] or 0.0 for job in done)
     finally:
         server.stop()
 
@@ -131,7 +136,7 @@ def rebuild_seconds(url: str, shapes: int) -> float:
     engine = make_engine(url)
     rng = np.random.default_rng(0)
     with engine.begin() as connection:
-        connection.execute(insert(Collection), [{"id": 1, "name": "big", "config": {}}])
+        connection.execute(insert(Collection), [{"id": BIG, "name": "big", "config": {}}])
     batch = 20_000
     for first in range(0, shapes, batch):
         ids = range(first + 1, min(first + batch, shapes) + 1)
@@ -139,12 +144,12 @@ def rebuild_seconds(url: str, shapes: int) -> float:
         bags /= bags.sum(axis=1, keepdims=True)
         with engine.begin() as connection:
             connection.execute(insert(Shape), [
-                {"id": i, "collection_id": 1, "sha256": f"{i:064x}", "name": f"s{i}.ply",
+                {"id": i, "collection_id": BIG, "sha256": f"{i:064x}", "name": f"s{i}.ply",
                  "format": "ply", "size_bytes": 1, "metadata_": {"n": i}, "state": "indexed"}
                 for i in ids
             ])  # fmt: skip
             connection.execute(insert(Feature), [
-                {"shape_id": i, "collection_id": 1, "bag": bag.tobytes(), "dim": 64,
+                {"shape_id": i, "collection_id": BIG, "bag": bag.tobytes(), "dim": 64,
                  "sample_descriptors": b"", "sample_weights": b"", "sample_size": 0,
                  "descriptor_dim": 6}
                 for i, bag in zip(ids, bags, strict=True)
@@ -164,9 +169,11 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--data", default=os.environ.get("VHKS_DATA", "../shared/data/meshes"))
     parser.add_argument("--rebuild", default="100000,1000000", help="stored shapes to rebuild")
+    parser.add_argument("--limit", type=int, default=0, help="use the first N meshes (0: all)")
     add_report_option(parser, "cluster")
     args = parser.parse_args(argv)
     meshes = sorted(Path(args.data, "tosca_5k").glob("*/*.ply"))
+    meshes = meshes[: args.limit or None]
     if not meshes:
         print(f"no TOSCA-5k meshes under {args.data}; nothing measured", file=sys.stderr)
         return 0
@@ -190,12 +197,13 @@ def main(argv: list[str] | None = None) -> int:
                 cluster = DaskCluster(workers=backend, memory_limit="4GiB").start()
                 env |= {"VHKS_EXECUTOR": "dask", "VHKS_DASK_SCHEDULER": cluster.address}
             try:
-                seconds, indexed = ingest(env, root / label.replace(" ", "_"), meshes)
+                seconds, indexed, in_jobs = ingest(env, root / label.replace(" ", "_"), meshes)
             finally:
                 if cluster is not None:
                     cluster.stop()
-            rows.append((label, seconds, indexed))
-            print(f"{label}: {seconds:.1f} s, {indexed} indexed", file=sys.stderr)
+            rows.append((label, seconds, indexed, in_jobs))
+            print(f"{label}: {seconds:.1f} s, {indexed} indexed, jobs {in_jobs:.1f} s",
+                  file=sys.stderr)  # fmt: skip
 
         shared = {
             "VHKS_DATABASE_URL": database(),
@@ -215,6 +223,8 @@ def main(argv: list[str] | None = None) -> int:
                 one = search_load([a.url], ids)
                 two = search_load([a.url, b.url], ids)
                 delays = staleness(on_a, on_b, ids)
+            print(f"search one {one}, two {two}; staleness max {max(delays):.3f} s",
+                  file=sys.stderr)  # fmt: skip
         finally:
             a.stop()
             b.stop()
@@ -231,12 +241,15 @@ def main(argv: list[str] | None = None) -> int:
         "settings), wall time from the first upload to the last job done; the ratio is "
         "against the local pool on the same database.",
         "",
-        "| store, executor | seconds | shapes/min | indexed | ratio |",
-        "|---|---|---|---|---|",
+        "| store, executor | seconds | shapes/min | indexed | ratio | job seconds, summed |",
+        "|---|---|---|---|---|---|",
     ]
-    for label, seconds, indexed in rows:
+    for label, seconds, indexed, in_jobs in rows:
         rate = 60 * indexed / seconds
-        lines.append(f"| {label} | {seconds:.1f} | {rate:.0f} | {indexed} | {seconds / base:.2f} |")
+        lines.append(
+            f"| {label} | {seconds:.1f} | {rate:.0f} | {indexed} | {seconds / base:.2f} "
+            f"| {in_jobs:.0f} |"
+        )
     dask_two, dask_one = rows[2][1], rows[3][1]
     lines += [
         "",

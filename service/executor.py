@@ -101,7 +101,9 @@ def _kill_workers(pool: ProcessPoolExecutor) -> None:
 
 
 def _one_thread_plugin():
-    """A Dask worker plugin: one BLAS/OpenMP thread per task thread (see vhks.threads)."""
+    """A Dask worker plugin: one BLAS/OpenMP thread per task thread (see vhks.threads), and
+    the job code imported and its native libraries run once, as a local worker does at
+    start, so that the first job a worker takes is not slowed by it."""
     from distributed import WorkerPlugin
 
     class OneThread(WorkerPlugin):
@@ -111,8 +113,14 @@ def _one_thread_plugin():
             from vhks.threads import limit_threads
 
             limit_threads(1)
+            warm_up()
 
     return OneThread()
+
+
+def warm_up() -> None:
+    """Import the job code and run the solver's native code once (see ``service.worker``)."""
+    worker._warm_up_native_libraries()
 
 
 class DaskExecutor:

@@ -1,12 +1,14 @@
 """The cluster parts measured on one machine: Dask's overhead per job, scaling, replicas.
 
 Run ``python benchmarks/bench_cluster.py [--data DIR] [--rebuild 100000,1000000]
-[--report FILE]``.
+[--limit N] [--report FILE]``.
 
 - **Ingestion**: the TOSCA-5k meshes uploaded through the API into a fresh server
   on PostgreSQL (the pgserver wheel), jobs on the local process pool with 2 workers,
   then on a Dask cluster of 2 and of 1 one-thread workers (same machine); SQLite with
   the local pool for reference. Wall time from the first upload to the last job done.
+- **Executors alone**: the same ingest tasks submitted at once to a local pool of 2 and
+  to a Dask cluster of 2, without the API: Dask's overhead per job.
 - **Search**: searches by shape id from 4 client threads, against one replica and
   spread over two (same database), p50 / p99 latency and throughput.
 - **Staleness**: a metadata change committed on replica A (its reply received) until a
@@ -30,7 +32,7 @@ from pathlib import Path
 
 import numpy as np
 
-from service.testing import DaskCluster, LiveServer
+from service.testing import DaskCluster, LiveServer, PostgresServer
 from vhks.client import Client
 from vhks.evaluation.report import Report, add_report_option, script_argv
 
@@ -38,21 +40,6 @@ BIG = 1000
 """Id of the synthetic collection (the migrations create ``default`` with id 1)."""
 SEARCHES = 400
 CHANGES = 60
-
-
-def postgres_server(folder: Path):
-    """A PostgreSQL server (pgserver) and a function giving the URL of a new database."""
-    import pgserver
-
-    server = pgserver.get_server(folder, cleanup_mode="stop")
-    count = iter(range(1000))
-
-    def database() -> str:
-        name = f"bench_{next(count)}"
-        server.psql(f"CREATE DATABASE {name};")
-        return server.get_uri(name).replace("postgresql://", "postgresql+psycopg://", 1)
-
-    return server, database
 
 
 def ingest(env: dict, folder: Path, meshes: list[Path]) -> tuple[float, int, float]:
@@ -70,6 +57,32 @@ def ingest(env: dict, folder: Path, meshes: list[Path]) -> tuple[float, int, flo
             return seconds, indexed, sum(job["seconds"] or 0.0 for job in done)
     finally:
         server.stop()
+
+
+def ingest_tasks(meshes: list[Path]) -> list:
+    """The ingest task of each mesh, as the dispatcher builds it (default collection)."""
+    from service.config import CollectionConfig
+    from service.tasks import IngestTask
+    from service.vocabularies import default_vocabulary_bytes
+
+    config = CollectionConfig().model_dump()
+    words = default_vocabulary_bytes()
+    return [
+        IngestTask(path.read_bytes(), path.suffix[1:], config, words, config["sample_size"], 300)
+        for path in meshes
+    ]
+
+
+def executor_seconds(executor, tasks: list) -> float:
+    """Seconds to run every task on an executor, all submitted at once (after a warm-up)."""
+    from service import worker
+
+    for future in [executor.submit(worker.run, task) for task in tasks[:2]]:
+        future.result()
+    started = time.perf_counter()
+    for future in [executor.submit(worker.run, task) for task in tasks]:
+        future.result()
+    return time.perf_counter() - started
 
 
 def search_load(urls: list[str], shape_ids: list[int], threads: int = 4) -> dict:
@@ -107,7 +120,9 @@ def search_load(urls: list[str], shape_ids: list[int], threads: int = 4) -> dict
 def staleness(a: Client, b: Client, shape_ids: list[int]) -> list[float]:
     """Seconds from a metadata change committed on A until B's search shows it."""
     delays = []
+    rng = np.random.default_rng(0)
     for i in range(CHANGES):
+        time.sleep(rng.uniform(0, 0.25))  # changes at any phase of B's polls
         shape_id = shape_ids[i % len(shape_ids)]
         tag = f"t{i}"
         a.patch_shape("tosca", shape_id, metadata={"tag": tag})
@@ -180,7 +195,8 @@ def main(argv: list[str] | None = None) -> int:
     report = Report("The cluster parts on one machine", args.report, script_argv(argv))
     with tempfile.TemporaryDirectory() as folder:
         root = Path(folder)
-        pg, database = postgres_server(root / "postgres")
+        pg = PostgresServer(root / "postgres").start()
+        database = pg.database
         rows = []
         runs = [
             ("SQLite, local pool of 2", {"VHKS_WORKERS": "2"}, None),
@@ -204,6 +220,19 @@ def main(argv: list[str] | None = None) -> int:
             rows.append((label, seconds, indexed, in_jobs))
             print(f"{label}: {seconds:.1f} s, {indexed} indexed, jobs {in_jobs:.1f} s",
                   file=sys.stderr)  # fmt: skip
+
+        from service.executor import DaskExecutor, ProcessExecutor
+
+        tasks = ingest_tasks(meshes)
+        pool = ProcessExecutor(2, 4096)
+        on_pool = executor_seconds(pool, tasks)
+        pool.shutdown()
+        cluster = DaskCluster(workers=2, memory_limit="4GiB").start()
+        dask = DaskExecutor(cluster.address)
+        on_dask = executor_seconds(dask, tasks)
+        dask.shutdown()
+        cluster.stop()
+        print(f"executors alone: pool {on_pool:.1f} s, Dask {on_dask:.1f} s", file=sys.stderr)
 
         shared = {
             "VHKS_DATABASE_URL": database(),
@@ -233,7 +262,7 @@ def main(argv: list[str] | None = None) -> int:
         for count in [int(n) for n in args.rebuild.split(",") if n]:
             rebuilds.append((count, rebuild_seconds(database(), count)))
             print(f"rebuild of {count}: {rebuilds[-1][1]:.1f} s", file=sys.stderr)
-        pg.cleanup()
+        pg.stop()
 
     base = rows[1][1]
     lines = [
@@ -253,9 +282,15 @@ def main(argv: list[str] | None = None) -> int:
     dask_two, dask_one = rows[2][1], rows[3][1]
     lines += [
         "",
-        f"Dask overhead per job against the local pool: {100 * (dask_two / base - 1):+.1f} % "
+        f"Through the API, Dask against the local pool: {100 * (dask_two / base - 1):+.1f} % "
         f"of the wall time; 1 → 2 Dask workers: {dask_one / dask_two:.2f}× faster "
-        f"(this machine has {os.cpu_count()} cores, the API and the database share them).",
+        f"(this machine has {os.cpu_count()} cores; the API, the database, the scheduler and "
+        "the nannies share them, and with Dask the upload checks run on the same two workers "
+        "while the local pool has a query process of its own).",
+        "",
+        f"The executors alone (the same {len(meshes)} ingest tasks submitted at once, no API): "
+        f"local pool of 2 {on_pool:.1f} s, Dask cluster of 2 {on_dask:.1f} s: "
+        f"**{100 * (on_dask / on_pool - 1):+.1f} %** per job for Dask.",
         "",
         f"Searches by shape id (k = 10), {SEARCHES} from 4 client threads, PostgreSQL store:",
         "",

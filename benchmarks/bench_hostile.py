@@ -34,7 +34,7 @@ import httpx
 import numpy as np
 import trimesh
 
-from service.testing import LiveServer
+from service.testing import LiveServer, PostgresServer
 from vhks.evaluation.report import Report, add_report_option, script_argv
 
 BASE = "/v1/collections/hostile"
@@ -235,10 +235,13 @@ def _peak_rss_mib(pid: int) -> int:
     return -1
 
 
-def replay(requests: list[Request]) -> dict:
-    """Run the corpus against a fresh server; figures of what came back."""
+def replay(requests: list[Request], postgres: bool = False) -> dict:
+    """Run the corpus against a fresh server (SQLite, or PostgreSQL); figures of what came
+    back."""
     with tempfile.TemporaryDirectory() as folder:
-        server = LiveServer(Path(folder)).start()
+        database = PostgresServer(Path(folder) / "postgres").start() if postgres else None
+        env = {"VHKS_DATABASE_URL": database.database()} if database else {}
+        server = LiveServer(Path(folder) / "data", env).start()
         statuses: Counter[int] = Counter()
         server_errors, slow, errors = [], [], []
         try:
@@ -266,6 +269,8 @@ def replay(requests: list[Request]) -> dict:
             peak = _peak_rss_mib(server.process.pid)
         finally:
             server.stop()
+            if database is not None:
+                database.stop()
     return {
         "requests": len(requests),
         "statuses": dict(sorted(statuses.items())),
@@ -313,14 +318,17 @@ def _stored_shapes_serve(client: httpx.Client) -> str:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seed", type=int, default=0, help="seed of the damaged files")
+    parser.add_argument(
+        "--postgres", action="store_true", help="store in PostgreSQL (pgserver) instead of SQLite"
+    )
     add_report_option(parser, "hostile")
     args = parser.parse_args(argv)
     report = Report("Hostile corpus", args.report, script_argv(argv))
     requests = corpus(args.seed)
-    figures = replay(requests)
+    figures = replay(requests, args.postgres)
     lines = [
         f"{figures['requests']} requests in {figures['seconds']:.0f} s against one server "
-        "(two workers, default settings).",
+        f"(two workers, default settings, {'PostgreSQL' if args.postgres else 'SQLite'}).",
         "",
         "| status | replies |",
         "|---|---|",

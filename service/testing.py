@@ -230,3 +230,38 @@ class DaskCluster:
                 process.wait(timeout=30)
             except subprocess.TimeoutExpired:
                 os.killpg(process.pid, signal.SIGKILL)
+
+
+class PostgresServer:
+    """A PostgreSQL server from the ``pgserver`` wheel (the ``test`` extra), on a Unix socket.
+
+    Parameters
+    ----------
+    folder : Path
+        Its data folder.
+    """
+
+    def __init__(self, folder: Path) -> None:
+        self.folder = Path(folder)
+        self._server = None
+        self._made = 0
+
+    def start(self) -> PostgresServer:
+        """Initialize the folder when empty and start the server."""
+        import pgserver
+
+        self._server = pgserver.get_server(self.folder, cleanup_mode="stop")
+        return self
+
+    def database(self, name: str = "vhks") -> str:
+        """Create a new, empty database; returns its SQLAlchemy URL (psycopg)."""
+        self._made += 1
+        name = f"{name}_{self._made}"
+        self._server.psql(f"CREATE DATABASE {name};")
+        return self._server.get_uri(name).replace("postgresql://", "postgresql+psycopg://", 1)
+
+    def stop(self) -> None:
+        """Stop the server."""
+        if self._server is not None:
+            self._server.cleanup()
+            self._server = None

@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import itertools
-
 import numpy as np
 import pytest
 import trimesh
@@ -50,20 +48,15 @@ def rotate_90(mesh: trimesh.Trimesh, axes: tuple[int, int]) -> trimesh.Trimesh:
 def postgres(tmp_path_factory):
     """A real PostgreSQL server (the pgserver wheel) on a Unix socket; ``postgres(name)`` gives
     the SQLAlchemy URL of a new, empty database."""
-    pgserver = pytest.importorskip(
+    pytest.importorskip(
         "pgserver", reason="pgserver (a PostgreSQL server wheel) is missing: make install"
     )
     pytest.importorskip("psycopg", reason="psycopg is missing: make install (postgres extra)")
-    server = pgserver.get_server(tmp_path_factory.mktemp("postgres"), cleanup_mode="stop")
-    made = itertools.count()
+    from service.testing import PostgresServer
 
-    def database(name: str = "vhks") -> str:
-        name = f"{name}_{next(made)}"
-        server.psql(f"CREATE DATABASE {name};")
-        return server.get_uri(name).replace("postgresql://", "postgresql+psycopg://", 1)
-
-    yield database
-    server.cleanup()
+    server = PostgresServer(tmp_path_factory.mktemp("postgres")).start()
+    yield server.database
+    server.stop()
 
 
 @pytest.fixture(scope="session")

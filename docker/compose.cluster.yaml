@@ -47,7 +47,9 @@ services:
 
   dask-worker:
     <<: *vhks
-    environment: {}
+    environment:
+      # the statistical profiler samples every task thread each 10 ms: off for CPU-bound jobs
+      DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED: "False"
     volumes: []
     depends_on: [dask-scheduler]
     # one thread per worker process; the tasks carry their meshes, so no volume is needed

@@ -7,8 +7,10 @@ The job queue (:mod:`service.jobs`) only needs :class:`Executor`:
 
 from __future__ import annotations
 
+import ctypes
 import logging
 import multiprocessing
+import os
 import threading
 from collections.abc import Callable
 from concurrent.futures import Future, ProcessPoolExecutor
@@ -113,9 +115,33 @@ def _one_thread_plugin():
             from vhks.threads import limit_threads
 
             limit_threads(1)
+            restore_malloc_thresholds()
             warm_up()
 
     return OneThread()
+
+
+DASK_TRIM_THRESHOLD = "65536"
+"""The ``MALLOC_TRIM_THRESHOLD_`` a Dask nanny gives its worker unless told otherwise."""
+M_TRIM_THRESHOLD, M_MMAP_THRESHOLD = -1, -3
+
+
+def restore_malloc_thresholds() -> None:
+    """Give glibc's allocator large thresholds again in a Dask worker.
+
+    A nanny starts its worker with ``MALLOC_TRIM_THRESHOLD_=65536``, which also fixes
+    the mmap threshold: every array over 128 KiB is then mapped and unmapped anew,
+    and a describe job runs markedly slower (the cluster report has the figures).
+    A value the operator chose is kept.
+    """
+    if os.environ.get("MALLOC_TRIM_THRESHOLD_") != DASK_TRIM_THRESHOLD:
+        return
+    try:
+        libc = ctypes.CDLL("libc.so.6")
+    except OSError:  # not glibc
+        return
+    libc.mallopt(M_MMAP_THRESHOLD, 32 * 2**20)
+    libc.mallopt(M_TRIM_THRESHOLD, 64 * 2**20)
 
 
 def warm_up() -> None:

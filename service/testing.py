@@ -190,7 +190,8 @@ class DaskCluster:
     def _dask(self, *args: str) -> subprocess.Popen:
         command = [str(Path(sys.executable).parent / "dask"), *args, "--no-dashboard"]
         quiet = {"stdout": subprocess.DEVNULL, "stderr": subprocess.DEVNULL}
-        return subprocess.Popen(command, start_new_session=True, **quiet)
+        env = os.environ | {"DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED": "False"}  # as documented
+        return subprocess.Popen(command, start_new_session=True, env=env, **quiet)
 
     def start(self) -> DaskCluster:
         """Start the scheduler and the workers; wait until every worker has joined."""

@@ -1,4 +1,4 @@
-"""Shapes the package builds itself: articulated box figures and bumpy blobs.
+"""Shapes the package builds itself: articulated box figures, bumpy blobs, a bump and its dent.
 
 They train the vocabulary that ships with the package (the third-party meshes of
 the benchmarks may not be redistributed), and they serve as test solids.
@@ -7,7 +7,9 @@ A figure is a union of axis-aligned boxes that meet face to face: a torso, a
 head, four limbs and an optional tail, with random proportions. Where two boxes
 touch, their coincident faces are crossed twice at the same depth by every ray,
 which leaves the parity of [`vhks.voxelize`][vhks.voxelize] unchanged — the union is exact
-with no Boolean operation. A blob is a ball with smooth random radial bumps.
+with no Boolean operation. A blob is a ball with smooth random radial bumps. A
+bump and its dent (the paper's Section 6.1) are two surfaces isometric to each
+other that bound different volumes.
 """
 
 from __future__ import annotations
@@ -78,6 +80,37 @@ def blob(rng: np.random.Generator, subdivisions: int = 4) -> trimesh.Trimesh:
     cosines = ball.vertices @ directions.T
     radius = 1 + (amplitude * np.exp(sharpness * (cosines - 1))).sum(axis=1)
     return trimesh.Trimesh(ball.vertices * radius[:, None], ball.faces, process=False)
+
+
+def bump_and_dent(
+    cap_height: float = 0.35, rings: int = 48, sectors: int = 64
+) -> tuple[trimesh.Trimesh, trimesh.Trimesh]:
+    """A unit ball, and the same surface with a cap reflected through its base plane.
+
+    The cap's boundary is a ring of the latitude-longitude mesh, so no triangle
+    crosses the plane: every edge keeps its length and the two surfaces are
+    exactly isometric, while the dent removes twice the cap's volume.
+
+    Parameters
+    ----------
+    cap_height : float
+        Height of the reflected cap (the plane is the ring nearest ``z = 1 - cap_height``).
+    rings, sectors : int
+        Latitude and longitude counts of the mesh.
+
+    Returns
+    -------
+    bump, dent : trimesh.Trimesh
+        Closed surfaces with the same faces and edge lengths.
+    """
+    bump = trimesh.creation.uv_sphere(radius=1.0, count=[rings, sectors])
+    heights = np.unique(np.round(bump.vertices[:, 2], 12))
+    plane = heights[np.argmin(np.abs(heights - (1 - cap_height)))]
+    vertices = np.array(bump.vertices)
+    cap = vertices[:, 2] > plane + 1e-9
+    vertices[cap, 2] = 2 * plane - vertices[cap, 2]
+    dent = trimesh.Trimesh(vertices, np.array(bump.faces), process=False)
+    return bump, dent
 
 
 def training_shapes(count: int = 24, seed: int = 0) -> list[trimesh.Trimesh]:

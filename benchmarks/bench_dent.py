@@ -58,7 +58,7 @@ def main(argv: list[str] | None = None) -> int:
         gap, noise = float(distances[0]), distances[1:]
         ratio = gap / noise.max() if noise.max() > 0 else float("inf")
         rows.append(
-            f"| {label} | {gap:.4f} | {noise.mean():.4f} | {noise.max():.4f} | {ratio:.1f} |"
+            f"| {label} | {gap:.3g} | {noise.mean():.3g} | {noise.max():.3g} | {ratio:.3g} |"
         )
     report.add(
         "\n".join(

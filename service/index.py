@@ -251,6 +251,20 @@ class IndexRegistry:
         self._indexes: dict[int, BagIndex] = {}
         self._lock = threading.Lock()
         self.loaded = False
+        self._applied_here: set[int] = set()
+
+    def applied_here(self, change_id: int) -> None:
+        """Note that a logged change was applied to these indexes by the replica that made it."""
+        with self._lock:
+            self._applied_here.add(change_id)
+
+    def take_applied_here(self, change_id: int) -> bool:
+        """Whether a logged change was applied here already (forgotten once asked)."""
+        with self._lock:
+            if change_id in self._applied_here:
+                self._applied_here.discard(change_id)
+                return True
+            return False
 
     def load(self, session: Session, batch: int = 10_000) -> int:
         """Rebuild every index from the database; returns the number of bags."""

@@ -199,6 +199,10 @@ class Lifecycle:
         with self._uploads, self._indexes.changes:
             with transaction(self._sessions) as session:
                 collection = find_collection(session, name)
+                # jobs before their collection, as the outcomes lock them (no deadlock)
+                session.execute(
+                    select(Job.id).where(Job.collection_id == collection.id).with_for_update()
+                ).all()
                 digests = set(
                     session.scalars(
                         select(Shape.sha256).where(Shape.collection_id == collection.id)
@@ -208,9 +212,10 @@ class Lifecycle:
                 session.delete(collection)
                 session.flush()
                 shared = set(session.scalars(select(Shape.sha256).where(Shape.sha256.in_(digests))))
-                record_change(session, self.me.id, collection_id)
+                change = record_change(session, self.me.id, collection_id)
             self._catalog.invalidate()
             self._indexes.drop(collection_id)
+            self._indexes.applied_here(change)
             for digest in digests - shared:
                 self._blobs.delete(digest)
 
@@ -280,8 +285,9 @@ class Lifecycle:
                         _check_external_id(session, shape.collection, external_id)
                     shape.external_id = external_id
                 card = ShapeCard(shape.name, shape.external_id, shape.metadata_ or {})
-                record_change(session, self.me.id, shape.collection_id, shape.id)
+                change = record_change(session, self.me.id, shape.collection_id, shape.id)
             self._indexes.set_card(shape.collection_id, shape.id, card)
+            self._indexes.applied_here(change)
         return shape
 
     def upsert(self, collection_name: str, external_id: str, upload: Upload) -> Accepted:
@@ -351,12 +357,14 @@ class Lifecycle:
                     )
                     .values(state=JobState.FAILED, finished_at=utcnow(), error=DELETED)
                 )
+                _lock_collection(session, collection.id, exclusive=False)  # not mid re-index
                 digest, collection_id = shape.sha256, shape.collection_id
                 session.delete(shape)
                 session.flush()
                 shared = session.scalars(select(Shape.id).where(Shape.sha256 == digest)).first()
-                record_change(session, self.me.id, collection_id, shape_id)
+                change = record_change(session, self.me.id, collection_id, shape_id)
             self._indexes.remove(collection_id, [shape_id])
+            self._indexes.applied_here(change)
             if shared is None:
                 self._blobs.delete(digest)
 
@@ -413,7 +421,11 @@ class Lifecycle:
         with self._indexes.changes:
             with transaction(self._sessions) as session:
                 job = self._claimed(session, job_id)
-                collection = session.get(Collection, job.collection_id) if job else None
+                if job is None:
+                    return None
+                # ingests and deletes of any replica wait until the new words are in
+                _lock_collection(session, job.collection_id, exclusive=True)
+                collection = session.get(Collection, job.collection_id, populate_existing=True)
                 if collection is None:
                     return None
                 install_vocabulary(collection, result.vocabulary, "collection")
@@ -426,9 +438,10 @@ class Lifecycle:
                     feature.bag = result.bags.get(feature.shape_id) or _encode(words, feature)
                 _finish(job, JobState.SUCCEEDED, None)
                 collection_id = collection.id
-                record_change(session, self.me.id, collection_id)
+                change = record_change(session, self.me.id, collection_id)
             with self._sessions() as session:
                 self._indexes.reload(session, collection_id)
+            self._indexes.applied_here(change)
         self._catalog.invalidate()
         return JobState.SUCCEEDED
 
@@ -455,15 +468,16 @@ class Lifecycle:
         with transaction(self._sessions) as session:
             replicas = session.scalars(select(Replica)).all()
             dead = [r.id for r in replicas if is_dead(r, self.me, lease_s, now)]
-            live = [r.id for r in replicas if r.id not in dead] + [self.me.id]
+            if dead:
+                session.execute(delete(Replica).where(Replica.id.in_(dead)))
+            # a replica that registered since the read above keeps its claims
+            live = select(Replica.id).where(Replica.id.not_in(dead))
             requeued = session.execute(
                 update(Job)
-                .where(Job.state == JobState.RUNNING)
+                .where(Job.state == JobState.RUNNING, Job.claimed_by.is_distinct_from(self.me.id))
                 .where(or_(Job.claimed_by.is_(None), Job.claimed_by.not_in(live)))
                 .values(state=JobState.QUEUED, started_at=None, claimed_by=None)
             ).rowcount
-            if dead:
-                session.execute(delete(Replica).where(Replica.id.in_(dead)))
         if requeued:
             logger.warning("requeued %d jobs of replicas that stopped", requeued)
             self.on_queued()
@@ -596,7 +610,8 @@ class Lifecycle:
                 if shape is None:
                     _finish(job, JobState.FAILED, DELETED)
                     return JobState.FAILED
-                collection = session.get(Collection, shape.collection_id)
+                _lock_collection(session, shape.collection_id, exclusive=False)
+                collection = session.get(Collection, shape.collection_id, populate_existing=True)
                 if result.vocabulary_sha256 != hashlib.sha256(collection.vocabulary).hexdigest():
                     # the words changed (a re-index) while the job ran: encode with the new ones
                     words = Vocabulary.load(io.BytesIO(collection.vocabulary))
@@ -614,9 +629,10 @@ class Lifecycle:
                 job.seconds = result.seconds
                 card = ShapeCard(shape.name, shape.external_id, shape.metadata_ or {})
                 collection_id, shape_id = shape.collection_id, shape.id
-                record_change(session, self.me.id, collection_id, shape_id)
+                change = record_change(session, self.me.id, collection_id, shape_id)
             bag = result.bag_array()
             self._indexes.add(collection_id, shape_id, bag, card)
+            self._indexes.applied_here(change)
         return JobState.SUCCEEDED
 
     def record_vocabulary(self, job_id: int, result: VocabularyResult) -> JobState | None:
@@ -770,6 +786,19 @@ def _store_result(session: Session, shape: Shape, result: IngestResult) -> None:
     )
     shape.state, shape.error, shape.indexed_at = ShapeState.INDEXED, None, utcnow()
     shape.geometry, shape.description = result.geometry, result.description
+
+
+def _lock_collection(session: Session, collection_id: int, exclusive: bool) -> None:
+    """Lock a collection's row (PostgreSQL; SQLite serializes writers anyway).
+
+    ``exclusive`` (a re-index storing its words) takes ``FOR NO KEY UPDATE``; a
+    write that must not interleave with it (an ingest, a delete) takes ``FOR SHARE``.
+    Neither blocks the inserts whose foreign keys name the collection.
+    """
+    lock = {"key_share": True} if exclusive else {"read": True}
+    session.execute(
+        select(Collection.id).where(Collection.id == collection_id).with_for_update(**lock)
+    ).all()
 
 
 def _fail_collection(session: Session, collection_id: int, reason: str) -> None:

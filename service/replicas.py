@@ -53,14 +53,18 @@ class ReplicaIdentity:
 
 def record_change(
     session: Session, origin: str, collection_id: int, shape_id: int | None = None
-) -> None:
+) -> int:
     """Log, in the caller's transaction, that a shape's bag or card (or a collection) changed.
 
     Call it last in the transaction: the id's row lock is held until the commit.
+    Returns the change's id; once the replica has applied the change to its own
+    indexes it says so (:meth:`~service.index.IndexRegistry.applied_here`), and
+    its follower skips it. A change whose local apply failed is followed like any.
     """
+    change_id = next_id(session, Change)
     session.add(
         Change(
-            id=next_id(session, Change),
+            id=change_id,
             collection_id=collection_id,
             shape_id=shape_id,
             origin=origin,
@@ -68,6 +72,7 @@ def record_change(
         )
     )
     session.flush()
+    return change_id
 
 
 def aware(moment: datetime) -> datetime:
@@ -92,7 +97,8 @@ def is_dead(replica: Replica, me: ReplicaIdentity, lease_s: float, now: datetime
         return False
     if aware(replica.seen_at) < now - timedelta(seconds=lease_s):
         return True
-    return replica.host == me.host and not pid_alive(replica.pid)
+    # a restarted container often reuses the pid of the process that crashed
+    return replica.host == me.host and (replica.pid == me.pid or not pid_alive(replica.pid))
 
 
 class SharedLock:
@@ -121,10 +127,15 @@ class SharedLock:
         self._local.acquire()
         if self._depth == 0 and self._engine is not None:
             if self._engine.dialect.name == "postgresql":
-                try:
-                    connection = self._engine.connect()
+                connection = None
+                try:  # autocommit: no idle transaction that a server timeout would end
+                    connection = self._engine.connect().execution_options(
+                        isolation_level="AUTOCOMMIT"
+                    )
                     connection.execute(text("SELECT pg_advisory_lock(:key)"), {"key": self._key})
                 except Exception:
+                    if connection is not None:
+                        connection.close()
                     self._local.release()
                     raise
                 self._connection = connection
@@ -138,7 +149,6 @@ class SharedLock:
                 connection, self._connection = self._connection, None
                 try:
                     connection.execute(text("SELECT pg_advisory_unlock(:key)"), {"key": self._key})
-                    connection.commit()
                 finally:
                     connection.close()  # a broken connection's lock ends with its session
         finally:
@@ -190,12 +200,12 @@ class ChangeFollower:
         self.applied = 0
         """The last change id this replica's indexes include."""
         self._last_ok = 0.0
-        self._last_heartbeat = 0.0
         self._last_prune = time.monotonic()
         self._last_orphans = 0.0
         self._stop = threading.Event()
         self._applied = threading.Condition()
         self._thread: threading.Thread | None = None
+        self._heart: threading.Thread | None = None
 
     # -- life cycle -------------------------------------------------------------
 
@@ -207,16 +217,24 @@ class ChangeFollower:
                                 applied=self.applied))  # fmt: skip
 
     def start(self) -> None:
-        """Catch up once, then follow in a thread."""
+        """Catch up once, then follow in one thread and beat in another.
+
+        The heartbeat has a thread of its own: a long apply (a large collection
+        reloaded) must not make the other replicas count this one dead.
+        """
         self.step()
+        self.beat()
         self._thread = threading.Thread(target=self._loop, name="vhks-follower", daemon=True)
         self._thread.start()
+        self._heart = threading.Thread(target=self._beating, name="vhks-heartbeat", daemon=True)
+        self._heart.start()
 
     def stop(self) -> None:
         """Stop following and remove this replica's row (its jobs are free to others)."""
         self._stop.set()
-        if self._thread is not None:
-            self._thread.join(timeout=10)
+        for thread in (self._thread, self._heart):
+            if thread is not None:
+                thread.join(timeout=10)
         try:
             with transaction(self._sessions) as session:
                 session.execute(delete(Replica).where(Replica.id == self.me.id))
@@ -251,6 +269,23 @@ class ChangeFollower:
             except Exception:  # keep following once the database is back
                 logger.exception("following the other replicas' changes failed")
 
+    def _beating(self) -> None:
+        while not self._stop.wait(HEARTBEAT_S):
+            try:
+                self.beat()
+            except Exception:  # the database is down: beat again once it is back
+                logger.exception("could not write this replica's heartbeat")
+
+    def beat(self) -> None:
+        """Write this replica's heartbeat; every ``lease_s / 2`` requeue dead replicas' jobs."""
+        with transaction(self._sessions) as session:
+            session.merge(Replica(id=self.me.id, host=self.me.host, pid=self.me.pid,
+                                  seen_at=utcnow(), applied=self.applied))  # fmt: skip
+        now = time.monotonic()
+        if self._on_orphans is not None and now - self._last_orphans >= self.lease_s / 2:
+            self._on_orphans()
+            self._last_orphans = now
+
     # -- one poll ---------------------------------------------------------------
 
     def step(self) -> int:
@@ -265,10 +300,11 @@ class ChangeFollower:
                     .order_by(Change.id)
                     .limit(BATCH)
                 ).all()
-                if rows and rows[0].id != self.applied + 1:  # pruned before we read them
+                expected = list(range(self.applied + 1, self.applied + 1 + len(rows)))
+                if [row.id for row in rows] != expected:  # some were pruned before we read them
                     logger.warning("replica fell behind the change log; rebuilding its indexes")
                     self._rebuild(session)
-                else:
+                elif rows:
                     self._apply(session, rows)
             if rows:
                 with self._applied:
@@ -277,19 +313,20 @@ class ChangeFollower:
                 applied += len(rows)
             if len(rows) < BATCH:
                 break
-        self._housekeeping(now)
+        self._prune(now)
         self._last_ok = time.monotonic()
         return applied
 
     def _apply(self, session: Session, rows) -> None:
-        theirs = [r for r in rows if r.origin != self.me.id]
-        collections = {r.collection_id for r in theirs if r.shape_id is None}
-        shapes = {
-            (r.collection_id, r.shape_id)
-            for r in theirs
-            if r.shape_id is not None and r.collection_id not in collections
-        }
+        # under the lock: a local write applies its own change before it lets go of it
         with self._indexes.changes:
+            theirs = [r for r in rows if not self._indexes.take_applied_here(r.id)]
+            collections = {r.collection_id for r in theirs if r.shape_id is None}
+            shapes = {
+                (r.collection_id, r.shape_id)
+                for r in theirs
+                if r.shape_id is not None and r.collection_id not in collections
+            }
             for collection_id in sorted(collections):
                 self._indexes.reload(session, collection_id)
             for collection_id, shape_id in sorted(shapes):
@@ -322,15 +359,7 @@ class ChangeFollower:
                 self._indexes.reload(session, collection_id)
         self._catalog.invalidate()
 
-    def _housekeeping(self, now: float) -> None:
-        if now - self._last_heartbeat >= HEARTBEAT_S:
-            with transaction(self._sessions) as session:
-                session.merge(Replica(id=self.me.id, host=self.me.host, pid=self.me.pid,
-                                      seen_at=utcnow(), applied=self.applied))  # fmt: skip
-            self._last_heartbeat = now
-        if self._on_orphans is not None and now - self._last_orphans >= self.lease_s / 2:
-            self._on_orphans()
-            self._last_orphans = now
+    def _prune(self, now: float) -> None:
         if now - self._last_prune >= PRUNE_EVERY_S:
             cutoff = utcnow() - timedelta(seconds=self.retention_s)
             with transaction(self._sessions) as session:

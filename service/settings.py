@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Annotated, Literal
 
-from pydantic import Field, SecretStr, field_validator
+from pydantic import Field, SecretStr, field_validator, model_validator
 from pydantic_settings import BaseSettings, NoDecode, SettingsConfigDict
 
 MiB = 2**20
@@ -36,7 +36,7 @@ class Settings(BaseSettings):
     )
     replica_lease_s: float = Field(
         10.0,
-        ge=2,
+        ge=3,
         description="seconds without a heartbeat after which a replica's running jobs are "
         "queued again",
     )
@@ -100,6 +100,15 @@ class Settings(BaseSettings):
     api_key: SecretStr | None = Field(
         None, description="when set, write endpoints need 'Authorization: Bearer <key>'"
     )
+
+    @model_validator(mode="after")
+    def _lease_outlasts_beats(self) -> Settings:
+        # heartbeats come every second: a lease of a few beats survives a slow one
+        if self.replica_lease_s < 3 * max(self.follow_interval_s, 1.0):
+            raise ValueError(
+                "VHKS_REPLICA_LEASE_S must be at least 3 × max(VHKS_FOLLOW_INTERVAL_S, 1 s)"
+            )
+        return self
 
     @field_validator("cors_origins", mode="before")
     @classmethod

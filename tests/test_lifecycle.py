@@ -354,3 +354,34 @@ def test_a_live_replica_keeps_its_jobs_and_a_silent_one_loses_them(domain) -> No
     assert domain.get(Job, claimed.job_id).state == JobState.QUEUED
     assert domain.get(Replica, elsewhere.id) is None
     assert runner.record_failure(claimed.job_id, "timeout", "too late") is None  # not its claim
+
+
+def test_a_follower_applies_the_other_replicas_changes_and_what_its_own_failed(domain) -> None:
+    from service.replicas import ChangeFollower, ReplicaIdentity
+
+    theirs = IndexRegistry()
+    follower = ChangeFollower(domain.sessions, theirs, Catalog(domain.sessions), ReplicaIdentity())
+    follower.register()
+    domain.lifecycle.create_collection("parts", SMALL)
+    accepted = domain.lifecycle.accept("parts", _upload(trimesh.creation.box((1.0, 2.0, 3.0))))
+    (claimed,) = domain.claim()
+    bag = _bag(3)
+    domain.lifecycle.record_ingest(claimed.job_id, _result(bag, domain.words("parts")))
+    collection_id, shape_id = claimed.collection_id, accepted.shape.id
+    assert follower.step() > 0
+    followed = theirs.get(collection_id).vector(shape_id)
+    np.testing.assert_array_equal(followed, bag.astype(np.float32))
+
+    # its own change, applied here: skipped; one whose local apply failed: followed
+    mine = ChangeFollower(domain.sessions, domain.indexes, Catalog(domain.sessions),
+                          domain.lifecycle.me)  # fmt: skip
+    mine.applied = follower.applied
+    domain.indexes.remove = lambda *_: (_ for _ in ()).throw(RuntimeError("apply failed"))
+    with pytest.raises(RuntimeError):
+        domain.lifecycle.delete_shape("parts", shape_id)
+    del domain.indexes.remove
+    assert domain.indexes.get(collection_id).vector(shape_id) is not None  # still searchable
+    mine.step()
+    follower.step()
+    assert domain.indexes.get(collection_id).vector(shape_id) is None
+    assert theirs.get(collection_id).vector(shape_id) is None

@@ -171,16 +171,38 @@ class DaskExecutor:
 
         self._client = Client(address, set_as_default=False, timeout=30)
         self._client.register_plugin(_one_thread_plugin())
-        self._executor = self._client.get_executor(pure=False)
         self.capacity = capacity or max(1, sum(self._client.nthreads().values()))
+        self._calls: set = set()
+        """This client's calls not finished yet."""
+        self._calls_lock = threading.Lock()
 
     def submit(self, fn: Callable[..., Any], /, *args: Any) -> Future:
         """Schedule ``fn(*args)`` on the cluster."""
-        return _translated(self._executor.submit(fn, *args))
+        remote = self._client.submit(fn, *args, pure=False)
+        with self._calls_lock:
+            self._calls.add(remote)
+        remote.add_done_callback(self._forget)
+        return _translated(remote)
+
+    def _forget(self, remote) -> None:
+        with self._calls_lock:
+            self._calls.discard(remote)
 
     def kill(self) -> None:
-        """Restart the cluster's workers (their running calls fail)."""
-        self._client.restart(wait_for_workers=False)
+        """Stop this client's calls: cancel them and restart the workers running them.
+
+        Other clients' calls (other replicas share the cluster) on other workers go
+        on; those on a restarted worker are rescheduled by the scheduler.
+        """
+        with self._calls_lock:
+            calls = list(self._calls)
+        keys = {str(call.key) for call in calls}
+        processing = self._client.processing()
+        busy = [worker for worker, held in processing.items() if keys & {str(k) for k in held}]
+        for call in calls:
+            call.cancel()
+        if busy:
+            self._client.restart_workers(busy, raise_for_error=False)
 
     def shutdown(self) -> None:
         """Disconnect from the cluster (it keeps running)."""

@@ -67,3 +67,33 @@ def test_the_job_code_imports_without_the_service_extra() -> None:
     )
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert result.returncode == 0, result.stderr
+
+
+def test_killing_one_replicas_calls_restarts_only_the_workers_running_them(dask_cluster) -> None:
+    from concurrent.futures import CancelledError
+
+    from service.executor import DaskExecutor
+
+    stuck, other = DaskExecutor(dask_cluster.address), DaskExecutor(dask_cluster.address)
+    try:
+        hung = stuck.submit(time.sleep, 120.0)
+        deadline = time.monotonic() + 30
+        while not any(stuck._client.processing().values()):
+            assert time.monotonic() < deadline
+            time.sleep(0.05)
+        busy = {w for w, keys in stuck._client.processing().items() if keys}
+        fine = other.submit(time.sleep, 3.0)  # on the other, idle worker
+        pids = set(dask_cluster.worker_pids())
+        stuck.kill()
+        with pytest.raises(CancelledError):
+            hung.result(timeout=30)
+        assert fine.result(timeout=60) is None  # the other replica's call went on
+        assert len(busy) == 1
+        deadline = time.monotonic() + 60
+        while len(set(dask_cluster.worker_pids()) - pids) < 1:  # one worker was restarted
+            assert time.monotonic() < deadline
+            time.sleep(0.2)
+        assert len(pids & set(dask_cluster.worker_pids())) == 1  # the other kept its process
+    finally:
+        stuck.shutdown()
+        other.shutdown()

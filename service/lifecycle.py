@@ -36,7 +36,16 @@ from sqlalchemy.orm import Session, sessionmaker
 from service.blobs import BlobStore, sha256_hex
 from service.catalog import Catalog
 from service.config import CollectionConfig
-from service.db.models import Collection, Feature, Job, Picture, Replica, Shape, utcnow
+from service.db.models import (
+    Collection,
+    Feature,
+    Job,
+    Picture,
+    Replica,
+    Shape,
+    aware,
+    utcnow,
+)
 from service.db.session import next_id, transaction
 from service.errors import ServiceError, not_found
 from service.index import IndexRegistry, ShapeCard
@@ -823,7 +832,4 @@ def _fail_collection(session: Session, collection_id: int, reason: str) -> None:
 def _finish(job: Job, state: JobState, error: dict | None) -> None:
     job.state, job.error, job.finished_at = state, error, utcnow()
     if job.started_at is not None and job.seconds is None:
-        started = job.started_at
-        if started.tzinfo is None:  # SQLite hands back naive UTC
-            started = started.replace(tzinfo=job.finished_at.tzinfo)
-        job.seconds = (job.finished_at - started).total_seconds()
+        job.seconds = (job.finished_at - aware(job.started_at)).total_seconds()

@@ -21,14 +21,14 @@ import threading
 import time
 import uuid
 from dataclasses import dataclass, field
-from datetime import UTC, datetime, timedelta
+from datetime import datetime, timedelta
 
 import numpy as np
 from sqlalchemy import Engine, delete, func, select, text
 from sqlalchemy.orm import Session, sessionmaker
 
 from service.catalog import Catalog
-from service.db.models import Change, Collection, Feature, Replica, Shape, utcnow
+from service.db.models import Change, Collection, Feature, Replica, Shape, aware, utcnow
 from service.db.session import next_id, transaction
 from service.index import IndexRegistry, ShapeCard
 
@@ -73,11 +73,6 @@ def record_change(
     )
     session.flush()
     return change_id
-
-
-def aware(moment: datetime) -> datetime:
-    """A stored time as timezone-aware UTC (SQLite gives back naive values)."""
-    return moment if moment.tzinfo is not None else moment.replace(tzinfo=UTC)
 
 
 def pid_alive(pid: int) -> bool:

@@ -8,7 +8,7 @@ from typing import Annotated, Any, Literal
 from pydantic import BaseModel, ConfigDict, Field
 
 from service.config import CollectionConfig
-from service.db.models import Collection, Job, Shape
+from service.db.models import Collection, Job, Shape, aware
 from service.states import CollectionState, JobKind, JobState, ShapeState
 
 MAX_K = 1000
@@ -27,9 +27,7 @@ def iso(moment: datetime | None) -> str | None:
     """ISO 8601 in UTC (SQLite hands back naive UTC datetimes)."""
     if moment is None:
         return None
-    if moment.tzinfo is None:
-        moment = moment.replace(tzinfo=UTC)
-    return moment.astimezone(UTC).isoformat().replace("+00:00", "Z")
+    return aware(moment).astimezone(UTC).isoformat().replace("+00:00", "Z")
 
 
 class ErrorDetail(BaseModel):

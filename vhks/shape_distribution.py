@@ -1,10 +1,11 @@
-"""Shape distribution D2 (Osada, Funkhouser, Chazelle and Dobkin 2002): a global baseline.
+"""Shape distributions D2 and D1 (Osada, Funkhouser, Chazelle and Dobkin 2002): global baselines.
 
 D2 is the histogram of distances between random pairs of points drawn
 uniformly (by area) on the surface. It needs no solid, no orientation and no
 connectivity, so polygon soups do not trouble it, which makes it the
-reference a volumetric descriptor has to beat on real-world models. Distances
-are divided by their mean (scale invariance) and compared by L1.
+reference a volumetric descriptor has to beat on real-world models. D1 is the
+histogram of distances from the surface's centroid to random surface points.
+Distances are divided by their mean (scale invariance) and compared by L1.
 """
 
 from __future__ import annotations
@@ -22,6 +23,12 @@ D2_RANGE = 3.0
 
 D2_PAIRS = 20_000
 """Random point pairs per shape."""
+
+D1_BINS = 32
+"""Bins of the D1 histogram over [0, D2_RANGE) mean distances."""
+
+D1_POINTS = 20_000
+"""Random surface points of D1."""
 
 
 def d2_histogram(
@@ -50,22 +57,60 @@ def d2_histogram(
     MeshError
         If the surface has no area.
     """
+    points = _random_points(mesh, 2 * n_pairs, seed)
+    return _relative_histogram(np.linalg.norm(points[:n_pairs] - points[n_pairs:], axis=1), bins)
+
+
+def d1_histogram(
+    mesh: trimesh.Trimesh, n_points: int = D1_POINTS, bins: int = D1_BINS, seed: int = 0
+) -> np.ndarray:
+    """The D1 shape distribution: distances from the surface's centroid to its points.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+        Any triangle surface (closed or not, in any number of parts).
+    n_points : int
+        Random surface points; their mean is the centroid.
+    bins : int
+        Histogram bins over [0, [`D2_RANGE`][vhks.shape_distribution.D2_RANGE]) mean distances.
+    seed : int
+        Seed of the point sampling.
+
+    Returns
+    -------
+    np.ndarray, shape (bins,)
+        Fractions of the points per bin, summing to 1; dimensionless.
+
+    Raises
+    ------
+    MeshError
+        If the surface has no area or no extent.
+    """
+    points = _random_points(mesh, n_points, seed)
+    return _relative_histogram(np.linalg.norm(points - points.mean(axis=0), axis=1), bins)
+
+
+def _random_points(mesh: trimesh.Trimesh, n: int, seed: int) -> np.ndarray:
+    """Points uniform by area on the surface, shape (n, 3)."""
     triangles = np.asarray(mesh.triangles, dtype=np.float64)
     areas = 0.5 * np.linalg.norm(
         np.cross(triangles[:, 1] - triangles[:, 0], triangles[:, 2] - triangles[:, 0]), axis=1
     )
     total = float(areas.sum())
     if not np.isfinite(total) or total <= 0:
-        raise MeshError("the surface has no area: D2 needs points on it")
-    rng = np.random.default_rng(seed)
-    points = _surface_points(triangles, areas / total, 2 * n_pairs, rng)
-    distances = np.linalg.norm(points[:n_pairs] - points[n_pairs:], axis=1)
+        raise MeshError("the surface has no area: a shape distribution needs points on it")
+    return _surface_points(triangles, areas / total, n, np.random.default_rng(seed))
+
+
+def _relative_histogram(distances: np.ndarray, bins: int) -> np.ndarray:
+    """Histogram of distances over their mean, fractions summing to 1, shape (bins,)."""
     scale = float(distances.mean())
-    if scale <= 0:
-        raise MeshError("the surface has no extent: D2 needs distinct points")
+    if not scale > 0:
+        raise MeshError("the surface has no extent: a shape distribution needs distinct points")
     relative = np.minimum(distances / scale, D2_RANGE * (1 - 1e-12))
     histogram, _ = np.histogram(relative, bins=bins, range=(0.0, D2_RANGE))
-    return histogram / n_pairs
+    return histogram / len(distances)
 
 
 def _surface_points(

@@ -38,9 +38,11 @@ from vhks.threads import limit_threads, single_threaded_children
 
 logger = logging.getLogger(__name__)
 
-METHODS: tuple[str, ...] = ("vhks", "si-vhks", "hks", "shapedna", "d2")
+METHODS: tuple[str, ...] = ("vhks", "si-vhks", "hks", "shapedna", "d2", "combined")
 """Descriptors the benchmark evaluates: volumetric (``vhks``, ``si-vhks``, ``shapedna``),
-the surface HKS baseline (``hks``) and the D2 shape distribution (``d2``)."""
+the surface HKS baseline (``hks``), the D2 shape distribution (``d2``) and the
+default recipe (``combined``, [`vhks.recipe`][vhks.recipe]: bags, ShapeDNA, D2 and D1
+side by side)."""
 WEIGHTINGS: tuple[str, ...] = (*BAG_WEIGHTINGS, "both")
 ISOMETRY_COLLECTIONS: tuple[str, ...] = ("tosca_5k", "sumner")
 SHAPEDNA_LENGTH = 40  # normalized eigenvalues compared by ShapeDNA
@@ -143,7 +145,7 @@ def compute_features(method: str, query: Query, seed: int, config: DescribeConfi
     """
     import time
 
-    from vhks.shape_distribution import d2_histogram
+    from vhks.shape_distribution import d1_histogram, d2_histogram
     from vhks.surface import surface_hks
 
     start = time.perf_counter()
@@ -151,8 +153,12 @@ def compute_features(method: str, query: Query, seed: int, config: DescribeConfi
     if method == "hks":
         surface = surface_hks(mesh)
         out = {"descriptor": surface.descriptor, "weights": surface.weights}
-    elif method == "d2":
-        out = {"descriptor": d2_histogram(mesh, seed=seed)[None], "weights": np.ones(1)}
+    elif method == "d2":  # D1 rides along: the default recipe uses both
+        out = {
+            "descriptor": d2_histogram(mesh, seed=seed)[None],
+            "weights": np.ones(1),
+            "d1": d1_histogram(mesh, seed=seed),
+        }
     else:
         signature_config = _si_config(config) if method == "si-vhks" else config
         description = describe(mesh, signature_config)
@@ -212,8 +218,8 @@ def ensure_features(
     list of Path
         The cache file of each query, in order.
     """
-    if method not in METHODS:
-        raise ConfigError(f"unknown method {method!r}; choose one of {', '.join(METHODS)}")
+    if method not in METHODS or method == "combined":
+        raise ConfigError(f"unknown cached method {method!r}; choose one of {', '.join(METHODS)}")
     config = config or DescribeConfig()
     computed = cached_method(method)
     folder = cache / computed
@@ -244,13 +250,36 @@ def cached_method(method: str) -> str:
     return "vhks" if method == "shapedna" else method
 
 
+def method_features(
+    method: str, queries: list[Query], cache: Path, *options, **named
+) -> list[dict]:
+    """The cached features of a method, computing what is missing.
+
+    ``combined`` joins each shape's VHKS features with its D2 and D1 ones (keys
+    ``d2`` and ``d1``). The options are those of
+    [`ensure_features`][vhks.evaluation.benchmark.ensure_features] after ``cache``.
+    """
+    if method != "combined":
+        return load_features(ensure_features(method, queries, cache, *options, **named))
+    volumetric = load_features(ensure_features("vhks", queries, cache, *options, **named))
+    surface = load_features(ensure_features("d2", queries, cache, *options, **named))
+    return [
+        v | {"d2": s["descriptor"][0], "d1": s["d1"], "seconds": v["seconds"] + s["seconds"]}
+        for v, s in zip(volumetric, surface, strict=True)
+    ]
+
+
+REQUIRED_KEYS = {"vhks": "shapedna", "d2": "d1"}
+"""A key each cached method's files must hold (older files lack it and are recomputed)."""
+
+
 def _complete(path: Path, method: str) -> bool:
     if not path.exists():
         return False
-    if method != "vhks":
+    if method not in REQUIRED_KEYS:
         return True
-    with np.load(path) as stored:  # files written before VHKS carried ShapeDNA
-        return "shapedna" in stored.files
+    with np.load(path) as stored:
+        return REQUIRED_KEYS[method] in stored.files
 
 
 def load_features(paths: list[Path]) -> list[dict]:
@@ -288,6 +317,9 @@ def _distances(
     if method == "d2":
         vectors = np.concatenate([f["descriptor"] for f in features])
         return np.array([l1_distances(row, vectors[nulls]) for row in vectors])
+    if method == "combined":
+        vectors = _recipe_vectors(features, nulls, seed, vocabulary)
+        return np.array([l1_distances(row, vectors[nulls]) for row in vectors])
     if method == "hks":  # surface bags weigh by vertex area; the options are for solids
         weighting = "volume"
     if weighting == "both":
@@ -296,6 +328,28 @@ def _distances(
     else:
         bags = _bags(features, nulls, seed, vocabulary, weighting)
     return np.array([l1_distances(bag, bags[nulls]) for bag in bags])
+
+
+def _recipe_vectors(
+    features: list[dict], nulls: list[int], seed: int, vocabulary: Vocabulary | None
+) -> np.ndarray:
+    """Vectors of the default recipe, shape (n_shapes, dim); words as for the bags."""
+    from vhks.recipe import DEFAULT_RECIPE, get_recipe, log_shapedna
+
+    recipe = get_recipe(DEFAULT_RECIPE)
+    if vocabulary is None:
+        volume = [f["weights"] for f in features]
+        vocabulary = _fit_words(features, volume, nulls, seed)
+    return np.array(
+        [
+            recipe.vector(
+                vocabulary.encode(f["descriptor"], f["weights"]),
+                vocabulary.encode(f["descriptor"], bag_weights(f["weights"], "boundary")),
+                {"shapedna": log_shapedna(f["shapedna"]), "d2": f["d2"], "d1": f["d1"]},
+            )
+            for f in features
+        ]
+    )
 
 
 def _bags(
@@ -341,21 +395,32 @@ def encode_bags(
     np.ndarray, shape (n_shapes, V)
     """
     if vocabulary is None:
-        training = np.concatenate(
-            [
-                sample_descriptors(features[i]["descriptor"], weights[i], 2000, seed).descriptors
-                for i in nulls
-            ]
-        )
-        vocabulary = Vocabulary(n_words, seed=seed).fit(training)
+        vocabulary = _fit_words(features, weights, nulls, seed, n_words)
     return np.array(
         [vocabulary.encode(f["descriptor"], w) for f, w in zip(features, weights, strict=True)]
     )
 
 
+def _fit_words(
+    features: list[dict],
+    weights: Sequence[np.ndarray],
+    nulls: list[int],
+    seed: int,
+    n_words: int = 64,
+) -> Vocabulary:
+    """Words trained on 2000-descriptor samples of the shapes ``nulls``."""
+    training = np.concatenate(
+        [
+            sample_descriptors(features[i]["descriptor"], weights[i], 2000, seed).descriptors
+            for i in nulls
+        ]
+    )
+    return Vocabulary(n_words, seed=seed).fit(training)
+
+
 def run_name(method: str, weighting: str) -> str:
     """Name of a run's tables: the method, suffixed by a weighting other than volume."""
-    if weighting == "volume" or method in ("hks", "shapedna"):
+    if weighting == "volume" or method in ("hks", "shapedna", "combined"):
         return method
     return f"{method}+{weighting}"
 
@@ -482,9 +547,7 @@ def run_benchmark(
     queries = collect_queries(data, transformations)
     if not queries:
         raise ConfigError(f"no benchmark shapes under {data} (expected tosca_5k/ or sumner/)")
-    features = load_features(
-        ensure_features(method, queries, out / "cache", seed, config, workers, progress)
-    )
+    features = method_features(method, queries, out / "cache", seed, config, workers, progress)
     nulls = [i for i, q in enumerate(queries) if q.transformation == "null"]
     distances = _distances(method, features, nulls, seed, vocabulary, weighting)
     table = strength_table(
@@ -647,9 +710,7 @@ def run_class_benchmark(
     shapes = class_shapes(folder)
     if not shapes:
         raise ConfigError(f"no shapes under {folder}")
-    features = load_features(
-        ensure_features(method, shapes, out / "cache", seed, config, workers, progress)
-    )
+    features = method_features(method, shapes, out / "cache", seed, config, workers, progress)
     distances = _distances(method, features, list(range(len(shapes))), seed, vocabulary, weighting)
     labels = np.array([q.label for q in shapes])
     precision, accuracy = np.zeros(len(shapes)), np.zeros(len(shapes))
@@ -678,8 +739,9 @@ def run_class_benchmark(
     return result
 
 
-SOUP_METHODS: tuple[str, ...] = ("vhks", "hks", "shapedna", "d2")
-"""Methods of the soups suite: the volumetric bag, its surface and spectral baselines, and D2."""
+SOUP_METHODS: tuple[str, ...] = ("vhks", "hks", "shapedna", "d2", "combined")
+"""Methods of the soups suite: the volumetric bag, its surface and spectral baselines, D2,
+and the default recipe."""
 
 
 def run_soups_benchmark(

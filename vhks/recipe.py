@@ -1,0 +1,204 @@
+"""Descriptor recipes: how a shape's parts make the one vector a collection compares by L1.
+
+A recipe puts weighted parts side by side. The L1 distance of two such vectors
+is the weighted sum of the parts' L1 distances, so a recipe stays one vector in
+a flat L1 index. Parts:
+
+- ``volume_bag``: the paper's bag of VHKS words, integrated over the volume;
+- ``boundary_bag``: the same words integrated over the cut cells only (an
+  area-like weighting of the volumetric descriptor);
+- ``shapedna``: the log of the first [`SHAPEDNA_LENGTH`][vhks.recipe.SHAPEDNA_LENGTH]
+  volume-normalized non-zero eigenvalues λ V^(2/3) (volumetric ShapeDNA);
+- ``d2`` and ``d1``: the shape distributions of the surface
+  ([`vhks.shape_distribution`][vhks.shape_distribution]).
+
+Histogram parts (the bags, D2, D1) enter as square roots when ``power`` is ½:
+L1 between square roots weighs a change in a rare bin as much as one in a
+common bin (a Hellinger-like distance), which ranked classes better than the
+raw fractions. The weights fold in the typical L1 of each part, so each weight
+says how much that part counts. How they were chosen, and on which shapes, is
+in the benchmark reports.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import trimesh
+
+from vhks.describe import Description
+from vhks.errors import ConfigError
+from vhks.shape_distribution import D1_BINS, D2_BINS, d1_histogram, d2_histogram
+
+SHAPEDNA_LENGTH = 40
+"""Normalized eigenvalues in the ShapeDNA part."""
+
+GLOBAL_PARTS: dict[str, int] = {"shapedna": SHAPEDNA_LENGTH, "d2": D2_BINS, "d1": D1_BINS}
+"""Parts that need no words, with their lengths: computed once per shape and stored."""
+
+
+@dataclass(frozen=True)
+class Recipe:
+    """Weights of the parts of a shape's vector (0 leaves a part out).
+
+    Parameters
+    ----------
+    name : str
+        The name collections refer to it by.
+    volume_bag, boundary_bag, shapedna, d2, d1 : float
+        Weight of each part; a part's contribution to the L1 distance is
+        multiplied by it.
+    power : float
+        Power applied to the histogram parts (bags, D2, D1) before weighting:
+        1 keeps the fractions, ½ takes square roots.
+    """
+
+    name: str
+    volume_bag: float = 1.0
+    boundary_bag: float = 0.0
+    shapedna: float = 0.0
+    d2: float = 0.0
+    d1: float = 0.0
+    power: float = 1.0
+
+    def __post_init__(self) -> None:
+        weights = [self.volume_bag, self.boundary_bag, self.shapedna, self.d2, self.d1]
+        if min(weights) < 0 or self.volume_bag <= 0:
+            raise ConfigError("recipe weights must be ≥ 0, with a positive volume bag")
+        if not 0 < self.power <= 1:
+            raise ConfigError(f"recipe power must be in (0, 1], got {self.power}")
+
+    @property
+    def needs_boundary(self) -> bool:
+        """Whether the vector holds the boundary bag (it needs a boundary sample)."""
+        return self.boundary_bag > 0
+
+    @property
+    def global_parts(self) -> tuple[str, ...]:
+        """The word-free parts the vector holds, in vector order."""
+        return tuple(name for name in GLOBAL_PARTS if getattr(self, name) > 0)
+
+    def dim(self, n_words: int) -> int:
+        """Length of the vector for a vocabulary of ``n_words`` words."""
+        bags = n_words * (1 + self.needs_boundary)
+        return bags + sum(GLOBAL_PARTS[name] for name in self.global_parts)
+
+    def vector(
+        self,
+        volume_bag: np.ndarray,
+        boundary_bag: np.ndarray | None = None,
+        parts: dict[str, np.ndarray] | None = None,
+    ) -> np.ndarray:
+        """The shape's vector: the weighted parts side by side.
+
+        Parameters
+        ----------
+        volume_bag : np.ndarray, shape (V,)
+            The volume bag (sums to 1).
+        boundary_bag : np.ndarray, shape (V,), optional
+            The boundary bag with the same words; required when the recipe uses it.
+        parts : dict of str to np.ndarray, optional
+            The word-free parts ([`global_parts`][vhks.recipe.global_parts]); those
+            the recipe uses are required.
+
+        Returns
+        -------
+        np.ndarray of float32, shape (dim(V),)
+        """
+        pieces = [self.volume_bag * self._histogram(volume_bag)]
+        if self.needs_boundary:
+            if boundary_bag is None:
+                raise ConfigError(f"recipe {self.name!r} needs the boundary bag")
+            pieces.append(self.boundary_bag * self._histogram(boundary_bag))
+        parts = parts or {}
+        for name in self.global_parts:
+            if name not in parts:
+                raise ConfigError(f"recipe {self.name!r} needs the part {name!r}")
+            value = np.asarray(parts[name], dtype=np.float64)
+            shaped = value if name == "shapedna" else self._histogram(value)
+            pieces.append(getattr(self, name) * shaped)
+        return np.concatenate(pieces).astype(np.float32)
+
+    def _histogram(self, fractions: np.ndarray) -> np.ndarray:
+        values = np.maximum(np.asarray(fractions, dtype=np.float64), 0.0)
+        return values if self.power == 1 else values**self.power
+
+
+RECIPES: dict[str, Recipe] = {
+    "bag": Recipe("bag"),
+    "combined": Recipe(
+        "combined", volume_bag=1.0, boundary_bag=0.94, shapedna=0.034, d2=0.16, d1=0.47, power=0.5
+    ),
+}
+"""The recipes a collection can name. ``bag`` is the paper's volume bag alone (the
+vectors of collections made before recipes); ``combined`` is the default."""
+
+DEFAULT_RECIPE = "combined"
+"""The recipe of new collections and of the library's default vectors."""
+
+
+def get_recipe(name: str) -> Recipe:
+    """The recipe of a name.
+
+    Raises
+    ------
+    ConfigError
+        If no recipe has that name.
+    """
+    try:
+        return RECIPES[name]
+    except KeyError:
+        raise ConfigError(f"unknown recipe {name!r}; choose one of {', '.join(RECIPES)}") from None
+
+
+def global_parts(
+    mesh: trimesh.Trimesh, description: Description, names: tuple[str, ...] = tuple(GLOBAL_PARTS)
+) -> dict[str, np.ndarray]:
+    """The word-free parts of a shape.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+        The shape's surface as loaded (D2 and D1 are drawn on it).
+    description : Description
+        Its description (ShapeDNA comes from its spectrum).
+    names : tuple of str
+        Parts to compute, of [`GLOBAL_PARTS`][vhks.recipe.GLOBAL_PARTS].
+
+    Returns
+    -------
+    dict of str to np.ndarray
+        ``shapedna``: log λ V^(2/3), shape (40,), dimensionless, padded with its last
+        value when the spectrum holds fewer; ``d2`` (64,) and ``d1`` (32,):
+        fractions summing to 1.
+    """
+    parts: dict[str, np.ndarray] = {}
+    if "shapedna" in names:
+        parts["shapedna"] = log_shapedna(description.shapedna)
+    if "d2" in names:
+        parts["d2"] = d2_histogram(mesh)
+    if "d1" in names:
+        parts["d1"] = d1_histogram(mesh)
+    return parts
+
+
+def log_shapedna(shapedna: np.ndarray, length: int = SHAPEDNA_LENGTH) -> np.ndarray:
+    """The log of the first ``length`` ShapeDNA values, padded with the last one.
+
+    Parameters
+    ----------
+    shapedna : np.ndarray, shape (m,)
+        λ V^(2/3) of the non-zero eigenvalues, ascending (NaN entries are padding).
+
+    Returns
+    -------
+    np.ndarray, shape (length,)
+        Zeros when there is no usable value.
+    """
+    values = np.asarray(shapedna, dtype=np.float64)[:length]
+    values = values[np.isfinite(values) & (values > 0)]
+    if len(values) == 0:
+        return np.zeros(length)
+    logs = np.log(values)
+    return np.pad(logs, (0, length - len(logs)), mode="edge")

@@ -10,9 +10,12 @@ from service.describing import describe_config
 from vhks import DescribeConfig
 from vhks.describe import NORMALIZATIONS, SIGNATURES
 from vhks.errors import ConfigError
+from vhks.recipe import DEFAULT_RECIPE, RECIPES
 from vhks.signatures import DEFAULT_TIMES
 
 VocabularyKind = Literal["default", "synthetic"]
+RecipeName = Literal[tuple(RECIPES)]
+"""Names of the descriptor recipes (:data:`vhks.recipe.RECIPES`)."""
 DEFAULTS = DescribeConfig()
 """The library's descriptor defaults: a collection's settings start from them."""
 
@@ -24,6 +27,8 @@ class CollectionConfig(BaseModel):
     default descriptor settings only) or ``"synthetic"`` (words trained at
     creation on shapes vhks builds itself, with this collection's settings).
     Omitted, it is ``"default"`` when the settings allow it, else ``"synthetic"``.
+    ``recipe`` names how a shape's vector is made; a re-index may change it.
+    Collections stored before recipes name none and keep ``"bag"``.
     """
 
     model_config = ConfigDict(extra="forbid")
@@ -42,6 +47,11 @@ class CollectionConfig(BaseModel):
         2048, ge=64, le=65_536, description="descriptors kept per shape for re-encoding"
     )
     vocabulary: VocabularyKind | None = None
+    recipe: RecipeName = Field(
+        DEFAULT_RECIPE,
+        description="how a shape's parts make its one vector (vhks.recipe): 'combined' "
+        "(bags, ShapeDNA, D2 and D1) or 'bag' (the volume bag alone)",
+    )
 
     @model_validator(mode="after")
     def _resolve(self) -> CollectionConfig:

@@ -24,3 +24,12 @@ def describe_config(settings: Mapping) -> DescribeConfig:
         signature=get("signature"),
         normalization=get("normalization"),
     )
+
+
+LEGACY_RECIPE = "bag"
+"""The recipe of collections whose stored config names none (made before recipes)."""
+
+
+def recipe_name(settings: Mapping) -> str:
+    """The recipe a collection's stored config names (``bag`` when it names none)."""
+    return settings.get("recipe") or LEGACY_RECIPE

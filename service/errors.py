@@ -74,6 +74,12 @@ ERRORS: dict[str, ErrorSpec] = {
     "deleted": ErrorSpec(409, "the shape was deleted before its job finished", job_status=422),
     "job_failed": ErrorSpec(422, "the job failed without a recorded reason", job_status=422),
     "internal_error": ErrorSpec(503, "the work failed inside the service; retry", job_status=503),
+    "recipe_unserved": ErrorSpec(
+        409,
+        "shapes of the collection have no stored samples for the recipe and could not be "
+        "described again",
+        job_status=409,
+    ),
     "mesh_missing": ErrorSpec(
         503, "the stored file of the shape is missing; upload it again", job_status=503
     ),

@@ -28,10 +28,9 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Literal
 
-import numpy as np
 from sqlalchemy import Engine, case, delete, or_, select, update
 from sqlalchemy.exc import IntegrityError
-from sqlalchemy.orm import Session, sessionmaker
+from sqlalchemy.orm import Session, aliased, sessionmaker
 
 from service.blobs import BlobStore, sha256_hex
 from service.catalog import Catalog
@@ -47,6 +46,7 @@ from service.db.models import (
     utcnow,
 )
 from service.db.session import next_id, transaction
+from service.describing import recipe_name
 from service.errors import ServiceError, not_found
 from service.index import IndexRegistry, ShapeCard
 from service.json_input import check_metadata
@@ -67,6 +67,8 @@ from service.tasks import (
 from service.uploads import Upload
 from service.vocabularies import install_default_vocabulary, install_vocabulary
 from vhks.bof import Vocabulary
+from vhks.errors import ConfigError
+from vhks.recipe import Recipe, get_recipe
 
 logger = logging.getLogger(__name__)
 
@@ -95,6 +97,14 @@ class CreatedCollection:
 
     collection: Collection
     counts: dict[str, int]
+
+
+@dataclass(frozen=True)
+class StartedReindex:
+    """A queued re-index and how many shapes are described again before it runs."""
+
+    job: Job
+    redescribe: int
 
 
 @dataclass(frozen=True)
@@ -379,15 +389,22 @@ class Lifecycle:
 
     # -- re-indexing ----------------------------------------------------------------
 
-    def start_reindex(self, collection_name: str) -> Job:
+    def start_reindex(self, collection_name: str, recipe: str | None = None) -> StartedReindex:
         """Queue a job that fits words to the collection's samples and re-encodes its shapes.
+
+        With ``recipe``, the new vectors follow that recipe and the collection
+        keeps it. Shapes whose stored samples cannot serve it (described before
+        recipes) are described again from their stored files first: one ingest job
+        each, ahead of the re-index, while their old vectors stay searchable.
 
         Raises
         ------
         ServiceError
-            ``collection_not_found``, ``collection_not_ready``, or ``conflict`` when
-            a re-index is already queued or running, or no shape is indexed yet.
+            ``collection_not_found``, ``collection_not_ready``, ``validation_error``
+            for an unknown recipe, or ``conflict`` when a re-index is already queued
+            or running, or no shape is indexed yet.
         """
+        target = _known_recipe(recipe) if recipe is not None else None
         with self._uploads, transaction(self._sessions) as session:  # check, then insert
             collection = find_collection(session, collection_name)
             if collection.state != CollectionState.READY:
@@ -410,16 +427,29 @@ class Lifecycle:
             ).first()
             if indexed is None:
                 raise ServiceError("conflict", "no shape is indexed yet: nothing to fit words to")
+            target = target or get_recipe(recipe_name(collection.config))
+            redescribe = _unserved(session, collection.id, target)
+            for shape_id in redescribe:  # described again before the re-index runs
+                session.add(
+                    Job(
+                        id=next_id(session, Job),
+                        kind=JobKind.REDESCRIBE,
+                        collection_id=collection.id,
+                        shape_id=shape_id,
+                        state=JobState.QUEUED,
+                    )
+                )
             job = Job(
                 id=next_id(session, Job),
                 kind=JobKind.REINDEX,
                 collection_id=collection.id,
                 state=JobState.QUEUED,
+                options={"recipe": target.name},
             )
             session.add(job)
             session.flush()
         self.on_queued()
-        return job
+        return StartedReindex(job, len(redescribe))
 
     def record_reindex(self, job_id: int, result: ReindexResult) -> JobState | None:
         """Store the new words and bags and swap the collection's index in one step.
@@ -439,12 +469,17 @@ class Lifecycle:
                     return None
                 install_vocabulary(collection, result.vocabulary, "collection")
                 collection.state = CollectionState.READY
+                recipe = get_recipe(_job_recipe(job, collection))
+                collection.config = {**collection.config, "recipe": recipe.name}
                 words = Vocabulary.load(io.BytesIO(result.vocabulary))
                 features = session.scalars(
                     select(Feature).where(Feature.collection_id == collection.id)
                 ).all()
                 for feature in features:
-                    feature.bag = result.bags.get(feature.shape_id) or _encode(words, feature)
+                    vector = result.bags.get(feature.shape_id)
+                    if vector is None:  # indexed while the job ran
+                        vector = _sample_of(feature).vector(recipe, words).tobytes()
+                    feature.bag, feature.dim = vector, len(vector) // 4
                 _finish(job, JobState.SUCCEEDED, None)
                 collection_id = collection.id
                 change = record_change(session, self.me.id, collection_id)
@@ -531,6 +566,7 @@ class Lifecycle:
             .join(Collection, Collection.id == Job.collection_id)
             .where(Job.state == JobState.QUEUED, Job.id.not_in(running))
             .where((Job.kind == JobKind.VOCABULARY) | (Collection.state == CollectionState.READY))
+            .where((Job.kind != JobKind.REINDEX) | ~_earlier_redescribes().exists())
         )
         if only is not None:
             query = query.where(Job.id.in_(only))
@@ -543,6 +579,9 @@ class Lifecycle:
                 task, digest = self._task(session, job, kind, timeouts[kind])
                 if task is None:
                     _finish(job, JobState.FAILED, DELETED)
+                    continue
+                if isinstance(task, ReindexTask) and (error := _unservable(task)) is not None:
+                    _finish(job, JobState.FAILED, error)
                     continue
                 job.state, job.started_at = JobState.RUNNING, utcnow()
                 job.claimed_by = self.me.id
@@ -574,7 +613,8 @@ class Lifecycle:
         if kind == JobKind.REINDEX:
             words = (collection.vocabulary_info or {}).get("words", 64)
             samples = tuple(_samples(session, collection.id))
-            return ReindexTask(samples, words, REINDEX_SEED, timeout_s), None
+            recipe = _job_recipe(job, collection)
+            return ReindexTask(samples, words, REINDEX_SEED, timeout_s, recipe), None
         shape = session.get(Shape, job.shape_id) if job.shape_id is not None else None
         if shape is None:
             return None, None
@@ -621,18 +661,15 @@ class Lifecycle:
                     return JobState.FAILED
                 _lock_collection(session, shape.collection_id, exclusive=False)
                 collection = session.get(Collection, shape.collection_id, populate_existing=True)
-                if result.vocabulary_sha256 != hashlib.sha256(collection.vocabulary).hexdigest():
-                    # the words changed (a re-index) while the job ran: encode with the new ones
+                recipe = recipe_name(collection.config)
+                words_changed = (
+                    result.vocabulary_sha256 != hashlib.sha256(collection.vocabulary).hexdigest()
+                )
+                if words_changed or result.recipe != recipe:
+                    # a re-index changed the words or the recipe while the job ran
                     words = Vocabulary.load(io.BytesIO(collection.vocabulary))
-                    sample = ShapeSample(
-                        shape.id,
-                        result.sample_descriptors,
-                        result.sample_weights,
-                        result.sample_size,
-                        result.descriptor_dim,
-                    )
-                    bag = _encode_sample(words, sample)
-                    result = replace(result, bag=bag, dim=len(bag) // 4)
+                    vector = result.sample(shape.id).vector(get_recipe(recipe), words).tobytes()
+                    result = replace(result, bag=vector, dim=len(vector) // 4, recipe=recipe)
                 _store_result(session, shape, result)
                 _finish(job, JobState.SUCCEEDED, None)
                 job.seconds = result.seconds
@@ -672,7 +709,7 @@ class Lifecycle:
             if job.kind == JobKind.VOCABULARY:
                 _fail_collection(session, job.collection_id, message)
                 record_change(session, self.me.id, job.collection_id)
-            elif job.shape_id is not None:
+            elif job.shape_id is not None and job.kind != JobKind.REDESCRIBE:  # keeps its vector
                 shape = session.get(Shape, job.shape_id)
                 if shape is not None:
                     shape.state, shape.error = ShapeState.FAILED, message
@@ -689,35 +726,77 @@ REINDEX_SEED = 0
 """Seed of a re-index's fit (the same samples give the same words)."""
 
 
+SAMPLE_COLUMNS = (
+    Feature.shape_id,
+    Feature.sample_descriptors,
+    Feature.sample_weights,
+    Feature.sample_size,
+    Feature.descriptor_dim,
+    Feature.boundary_descriptors,
+    Feature.boundary_weights,
+    Feature.boundary_size,
+    Feature.parts,
+)
+"""The columns of a :class:`ShapeSample`, in its field order."""
+
+
 def _samples(session: Session, collection_id: int):
-    rows = session.execute(
-        select(
-            Feature.shape_id,
-            Feature.sample_descriptors,
-            Feature.sample_weights,
-            Feature.sample_size,
-            Feature.descriptor_dim,
-        ).where(Feature.collection_id == collection_id)
+    rows = session.execute(select(*SAMPLE_COLUMNS).where(Feature.collection_id == collection_id))
+    for row in rows:
+        yield _with_boundary_size(ShapeSample(*row))
+
+
+def _sample_of(feature: Feature) -> ShapeSample:
+    return _with_boundary_size(
+        ShapeSample(*(getattr(feature, column.key) for column in SAMPLE_COLUMNS))
     )
-    for shape_id, descriptors, weights, size, dim in rows:
-        yield ShapeSample(shape_id, descriptors, weights, size, dim)
 
 
-def _encode_sample(words: Vocabulary, sample: ShapeSample) -> bytes:
-    descriptors, weights = sample.arrays()
-    bag = words.encode(descriptors.astype(np.float64), weights.astype(np.float64))
-    return bag.astype(np.float32).tobytes()
+def _with_boundary_size(sample: ShapeSample) -> ShapeSample:
+    return replace(sample, boundary_size=sample.boundary_size or 0)
 
 
-def _encode(words: Vocabulary, feature: Feature) -> bytes:
-    sample = ShapeSample(
-        feature.shape_id,
-        feature.sample_descriptors,
-        feature.sample_weights,
-        feature.sample_size,
-        feature.descriptor_dim,
+def _known_recipe(name: str) -> Recipe:
+    try:
+        return get_recipe(name)
+    except ConfigError as exc:
+        raise ServiceError("validation_error", str(exc), {"field": "recipe"}) from None
+
+
+def _job_recipe(job: Job, collection: Collection) -> str:
+    """The recipe a re-index job switches to (the collection's own when it names none)."""
+    return (job.options or {}).get("recipe") or recipe_name(collection.config)
+
+
+def _unserved(session: Session, collection_id: int, recipe: Recipe) -> list[int]:
+    """Indexed shapes whose stored samples lack what ``recipe`` needs, by id."""
+    return [
+        sample.shape_id for sample in _samples(session, collection_id) if not sample.serves(recipe)
+    ]
+
+
+def _unservable(task: ReindexTask) -> dict | None:
+    """The error of a re-index some of whose shapes still cannot serve its recipe."""
+    recipe = get_recipe(task.recipe)
+    missing = [sample.shape_id for sample in task.samples if not sample.serves(recipe)]
+    if not missing:
+        return None
+    message = (
+        f"{len(missing)} shape(s) have no stored samples for recipe {recipe.name!r} and could "
+        "not be described again from their files; the collection keeps its vectors"
     )
-    return _encode_sample(words, sample)
+    return {"code": "recipe_unserved", "message": message, "shape_ids": missing[:100]}
+
+
+def _earlier_redescribes():
+    """Redescribe jobs of the same collection queued or running before a job (a re-index)."""
+    earlier = aliased(Job)
+    return select(earlier.id).where(
+        earlier.collection_id == Job.collection_id,
+        earlier.kind == JobKind.REDESCRIBE,
+        earlier.state.in_((JobState.QUEUED, JobState.RUNNING)),
+        earlier.id < Job.id,
+    )
 
 
 def _insert(session: Session, collection: Collection, digest: str, upload: Upload) -> Accepted:
@@ -788,6 +867,10 @@ def _store_result(session: Session, shape: Shape, result: IngestResult) -> None:
             sample_weights=result.sample_weights,
             sample_size=result.sample_size,
             descriptor_dim=result.descriptor_dim,
+            boundary_descriptors=result.boundary_descriptors,
+            boundary_weights=result.boundary_weights,
+            boundary_size=result.boundary_size if result.boundary_descriptors else None,
+            parts=result.parts,
         )
     )
     session.merge(

@@ -9,6 +9,7 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from service.config import CollectionConfig
 from service.db.models import Collection, Job, Shape, aware
+from service.describing import recipe_name
 from service.states import CollectionState, JobKind, JobState, ShapeState
 
 MAX_K = 1000
@@ -89,7 +90,7 @@ class CollectionOut(BaseModel):
         return cls(
             name=collection.name,
             state=collection.state,
-            config=collection.config,
+            config={**collection.config, "recipe": recipe_name(collection.config)},
             counts=states,
             vocabulary=collection.vocabulary_info,
             created_at=iso(collection.created_at),

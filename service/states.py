@@ -49,3 +49,6 @@ class JobKind(StrEnum):
     """Train the words of a collection created with ``vocabulary: synthetic``."""
     REINDEX = "reindex"
     """Fit words to the collection's own descriptor samples and re-encode every shape."""
+    REDESCRIBE = "redescribe"
+    """Describe an indexed shape again from its stored file, ahead of a re-index whose
+    recipe its samples cannot serve; the shape stays searchable meanwhile."""

@@ -12,6 +12,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from vhks.bof import Vocabulary
+from vhks.recipe import Recipe
+
 
 @dataclass(frozen=True)
 class IngestTask:
@@ -85,6 +88,30 @@ class IngestResult:
     description: dict
     vocabulary_sha256: str = ""
     """Digest of the words the bag was encoded with."""
+    recipe: str = "bag"
+    """The recipe ``bag`` follows (:mod:`vhks.recipe`)."""
+    boundary_descriptors: bytes | None = None
+    """float32, ``boundary_size`` × ``descriptor_dim`` descriptors of boundary cells."""
+    boundary_weights: bytes | None = None
+    """float32, ``boundary_size`` weights (each a share of the boundary cells)."""
+    boundary_size: int = 0
+    """Rows of the boundary sample."""
+    parts: dict[str, list[float]] | None = None
+    """The word-free parts (:data:`vhks.recipe.GLOBAL_PARTS`) by name."""
+
+    def sample(self, shape_id: int) -> ShapeSample:
+        """What a re-encoding needs of this result, for the shape ``shape_id``."""
+        return ShapeSample(
+            shape_id,
+            self.sample_descriptors,
+            self.sample_weights,
+            self.sample_size,
+            self.descriptor_dim,
+            self.boundary_descriptors,
+            self.boundary_weights,
+            self.boundary_size,
+            self.parts,
+        )
 
     @property
     def seconds(self) -> float:
@@ -179,18 +206,58 @@ class ValidateTask:
 
 @dataclass(frozen=True)
 class ShapeSample:
-    """A stored shape's descriptor sample: float32 bytes of (size, dim) and (size,)."""
+    """What a stored shape keeps for re-encoding: its descriptor samples and word-free parts.
+
+    The volume sample is float32 bytes of (size, dim) and (size,); the boundary
+    sample (boundary_size, dim) and (boundary_size,), and the parts, are None for
+    shapes described before recipes.
+    """
 
     shape_id: int
     descriptors: bytes
     weights: bytes
     size: int
     dim: int
+    boundary_descriptors: bytes | None = None
+    boundary_weights: bytes | None = None
+    boundary_size: int = 0
+    parts: dict[str, list[float]] | None = None
 
     def arrays(self) -> tuple[np.ndarray, np.ndarray]:
         """Descriptors, shape (size, dim), and weights, shape (size,)."""
         descriptors = np.frombuffer(self.descriptors, dtype=np.float32).reshape(self.size, self.dim)
         return descriptors, np.frombuffer(self.weights, dtype=np.float32)
+
+    def boundary_arrays(self) -> tuple[np.ndarray, np.ndarray] | None:
+        """The boundary sample's descriptors and weights, or None when not stored."""
+        if self.boundary_descriptors is None or self.boundary_weights is None:
+            return None
+        shape = (self.boundary_size, self.dim)
+        descriptors = np.frombuffer(self.boundary_descriptors, dtype=np.float32).reshape(shape)
+        return descriptors, np.frombuffer(self.boundary_weights, dtype=np.float32)
+
+    def serves(self, recipe: Recipe) -> bool:
+        """Whether this sample holds all a recipe's vector needs."""
+        if recipe.needs_boundary and self.boundary_descriptors is None:
+            return False
+        return all(name in (self.parts or {}) for name in recipe.global_parts)
+
+    def vector(self, recipe: Recipe, words: Vocabulary) -> np.ndarray:
+        """The shape's vector under a recipe and words, shape (recipe.dim(V),), float32.
+
+        Raises
+        ------
+        vhks.ConfigError
+            If the sample lacks what the recipe needs.
+        """
+        descriptors, weights = self.arrays()
+        volume_bag = words.encode(descriptors.astype(np.float64), weights.astype(np.float64))
+        boundary_bag = None
+        boundary = self.boundary_arrays() if recipe.needs_boundary else None
+        if boundary is not None:
+            boundary_bag = words.encode(*(a.astype(np.float64) for a in boundary))
+        parts = {name: np.asarray(value) for name, value in (self.parts or {}).items()}
+        return recipe.vector(volume_bag, boundary_bag, parts)
 
 
 @dataclass(frozen=True)
@@ -200,7 +267,7 @@ class ReindexTask:
     Parameters
     ----------
     samples : tuple of ShapeSample
-        The indexed shapes' samples.
+        The indexed shapes' samples (each serves ``recipe``).
     words : int
         Vocabulary size V.
     seed : int
@@ -213,11 +280,13 @@ class ReindexTask:
     words: int
     seed: int
     timeout_s: float
+    recipe: str = "bag"
+    """The recipe of the new vectors."""
 
 
 @dataclass(frozen=True)
 class ReindexResult:
-    """The new words (``.npz`` bytes) and each shape's new bag (float32 bytes)."""
+    """The new words (``.npz`` bytes) and each shape's new vector (float32 bytes)."""
 
     vocabulary: bytes
     bags: dict[int, bytes]

@@ -21,7 +21,7 @@ from functools import singledispatch
 import numpy as np
 import trimesh
 
-from service.describing import describe_config
+from service.describing import describe_config, recipe_name
 from service.tasks import (
     IngestResult,
     IngestTask,
@@ -35,9 +35,10 @@ from service.tasks import (
     VocabularyTask,
 )
 from vhks import DescribeConfig, describe
-from vhks.bof import Vocabulary, sample_descriptors
+from vhks.bof import Vocabulary, bag_weights, sample_descriptors
 from vhks.errors import VhksError
 from vhks.mesh import MeshLimits, load_mesh_bytes
+from vhks.recipe import get_recipe, global_parts
 from vhks.render import descriptor_colors, thumbnail_png
 from vhks.threads import limit_threads
 
@@ -200,12 +201,21 @@ def _run(task: Task):
 @_run.register
 def _ingest(task: IngestTask) -> IngestResult:
     describe_config = _describe_config(task.config)
+    recipe = get_recipe(recipe_name(task.config))
     started = time.perf_counter()
     mesh = load_mesh_bytes(task.mesh, task.file_type)
     description = describe(mesh, describe_config)
     words = _vocabulary(task.vocabulary)
-    bag = words.encode(description.descriptor, description.weights)
+    # every part is kept, so that any recipe can later be composed without describing again
+    parts = global_parts(mesh, description)
+    boundary_weights = bag_weights(description.weights, "boundary")
+    bag = recipe.vector(
+        words.encode(description.descriptor, description.weights),
+        words.encode(description.descriptor, boundary_weights),
+        parts,
+    )
     sample = sample_descriptors(description.descriptor, description.weights, task.sample_size)
+    boundary = sample_descriptors(description.descriptor, boundary_weights, task.sample_size)
     thumbnail, view_mesh = _pictures(mesh, description)
     summary = description.summary()
     summary["seconds"] = time.perf_counter() - started
@@ -221,6 +231,11 @@ def _ingest(task: IngestTask) -> IngestResult:
         geometry=geometry_summary(mesh),
         description=summary,
         vocabulary_sha256=hashlib.sha256(task.vocabulary).hexdigest(),
+        recipe=recipe.name,
+        boundary_descriptors=boundary.descriptors.astype(np.float32).tobytes(),
+        boundary_weights=boundary.weights.astype(np.float32).tobytes(),
+        boundary_size=len(boundary.weights),
+        parts={name: value.astype(float).tolist() for name, value in parts.items()},
     )
 
 
@@ -238,10 +253,17 @@ def _pictures(mesh, description) -> tuple[bytes, bytes]:
 
 @_run.register
 def _query(task: QueryTask) -> QueryResult:
-    description = describe(task.data, _describe_config(task.config), task.file_type)
+    recipe = get_recipe(recipe_name(task.config))
+    mesh = load_mesh_bytes(task.data, task.file_type)
+    description = describe(mesh, _describe_config(task.config))
     words = _vocabulary(task.vocabulary)
-    bag = words.encode(description.descriptor, description.weights)
-    return QueryResult(bag.astype(np.float32).tobytes())
+    boundary_bag = None
+    if recipe.needs_boundary:
+        boundary_weights = bag_weights(description.weights, "boundary")
+        boundary_bag = words.encode(description.descriptor, boundary_weights)
+    volume_bag = words.encode(description.descriptor, description.weights)
+    parts = global_parts(mesh, description, recipe.global_parts)
+    return QueryResult(recipe.vector(volume_bag, boundary_bag, parts).tobytes())
 
 
 @_run.register
@@ -262,12 +284,8 @@ def _reindex(task: ReindexTask) -> ReindexResult:
         chosen = np.random.default_rng(task.seed).choice(len(descriptors), MAX_TRAINING, False)
         descriptors, weights = descriptors[chosen], weights[chosen]
     words = Vocabulary(task.words, seed=task.seed).fit(descriptors, weights)
-    bags = {
-        sample.shape_id: words.encode(*(a.astype(np.float64) for a in pair))
-        .astype(np.float32)
-        .tobytes()
-        for sample, pair in zip(task.samples, arrays, strict=True)
-    }
+    recipe = get_recipe(task.recipe)
+    bags = {sample.shape_id: sample.vector(recipe, words).tobytes() for sample in task.samples}
     buffer = io.BytesIO()
     words.save(buffer)
     return ReindexResult(buffer.getvalue(), bags)

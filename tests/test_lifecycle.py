@@ -25,6 +25,8 @@ from service.tasks import IngestResult, IngestTask, VocabularyResult
 from service.uploads import read_upload
 from service.vocabularies import default_vocabulary_bytes
 from service.worker import JobError, run
+from vhks.bof import Vocabulary
+from vhks.recipe import GLOBAL_PARTS, get_recipe
 
 SMALL = CollectionConfig(target_voxels=600, k_max=40)
 TIMEOUTS = {kind: 60.0 for kind in JobKind} | {JobKind.VOCABULARY: 600.0}
@@ -89,6 +91,11 @@ def _result(bag: np.ndarray, words: bytes = b"") -> IngestResult:
         geometry={"faces": 12},
         description={"seconds": 0.5, "voxels": 600},
         vocabulary_sha256=hashlib.sha256(words).hexdigest(),
+        recipe=SMALL.recipe,
+        boundary_descriptors=(2 * sample).tobytes(),
+        boundary_weights=np.ones(4, np.float32).tobytes(),
+        boundary_size=4,
+        parts={name: [1.0 / size] * size for name, size in GLOBAL_PARTS.items()},
     )
 
 
@@ -247,9 +254,18 @@ def test_the_worker_runs_an_ingest_task_and_reports_a_bad_mesh_by_code() -> None
     box = _stl(trimesh.creation.box((1.0, 2.0, 3.0)))
     task = IngestTask(box, "stl", SMALL.model_dump(), default_vocabulary_bytes(), 64, 60.0)
     result = run(task)
-    assert isinstance(result, IngestResult) and result.dim == DIM
-    assert result.bag_array().sum() == pytest.approx(1.0, rel=1e-5)
-    assert result.sample_size == 64 and result.seconds > 0
+    recipe = get_recipe(SMALL.recipe)
+    assert isinstance(result, IngestResult) and result.dim == recipe.dim(DIM)
+    assert result.recipe == SMALL.recipe and set(result.parts) == set(GLOBAL_PARTS)
+    # the first part is the weighted square root of the volume bag, which sums to 1
+    volume_bag = (result.bag_array()[:DIM] / recipe.volume_bag) ** 2
+    assert volume_bag.sum() == pytest.approx(1.0, rel=1e-5)
+    assert result.sample_size == 64 and result.boundary_size == 64 and result.seconds > 0
+    # samples that keep every cell give back the vector the worker composed
+    whole = run(replace(task, sample_size=65_536))
+    words = Vocabulary.load(io.BytesIO(default_vocabulary_bytes()))
+    again = whole.sample(1).vector(recipe, words)
+    np.testing.assert_allclose(again, whole.bag_array(), rtol=1e-4, atol=1e-6)
     assert result.thumbnail.startswith(b"\x89PNG")
 
     with pytest.raises(JobError) as bad:
@@ -296,22 +312,22 @@ def test_a_result_encoded_with_words_replaced_meanwhile_is_encoded_again(domain)
     late = domain.lifecycle.accept("parts", _upload(trimesh.creation.icosphere()))
     (ingest,) = domain.claim()  # runs with the default words
 
-    reindex = domain.lifecycle.start_reindex("parts")
+    reindex = domain.lifecycle.start_reindex("parts").job
     (claimed,) = domain.claim()
     assert claimed.job_id == reindex.id and len(claimed.task.samples) == 1
     rng = np.random.default_rng(0)
     words = Vocabulary(DIM, seed=0).fit(rng.random((500, 6)) + 0.1)
     buffer = io.BytesIO()
     words.save(buffer)
-    bags = {first_shape: _bag(5).astype(np.float32).tobytes() for first_shape in [1]}
+    recipe = get_recipe(SMALL.recipe)
+    bags = {1: _result(_bag(5)).sample(1).vector(recipe, words).tobytes()}
     state = domain.lifecycle.record_reindex(claimed.job_id, ReindexResult(buffer.getvalue(), bags))
     assert state == JobState.SUCCEEDED
 
     stale = replace(_result(_bag(1)), vocabulary_sha256="old words")
     assert domain.lifecycle.record_ingest(ingest.job_id, stale) == JobState.SUCCEEDED
     index = domain.indexes.get(late.shape.collection_id)
-    sample = np.ones((4, 6))
-    expected = words.encode(sample, np.full(4, 0.25)).astype(np.float32)
+    expected = stale.sample(late.shape.id).vector(recipe, words)
     np.testing.assert_allclose(index.vector(late.shape.id), expected, rtol=1e-6)
 
 
@@ -385,3 +401,80 @@ def test_a_follower_applies_the_other_replicas_changes_and_what_its_own_failed(d
     follower.step()
     assert domain.indexes.get(collection_id).vector(shape_id) is None
     assert theirs.get(collection_id).vector(shape_id) is None
+
+
+def _pre_recipe(result: IngestResult) -> IngestResult:
+    """A result as shapes described before recipes stored it: the volume sample only."""
+    return replace(
+        result,
+        recipe="bag",
+        boundary_descriptors=None,
+        boundary_weights=None,
+        boundary_size=0,
+        parts=None,
+    )
+
+
+def _stored_recipe(domain: Domain, name: str) -> str | None:
+    with domain.sessions() as session:
+        config = session.scalars(select(Collection.config).where(Collection.name == name)).one()
+    return config.get("recipe")
+
+
+def test_a_recipe_change_describes_old_shapes_again_first_and_keeps_them_searchable(
+    domain,
+) -> None:
+    from service.tasks import ReindexResult
+
+    created = domain.lifecycle.create_collection("old", SMALL.model_copy(update={"recipe": "bag"}))
+    with domain.sessions.begin() as session:  # as stored before recipes: no recipe named
+        collection = session.get(Collection, created.collection.id)
+        collection.config = {k: v for k, v in collection.config.items() if k != "recipe"}
+    shapes = []
+    for i, mesh in enumerate([trimesh.creation.box(), trimesh.creation.icosphere()]):
+        accepted = domain.lifecycle.accept("old", _upload(mesh, f"{i}.stl"))
+        (job,) = domain.claim()
+        result = replace(_pre_recipe(_result(_bag(i), domain.words("old"))))
+        assert domain.lifecycle.record_ingest(job.job_id, result) == JobState.SUCCEEDED
+        shapes.append(accepted.shape.id)
+    index = domain.indexes.get(created.collection.id)
+    assert index.dim == DIM and _stored_recipe(domain, "old") is None
+
+    with pytest.raises(ServiceError) as unknown:
+        domain.lifecycle.start_reindex("old", "no-such-recipe")
+    assert unknown.value.status == 422
+    started = domain.lifecycle.start_reindex("old", "combined")
+    assert started.redescribe == 2
+    first = domain.claim(limit=1)  # one redescribe runs; the re-index waits for both
+    assert [c.kind for c in first] == [JobKind.REDESCRIBE]
+    second = domain.claim()
+    assert [c.kind for c in second] == [JobKind.REDESCRIBE]  # not the re-index yet
+    assert domain.get(Shape, shapes[0]).state == ShapeState.INDEXED
+    assert len(index) == 2  # old vectors stay searchable meanwhile
+
+    # one redescribe fails: the shape keeps its state and old vector
+    domain.lifecycle.record_failure(second[0].job_id, "timeout", "too slow")
+    assert domain.get(Shape, shapes[1]).state == ShapeState.INDEXED
+    domain.lifecycle.record_ingest(first[0].job_id, _result(_bag(7), domain.words("old")))
+    assert index.dim == DIM  # stored in the collection's recipe until the switch
+    # claimable now, but one shape still cannot serve the recipe: it fails, saying so
+    assert domain.claim() == []
+    failed = domain.get(Job, started.job.id)
+    assert failed.state == JobState.FAILED and failed.error["code"] == "recipe_unserved"
+    assert _stored_recipe(domain, "old") is None and len(index) == 2
+
+    # again: the failed shape is described again, then the re-index switches the recipe
+    again = domain.lifecycle.start_reindex("old", "combined")
+    assert again.redescribe == 1
+    (redescribe,) = domain.claim()
+    domain.lifecycle.record_ingest(redescribe.job_id, _result(_bag(8), domain.words("old")))
+    (claimed,) = domain.claim()
+    assert claimed.task.recipe == "combined" and len(claimed.task.samples) == 2
+    words = Vocabulary.load(io.BytesIO(domain.words("old")))
+    recipe = get_recipe("combined")
+    vectors = {s.shape_id: s.vector(recipe, words).tobytes() for s in claimed.task.samples}
+    result = ReindexResult(domain.words("old"), vectors)
+    assert domain.lifecycle.record_reindex(claimed.job_id, result) == JobState.SUCCEEDED
+    assert _stored_recipe(domain, "old") == "combined"
+    index = domain.indexes.get(created.collection.id)
+    assert index.dim == recipe.dim(DIM) and len(index) == 2

@@ -4,9 +4,10 @@ from __future__ import annotations
 
 from fastapi import APIRouter, Response
 from fastapi.responses import JSONResponse
-from pydantic import BaseModel
+from pydantic import BaseModel, ConfigDict, Field
 from sqlalchemy import select
 
+from service.config import RecipeName
 from service.context import ServicesDep, WriteAccess
 from service.db.models import Collection
 from service.queries import find_collection, shape_counts
@@ -48,24 +49,52 @@ def get_collection(name: str, services: ServicesDep) -> CollectionOut:
         )
 
 
+class ReindexRequest(BaseModel):
+    """What a re-index changes besides the words (all optional)."""
+
+    model_config = ConfigDict(extra="forbid")
+
+    recipe: RecipeName | None = Field(
+        None,
+        description="descriptor recipe of the new vectors (vhks.recipe); the collection "
+        "keeps it. Omitted: the collection's own",
+    )
+
+
 class ReindexAccepted(BaseModel):
     """The job that re-indexes the collection (poll ``GET /v1/jobs/{id}``)."""
 
     job: JobOut
+    redescribe: int = Field(
+        0,
+        description="shapes described again from their stored files before the re-index "
+        "runs (their samples cannot serve the recipe); 0 when every sample can",
+    )
 
 
 @router.post(
     "/{name}/vocabulary", status_code=202, response_model=ReindexAccepted, responses=ERRORS
 )
-def reindex_collection(name: str, services: ServicesDep, _auth: None = WriteAccess) -> JSONResponse:
+def reindex_collection(
+    name: str,
+    services: ServicesDep,
+    body: ReindexRequest | None = None,
+    _auth: None = WriteAccess,
+) -> JSONResponse:
     """Fit words to the collection's own descriptor samples and re-encode every shape.
 
-    Nothing is described again: each shape's stored sample is encoded with the
-    new words, and the index is swapped at once when the job ends (searches use
-    the old bags meanwhile). 409 while another re-index is queued or running.
+    Each shape's stored samples are encoded with the new words into a vector of
+    the collection's recipe, or of the ``recipe`` the body names (the collection
+    keeps it), and the index is swapped at once when the job ends (searches use
+    the old vectors meanwhile). Shapes stored before recipes lack what a recipe
+    other than ``bag`` needs: they are described again from their stored files
+    first (``redescribe`` counts them). 409 while another re-index is queued or
+    running.
     """
-    job = services.lifecycle.start_reindex(name)
-    body = ReindexAccepted(job=JobOut.build(job, name)).model_dump(mode="json")
+    started = services.lifecycle.start_reindex(name, body.recipe if body else None)
+    job = started.job
+    accepted = ReindexAccepted(job=JobOut.build(job, name), redescribe=started.redescribe)
+    body = accepted.model_dump(mode="json")
     return JSONResponse(body, status_code=202, headers={"Location": f"/v1/jobs/{job.id}"})
 
 

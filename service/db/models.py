@@ -91,7 +91,11 @@ class Shape(Base):
 
 
 class Feature(Base):
-    """A shape's bag of features and its descriptor sample (for re-encoding)."""
+    """A shape's vector (under its collection's recipe) and what re-encodes it.
+
+    The boundary sample and the word-free parts are NULL for shapes described
+    before recipes; a recipe that needs them describes those shapes again.
+    """
 
     __tablename__ = "features"
 
@@ -107,6 +111,10 @@ class Feature(Base):
     sample_weights: Mapped[bytes] = mapped_column(LargeBinary)
     sample_size: Mapped[int] = mapped_column(Integer)
     descriptor_dim: Mapped[int] = mapped_column(Integer)
+    boundary_descriptors: Mapped[bytes | None] = mapped_column(LargeBinary)
+    boundary_weights: Mapped[bytes | None] = mapped_column(LargeBinary)
+    boundary_size: Mapped[int | None] = mapped_column(Integer)
+    parts: Mapped[dict | None] = mapped_column(JSON)
 
 
 class Picture(Base):
@@ -138,6 +146,8 @@ class Job(Base):
     state: Mapped[str] = mapped_column(String(16), default=JobState.QUEUED)
     claimed_by: Mapped[str | None] = mapped_column(String(36))
     """The replica whose dispatcher runs it (while ``running``)."""
+    options: Mapped[dict | None] = mapped_column(JSON)
+    """What the job was asked for beyond its kind (a re-index's ``recipe``)."""
     attempts: Mapped[int] = mapped_column(Integer, default=0)
     error: Mapped[dict | None] = mapped_column(JSON)
     seconds: Mapped[float | None] = mapped_column(Float)

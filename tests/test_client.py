@@ -9,6 +9,7 @@ import pytest
 import trimesh
 
 from vhks.client import ApiError, Client
+from vhks.recipe import DEFAULT_DIM
 
 pytest.importorskip("fastapi")
 
@@ -40,7 +41,7 @@ def test_collections_uploads_jobs_and_shapes(vhks, tmp_path) -> None:
     assert vhks.shape_by_external_id("client", "A")["id"] == shape["id"]
     assert vhks.mesh("client", shape["id"]) == _box(0.1)
     assert vhks.thumbnail("client", shape["id"]).startswith(b"\x89PNG")
-    assert len(vhks.features("client", shape["id"])) == 64
+    assert len(vhks.features("client", shape["id"])) == DEFAULT_DIM
     patched = vhks.patch_shape("client", shape["id"], metadata={"color": "red"})
     assert patched["metadata"] == {"sku": "A", "color": "red"} and patched["external_id"] == "A"
     cleared = vhks.patch_shape("client", shape["id"], metadata={}, replace=True, external_id=None)

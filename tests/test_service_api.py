@@ -13,6 +13,8 @@ import zipfile
 import numpy as np
 import pytest
 
+from vhks.recipe import DEFAULT_DIM
+
 from live_server import mesh_bytes, sample_shapes
 
 pytest.importorskip("fastapi")
@@ -158,7 +160,9 @@ def test_search_by_shape_id_and_by_vector_agree(client, collection) -> None:
     by_id = client.post("/v1/collections/api/search", json={"shape_id": collection["torus"]})
     assert by_id.status_code == 200
     features = client.get(f"/v1/collections/api/shapes/{collection['torus']}/features").json()
-    assert features["dim"] == 64 and sum(features["bag"]) == pytest.approx(1, abs=1e-4)
+    # the default recipe's vector: the volume bag enters first, as square roots
+    assert features["dim"] == DEFAULT_DIM
+    assert sum(v * v for v in features["bag"][:64]) == pytest.approx(1, abs=1e-4)
     by_vector = client.post("/v1/collections/api/search", json={"vector": features["bag"]})
     assert [r["id"] for r in by_vector.json()["results"]] == [
         r["id"] for r in by_id.json()["results"]
@@ -180,7 +184,7 @@ def test_search_k_from_query_or_body_and_metadata_filter(client, collection) -> 
 
 
 def test_search_ties_are_broken_by_id(client, collection) -> None:
-    uniform = [1 / 64] * 64
+    uniform = [1 / DEFAULT_DIM] * DEFAULT_DIM
     results = client.post("/v1/collections/api/search?k=100", json={"vector": uniform}).json()
     keys = [(r["distance"], r["id"]) for r in results["results"]]
     assert keys == sorted(keys)

@@ -10,6 +10,8 @@ import zipfile
 import pytest
 import trimesh
 
+from vhks.recipe import DEFAULT_DIM
+
 pytest.importorskip("fastapi")
 
 SMALL = {"target_voxels": 2000, "k_max": 60}
@@ -179,7 +181,7 @@ def test_paging_thresholds_exclusions_and_hit_cards(client) -> None:
     assert query not in ids and top[1]["id"] not in ids and len(ids) == 5
 
     card = _search(client, shape_id=query, k=1, with_features=True)["results"][0]
-    assert card["id"] == query and len(card["features"]) == 64
+    assert card["id"] == query and len(card["features"]) == DEFAULT_DIM
     assert client.get(card["thumbnail_url"]).headers["content-type"] == "image/png"
     assert client.get(card["view_url"]).status_code == 200
     assert _search(client, shape_id=query, k=1)["results"][0]["features"] is None

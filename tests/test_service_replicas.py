@@ -8,6 +8,8 @@ import time
 import pytest
 import trimesh
 
+from vhks.recipe import DEFAULT_DIM
+
 from live_server import LiveServer, mesh_bytes, sample_shapes
 
 pytest.importorskip("fastapi")
@@ -111,7 +113,7 @@ def test_a_change_on_one_replica_is_searchable_on_the_other_within_a_second(
             assert vector.status_code == 404
 
             def gone_on_a() -> bool:
-                reply = on_a.post("/v1/collections/f/search", json={"vector": [1 / 64] * 64})
+                reply = on_a.post("/v1/collections/f/search", json={"vector": [0.01] * DEFAULT_DIM})
                 return shape_id not in [r["id"] for r in reply.json()["results"]]
 
             _until(gone_on_a, STALENESS_S)
@@ -170,7 +172,7 @@ def test_replicas_share_the_jobs_and_run_each_once(postgres, tmp_path) -> None:
 
 def _counts_when_followed(client, collection: str, indexed: int) -> dict:
     def complete() -> bool:
-        body = {"vector": [1 / 64] * 64, "k": 100}
+        body = {"vector": [0.01] * DEFAULT_DIM, "k": 100}
         reply = client.post(f"/v1/collections/{collection}/search", json=body)
         return len(reply.json()["results"]) == indexed
 

@@ -202,3 +202,10 @@ def log_shapedna(shapedna: np.ndarray, length: int = SHAPEDNA_LENGTH) -> np.ndar
         return np.zeros(length)
     logs = np.log(values)
     return np.pad(logs, (0, length - len(logs)), mode="edge")
+
+
+DEFAULT_WORDS = 64
+"""Words of the shipped vocabulary."""
+
+DEFAULT_DIM = RECIPES[DEFAULT_RECIPE].dim(DEFAULT_WORDS)
+"""Length of a new collection's vectors: the default recipe with the shipped words."""

@@ -1,0 +1,275 @@
+"""Descriptor recipes: how the default recipe's weights were chosen, and what it gives.
+
+Run ``python benchmarks/bench_recipes.py [--data DIR] [--out DIR] [--report FILE]``.
+It reuses (or fills) the benchmark's descriptor cache under ``OUT/cache``: VHKS
+features (bags, ShapeDNA) and D2/D1 of every shape of
+
+- the *selection* data: TOSCA-5k + Sumner as classes (leave-one-out), their
+  robust-suite queries, and one half of SHREC'07 watertight (the shapes of even
+  rank within their class);
+- the *held-out* data: the other half of SHREC'07 and all of ``psb_soups``.
+
+The weights are chosen on the selection data only, by a grid over each part's
+weight in units of that part's median L1 on the TOSCA + Sumner classes: the
+score is the mean of three mAPs — TOSCA + Sumner classes, SHREC'07 selection
+half, and the robust suite (mean over its rows at strength ≤ 5). Then every
+variant and the chosen weights are reported on all sets in the same run, with
+the shipped words (what a new collection uses). Asserts nothing.
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import os
+import sys
+import time
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+from vhks.bof import Vocabulary, bag_weights
+from vhks.evaluation.benchmark import (
+    ISOMETRY_COLLECTIONS,
+    TRANSFORMATIONS,
+    Query,
+    class_shapes,
+    collect_queries,
+    method_features,
+    strength_table,
+)
+from vhks.evaluation.metrics import average_precision
+from vhks.evaluation.report import Report, add_report_option, script_argv
+from vhks.recipe import DEFAULT_RECIPE, Recipe, get_recipe, log_shapedna
+
+GRID = {
+    "boundary_bag": (0.0, 0.5, 1.0),
+    "shapedna": (0.0, 0.125, 0.25, 0.5),
+    "d2": (0.0, 0.06, 0.125),
+    "d1": (0.0, 0.06, 0.125, 0.25),
+}
+"""Weights tried per part, in units of the part's median L1 (the volume bag's is 1)."""
+
+
+@dataclass
+class Parts:
+    """Every part of each shape of one set: bags with the shipped words, ShapeDNA, D2, D1."""
+
+    volume: np.ndarray
+    boundary: np.ndarray
+    shapedna: np.ndarray
+    d2: np.ndarray
+    d1: np.ndarray
+    labels: np.ndarray
+    seconds: np.ndarray
+
+    def vectors(self, recipe: Recipe) -> np.ndarray:
+        """The recipe's vectors of the set, shape (n, dim)."""
+        return np.array(
+            [
+                recipe.vector(v, b, {"shapedna": s, "d2": d2, "d1": d1})
+                for v, b, s, d2, d1 in zip(
+                    self.volume, self.boundary, self.shapedna, self.d2, self.d1, strict=True
+                )
+            ]
+        )
+
+    def subset(self, rows: np.ndarray) -> Parts:
+        return Parts(*(getattr(self, f)[rows] for f in self.__dataclass_fields__))
+
+
+def _parts(queries: list[Query], cache: Path, workers: int) -> Parts:
+    features = method_features("combined", queries, cache, workers=workers)
+    words = Vocabulary.default()
+    return Parts(
+        np.array([words.encode(f["descriptor"], f["weights"]) for f in features]),
+        np.array(
+            [words.encode(f["descriptor"], bag_weights(f["weights"], "boundary")) for f in features]
+        ),
+        np.array([log_shapedna(f["shapedna"]) for f in features]),
+        np.array([f["d2"] for f in features]),
+        np.array([f["d1"] for f in features]),
+        np.array([q.label for q in queries]),
+        np.array([float(f["seconds"]) for f in features]),
+    )
+
+
+def _l1(vectors: np.ndarray, columns: np.ndarray | None = None) -> np.ndarray:
+    """L1 distances of every vector to every vector (or to those of ``columns``)."""
+    others = vectors if columns is None else vectors[columns]
+    return np.abs(vectors[:, None, :].astype(np.float64) - others[None]).sum(axis=2)
+
+
+def class_map(parts: Parts, recipe: Recipe) -> tuple[float, float]:
+    """Leave-one-out class retrieval of a recipe, (mAP %, nearest-neighbour %)."""
+    return leave_one_out(parts.vectors(recipe), parts.labels)
+
+
+def leave_one_out(vectors: np.ndarray, labels: np.ndarray) -> tuple[float, float]:
+    """Leave-one-out class retrieval by L1, (mAP %, nearest-neighbour %)."""
+    distances = _l1(vectors)
+    precision, accuracy = [], []
+    for i, label in enumerate(labels):
+        order = np.argsort(distances[i], kind="stable")
+        relevant = labels[order[order != i]] == label
+        precision.append(average_precision(relevant))
+        accuracy.append(float(relevant[0]))
+    return 100 * float(np.mean(precision)), 100 * float(np.mean(accuracy))
+
+
+def robust_rows(parts: Parts, queries: list[Query], recipe: Recipe) -> dict[str, float]:
+    """mAP % at strength ≤ 5 per row of the robust suite."""
+    nulls = [i for i, q in enumerate(queries) if q.transformation == "null"]
+    distances = _l1(parts.vectors(recipe), np.array(nulls))
+    table = strength_table(distances, queries, nulls, ["isometry", *TRANSFORMATIONS])
+    return {name: 100 * row[-1] for name, row in table.items()}
+
+
+def _class_queries(data: Path) -> list[Query]:
+    """TOSCA-5k and Sumner poses as classes (a class per collection and folder)."""
+    queries = []
+    for collection in ISOMETRY_COLLECTIONS:
+        for query in class_shapes(data / collection):
+            queries.append(replace(query, label=f"{collection}/{query.label}"))
+    return queries
+
+
+def _halves(labels: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Rows of even and of odd rank within their class."""
+    rank = np.array([np.sum(labels[:i] == labels[i]) for i in range(len(labels))])
+    return np.flatnonzero(rank % 2 == 0), np.flatnonzero(rank % 2 == 1)
+
+
+def _median_l1(parts: Parts) -> dict[str, float]:
+    """Median L1 between shapes of each part as the recipe enters it (square roots)."""
+    upper = np.triu_indices(len(parts.labels), 1)
+    values = {
+        "volume_bag": np.sqrt(parts.volume),
+        "boundary_bag": np.sqrt(parts.boundary),
+        "shapedna": parts.shapedna,
+        "d2": np.sqrt(parts.d2),
+        "d1": np.sqrt(parts.d1),
+    }
+    return {name: float(np.median(_l1(v)[upper])) for name, v in values.items()}
+
+
+def choose(selection: dict, robust: tuple[Parts, list[Query]]) -> tuple[Recipe, list[str]]:
+    """The grid's best recipe on the selection data, and the grid's top rows as text."""
+    scale = _median_l1(selection["tosca + sumner classes"])
+    rows = []
+    for values in itertools.product(*GRID.values()):
+        weights = {
+            name: value * scale["volume_bag"] / scale[name]
+            for name, value in zip(GRID, values, strict=True)
+        }
+        recipe = Recipe("grid", volume_bag=1.0, power=0.5, **weights)
+        maps = [class_map(parts, recipe)[0] for parts in selection.values()]
+        rows_robust = robust_rows(*robust, recipe)
+        score = float(np.mean([*maps, np.mean(list(rows_robust.values()))]))
+        rows.append((score, values, recipe, maps, rows_robust))
+    rows.sort(key=lambda row: -row[0])
+    lines = [
+        "| score | " + " | ".join(GRID) + " | T+S classes | SHREC'07 half A | robust mean |",
+        "|---:|" + "---:|" * (len(GRID) + 3),
+    ]
+    for score, values, _, maps, rows_robust in rows[:10]:
+        robust_mean = np.mean(list(rows_robust.values()))
+        cells = " | ".join(f"{v:g}" for v in values)
+        lines.append(
+            f"| {score:.2f} | {cells} | {maps[0]:.1f} | {maps[1]:.1f} | {robust_mean:.2f} |"
+        )
+    best = rows[0][2]
+    return best, lines
+
+
+def variants(chosen: Recipe) -> dict[str, Recipe]:
+    """The recipes compared: the paper's bag, each step towards the default, the choice."""
+    default = get_recipe(DEFAULT_RECIPE)
+    return {
+        "bag (the paper's, power 1)": get_recipe("bag"),
+        "√bag": Recipe("v", power=0.5),
+        "√bag + √boundary": Recipe("v", boundary_bag=default.boundary_bag, power=0.5),
+        "+ ShapeDNA": replace(default, d2=0.0, d1=0.0),
+        "+ ShapeDNA + D2": replace(default, d1=0.0),
+        f"default ({DEFAULT_RECIPE})": default,
+        "grid's best (this run)": chosen,
+    }
+
+
+def _cell(figures: tuple[float, float]) -> str:
+    return f"{figures[0]:.1f} / {figures[1]:.1f}"
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--data", default=os.environ.get("VHKS_DATA", "../shared/data/meshes"))
+    parser.add_argument("--out", default="benchmarks/results/retrieval")
+    parser.add_argument("--workers", type=int, default=2)
+    add_report_option(parser, "recipes")
+    args = parser.parse_args(argv)
+    data, cache = Path(args.data), Path(args.out) / "cache"
+    shrec, soups = data / "shrec07_watertight", data / "psb_soups"
+    robust_queries = collect_queries(data)
+    if not robust_queries or not shrec.is_dir() or not soups.is_dir():
+        print(f"(TOSCA/Sumner, shrec07_watertight or psb_soups missing under {data}: skipped)")
+        return 0
+    report = Report("Descriptor recipes", args.report, script_argv(argv))
+    start = time.perf_counter()
+    classes = _parts(_class_queries(data), cache, args.workers)
+    shrec_parts = _parts(class_shapes(shrec), cache, args.workers)
+    half_a, half_b = _halves(shrec_parts.labels)
+    soups_parts = _parts(class_shapes(soups), cache, args.workers)
+    robust = (_parts(robust_queries, cache, args.workers), robust_queries)
+    selection = {
+        "tosca + sumner classes": classes,
+        "shrec07 half A": shrec_parts.subset(half_a),
+    }
+    chosen, grid_lines = choose(selection, robust)
+    report.add(
+        f"Selection: {len(classes.labels)} TOSCA + Sumner shapes in "
+        f"{len(set(classes.labels))} classes, {len(robust_queries)} robust-suite queries, "
+        f"{len(half_a)} SHREC'07 shapes (half A). Held out: {len(half_b)} SHREC'07 shapes "
+        f"(half B) and {len(soups_parts.labels)} psb_soups models. Shipped words; "
+        f"descriptor cache `{cache}`; {time.perf_counter() - start:.0f} s."
+    )
+    report.add("## Grid on the selection data (top 10 of the score)\n\n" + "\n".join(grid_lines))
+    weights = {n: round(getattr(chosen, n), 4) for n in ("boundary_bag", "shapedna", "d2", "d1")}
+    report.add(f"Grid's best recipe, weights against the volume bag's 1: {weights}.")
+    sets = {
+        "T+S classes": classes,
+        "SHREC'07 A": shrec_parts.subset(half_a),
+        "SHREC'07 B (held out)": shrec_parts.subset(half_b),
+        "SHREC'07 all": shrec_parts,
+        "psb_soups (held out)": soups_parts,
+    }
+    lines = [
+        "| recipe | dim | " + " | ".join(f"{s} mAP / NN" for s in sets) + " |",
+        "|---|---:|" + "---:|" * len(sets),
+    ]
+    robust_lines = []
+    for name, recipe in variants(chosen).items():
+        cells = " | ".join(
+            "{:.1f} / {:.1f}".format(*class_map(parts, recipe)) for parts in sets.values()
+        )
+        lines.append(f"| {name} | {recipe.dim(64)} | {cells} |")
+        row = robust_rows(*robust, recipe)
+        if not robust_lines:
+            robust_lines = ["| recipe | " + " | ".join(row) + " |", "|---|" + "---:|" * len(row)]
+        robust_lines.append(f"| {name} | " + " | ".join(f"{v:.2f}" for v in row.values()) + " |")
+    baselines = {"D2 (Osada et al.)": "d2", "log ShapeDNA": "shapedna"}
+    for name, field in baselines.items():
+        cells = " | ".join(
+            "{:.1f} / {:.1f}".format(*leave_one_out(getattr(p, field), p.labels))
+            for p in sets.values()
+        )
+        lines.append(f"| {name}, alone | {getattr(classes, field).shape[1]} | {cells} |")
+    report.add("## Class retrieval, leave-one-out\n\n" + "\n".join(lines))
+    report.add("## Robust suite, mAP % at strength ≤ 5\n\n" + "\n".join(robust_lines))
+    print(report.markdown())
+    print(f"report written to {report.write()}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

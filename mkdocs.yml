@@ -52,6 +52,7 @@ nav:
           - vhks.spectrum: reference/spectrum.md
           - vhks.signatures: reference/signatures.md
           - vhks.bof: reference/bof.md
+          - vhks.recipe: reference/recipe.md
           - vhks.surface: reference/surface.md
           - vhks.shape_distribution: reference/shape_distribution.md
           - vhks.synthetic: reference/synthetic.md

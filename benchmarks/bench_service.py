@@ -5,11 +5,12 @@ Run ``make bench`` or ``python benchmarks/bench_service.py [--data DIR] [--repor
 * Ingestion: every TOSCA-5k mesh of the data folder uploaded to a fresh server
   with 2 worker processes; shapes per minute from the first upload to the last
   job's success (uploads, validation, description, encoding, storage, indexing).
-* Search: 1k, 10k and 100k stored bags (inserted directly into the database,
-  random 64-word distributions), then ``POST .../search`` by vector and by shape
-  id from one client (latency p50/p99) and from 16 concurrent clients, each its
-  own process (latency and requests per second). Client-side wall-clock times
-  on localhost: the clients share the machine's cores with the server.
+* Search: 1k, 10k and 100k stored vectors (inserted directly into the database,
+  random distributions of the default recipe's length, or of each of ``--dims``),
+  then ``POST .../search`` by vector and by shape id from one client (latency
+  p50/p99) and from 16 concurrent clients, each its own process (latency and
+  requests per second). Client-side wall-clock times on localhost: the clients
+  share the machine's cores with the server.
 
 Prints markdown tables and writes them as a report (date, machine, commit and
 command in its header) to ``--report``, by default ``docs/results/service.md``;
@@ -37,8 +38,10 @@ from service.db.session import make_engine
 from service.testing import LiveServer
 from vhks.client import Client
 from vhks.evaluation.report import Report, add_report_option, script_argv
+from vhks.recipe import DEFAULT_DIM
 
-WORDS = 64
+DIM = DEFAULT_DIM
+"""Length of the stored vectors: the default recipe's with the shipped words."""
 WARM_UP = 300
 """Searches run before each measurement (the first few hundred are slower)."""
 CLIENT_START_S = 2.0
@@ -77,12 +80,13 @@ def ingestion(data: Path, workers: int) -> str:
     )
 
 
-def fill_database(folder: Path, count: int, seed: int = 0) -> None:
-    """Migrate a fresh database and insert ``count`` shapes with random bags into ``default``."""
+def fill_database(folder: Path, count: int, seed: int = 0, dim: int = DIM) -> None:
+    """Migrate a fresh database and insert ``count`` shapes with random ``dim`` vectors into
+    ``default``."""
     url = f"sqlite:///{folder / 'vhks.db'}"
     upgrade(url)
     rng = np.random.default_rng(seed)
-    bags = rng.dirichlet(np.full(WORDS, 0.3), size=count).astype(np.float32)
+    bags = rng.dirichlet(np.full(dim, 0.3), size=count).astype(np.float32)
     engine = make_engine(url)
     with engine.begin() as connection:
         for start in range(0, count, 10_000):
@@ -106,7 +110,7 @@ def fill_database(folder: Path, count: int, seed: int = 0) -> None:
                     "shape_id": i + 1,
                     "collection_id": 1,
                     "bag": bags[i].tobytes(),
-                    "dim": WORDS,
+                    "dim": dim,
                     "sample_descriptors": b"",
                     "sample_weights": b"",
                     "sample_size": 0,
@@ -118,11 +122,13 @@ def fill_database(folder: Path, count: int, seed: int = 0) -> None:
     engine.dispose()
 
 
-def _queries(kind: str, count: int, size: int, rng: np.random.Generator) -> list[dict]:
+def _queries(
+    kind: str, count: int, size: int, rng: np.random.Generator, dim: int = DIM
+) -> list[dict]:
     if kind == "vector":
         return [
             {"vector": bag.tolist(), "k": 10}
-            for bag in rng.dirichlet(np.full(WORDS, 0.3), size=count)
+            for bag in rng.dirichlet(np.full(dim, 0.3), size=count)
         ]
     return [{"shape_id": int(i), "k": 10} for i in rng.integers(1, size + 1, size=count)]
 
@@ -135,25 +141,26 @@ def _timed(client: httpx.Client, bodies: list[dict], out: list[float]) -> None:
         reply.raise_for_status()
 
 
-def search_latency(size: int, requests: int, clients: int) -> list[str]:
+def search_latency(size: int, requests: int, clients: int, dim: int = DIM) -> list[str]:
     """Rows of the latency table for one database size."""
     rows = []
     rng = np.random.default_rng(size)
     with tempfile.TemporaryDirectory() as folder:
-        fill_database(Path(folder), size)
+        fill_database(Path(folder), size, dim=dim)
         server = LiveServer(Path(folder)).start()
         try:
             for kind in ("vector", "id"):
                 with server.client() as client:
-                    _timed(client, _queries(kind, WARM_UP, size, rng), [])  # caches, allocator
+                    _timed(client, _queries(kind, WARM_UP, size, rng, dim), [])  # caches, allocator
                     single: list[float] = []
-                    _timed(client, _queries(kind, requests, size, rng), single)
+                    _timed(client, _queries(kind, requests, size, rng, dim), single)
                 p50, p99 = percentiles(single)
                 rows.append(
-                    f"| {size:,} | {kind} | 1 | {p50:.2f} | {p99:.2f} | {1 / np.mean(single):.0f} |"
+                    f"| {size:,} | {dim} | {kind} | 1 | {p50:.2f} | {p99:.2f} | "
+                    f"{1 / np.mean(single):.0f} |"
                 )
                 per_client = [
-                    _queries(kind, requests // clients, size, rng) for _ in range(clients)
+                    _queries(kind, requests // clients, size, rng, dim) for _ in range(clients)
                 ]
                 with multiprocessing.get_context("fork").Pool(clients) as pool:
                     start_at = time.perf_counter() + CLIENT_START_S  # all clients at once
@@ -164,7 +171,7 @@ def search_latency(size: int, requests: int, clients: int) -> list[str]:
                 many = [seconds for _, part in parts for seconds in part]
                 p50, p99 = percentiles(many)
                 rows.append(
-                    f"| {size:,} | {kind} | {clients} | {p50:.2f} | {p99:.2f} | "
+                    f"| {size:,} | {dim} | {kind} | {clients} | {p50:.2f} | {p99:.2f} | "
                     f"{len(many) / elapsed:.0f} |"
                 )
         finally:
@@ -195,6 +202,11 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--requests", type=int, default=800, help="searches per measurement")
     parser.add_argument("--clients", type=int, default=16)
     parser.add_argument("--skip-ingestion", action="store_true")
+    parser.add_argument(
+        "--dims",
+        default=f"{DIM}",
+        help="comma-separated vector lengths to measure search at (64: the bag recipe)",
+    )
     args = parser.parse_args(argv)
     report = Report("Service benchmark", args.report, script_argv(argv))
     lines = []
@@ -203,11 +215,12 @@ def main(argv: list[str] | None = None) -> int:
     lines += [
         "Search latency (client-side, localhost, k = 10, ms):",
         "",
-        "| stored bags | query | clients | p50 ms | p99 ms | requests/s |",
-        "|---:|---|---:|---:|---:|---:|",
+        "| stored vectors | dim | query | clients | p50 ms | p99 ms | requests/s |",
+        "|---:|---:|---|---:|---:|---:|---:|",
     ]
-    for size in (int(s) for s in args.sizes.split(",") if s):
-        lines += search_latency(size, args.requests, args.clients)
+    for dim in (int(d) for d in args.dims.split(",") if d):
+        for size in (int(s) for s in args.sizes.split(",") if s):
+            lines += search_latency(size, args.requests, args.clients, dim)
     report.add("\n".join(lines))
     sys.stdout.write(report.markdown())
     sys.stdout.write(f"report written to {report.write()}\n")

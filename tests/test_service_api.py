@@ -391,11 +391,12 @@ def test_search_and_lookup_errors(client, collection) -> None:
     _error(client.get("/v1/nothing-here"), 404)
 
 
-def test_bags_are_float32_distributions(client, collection) -> None:
+def test_vectors_are_float32_with_the_volume_bag_first(client, collection) -> None:
     for shape_id in collection.values():
         bag = np.array(client.get(f"/v1/collections/api/shapes/{shape_id}/features").json()["bag"])
-        assert bag.shape == (64,) and np.all(bag >= 0)
-        assert bag.sum() == pytest.approx(1, abs=1e-4)
+        assert bag.shape == (DEFAULT_DIM,) and np.all(bag >= 0)
+        # the default recipe starts with the square roots of the volume bag (weight 1)
+        assert np.square(bag[:64]).sum() == pytest.approx(1, abs=1e-4)
 
 
 def test_collection_with_its_own_times_trains_a_synthetic_vocabulary(client, shapes) -> None:

@@ -292,6 +292,27 @@ def test_structured_filters_over_http(client) -> None:
     assert bad.status_code == 422 and bad.json()["error"]["code"] == "validation_error"
 
 
+def _reindex_to_the_bag_recipe(client, ids: list[int]) -> None:
+    """A re-index naming a recipe composes it from the stored samples and keeps it."""
+    unknown = client.post("/v1/collections/own/vocabulary", json={"recipe": "nope"})
+    assert unknown.status_code == 422
+    started = client.post("/v1/collections/own/vocabulary", json={"recipe": "bag"})
+    assert started.status_code == 202 and started.json()["redescribe"] == 0, started.text
+    job_id = started.json()["job"]["id"]
+    for _ in range(600):
+        job = client.get(f"/v1/jobs/{job_id}").json()
+        if job["state"] in ("succeeded", "failed"):
+            break
+        time.sleep(0.2)
+    assert job["state"] == "succeeded", job
+    assert client.get("/v1/collections/own").json()["config"]["recipe"] == "bag"
+    bag = client.get(f"/v1/collections/own/shapes/{ids[0]}/features").json()["bag"]
+    assert len(bag) == 64 and abs(sum(bag) - 1) < 1e-4
+    for shape_id in ids:
+        hits = client.post("/v1/collections/own/search", json={"shape_id": shape_id, "k": 1})
+        assert hits.json()["results"][0]["id"] == shape_id
+
+
 def test_a_collection_reindexed_with_its_own_words_keeps_searching(client) -> None:
     client.post("/v1/collections", json={"name": "own", "config": SMALL})
     ids = []
@@ -317,10 +338,12 @@ def test_a_collection_reindexed_with_its_own_words_keeps_searching(client) -> No
     collection = client.get("/v1/collections/own").json()
     assert collection["vocabulary"]["source"] == "collection"
     after = client.get(f"/v1/collections/own/shapes/{ids[0]}/features").json()["bag"]
-    assert after != before and abs(sum(after) - 1) < 1e-4
+    assert after != before and len(after) == DEFAULT_DIM
+    assert abs(sum(v * v for v in after[:64]) - 1) < 1e-4  # √ of the volume bag first
     for shape_id in ids:
         hits = client.post("/v1/collections/own/search", json={"shape_id": shape_id, "k": 1})
         assert hits.json()["results"][0]["id"] == shape_id
+    _reindex_to_the_bag_recipe(client, ids)
     mesh = trimesh.creation.icosphere().export(file_type="stl")
     query = client.post("/v1/collections/own/search", files={"file": ("q.stl", mesh)})
     assert query.status_code == 200 and len(query.json()["results"]) == 4

@@ -113,9 +113,16 @@ class Client:
         """A collection's config, state, counts and vocabulary."""
         return self._json("GET", f"/v1/collections/{_segment(name)}")
 
-    def reindex(self, name: str) -> dict:
-        """Start re-indexing a collection with words fitted to its own shapes: the job."""
-        return self._json("POST", f"/v1/collections/{_segment(name)}/vocabulary")["job"]
+    def reindex(self, name: str, recipe: str | None = None) -> dict:
+        """Start re-indexing a collection with words fitted to its own shapes: the job.
+
+        ``recipe`` switches the collection's descriptor recipe (``combined`` or
+        ``bag``); shapes stored before recipes are described again first (the job
+        then waits for them).
+        """
+        body = {"recipe": recipe} if recipe is not None else None
+        path = f"/v1/collections/{_segment(name)}/vocabulary"
+        return self._json("POST", path, json=body)["job"]
 
     def delete_collection(self, name: str) -> None:
         """Delete a collection with everything in it."""

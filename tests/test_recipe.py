@@ -1,0 +1,102 @@
+"""Descriptor recipes: one L1 vector of weighted parts, and the D1 shape distribution."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import trimesh
+
+from vhks.errors import ConfigError
+from vhks.recipe import (
+    DEFAULT_DIM,
+    DEFAULT_RECIPE,
+    GLOBAL_PARTS,
+    RECIPES,
+    Recipe,
+    get_recipe,
+    log_shapedna,
+)
+from vhks.shape_distribution import D1_BINS, D2_RANGE, d1_histogram
+
+
+def _histogram(rng: np.random.Generator, n: int) -> np.ndarray:
+    values = rng.random(n)
+    return values / values.sum()
+
+
+def _shape(rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray, dict]:
+    parts = {name: _histogram(rng, size) for name, size in GLOBAL_PARTS.items()}
+    parts["shapedna"] = np.log(np.sort(rng.random(GLOBAL_PARTS["shapedna"]) * 100 + 1))
+    return _histogram(rng, 64), _histogram(rng, 64), parts
+
+
+def test_the_bag_recipe_is_the_volume_bag_itself() -> None:
+    bag = _histogram(np.random.default_rng(0), 64)
+    np.testing.assert_array_equal(RECIPES["bag"].vector(bag), bag.astype(np.float32))
+    assert RECIPES["bag"].dim(64) == 64 and RECIPES["bag"].global_parts == ()
+
+
+def test_the_l1_of_two_vectors_is_the_weighted_sum_of_their_parts_l1() -> None:
+    rng = np.random.default_rng(1)
+    recipe = get_recipe(DEFAULT_RECIPE)
+    (va, ba, pa), (vb, bb, pb) = _shape(rng), _shape(rng)
+    a, b = recipe.vector(va, ba, pa), recipe.vector(vb, bb, pb)
+    assert len(a) == recipe.dim(64) == DEFAULT_DIM == 64 + 64 + 40 + 64 + 32
+
+    def l1(x, y) -> float:
+        return float(np.abs(np.asarray(x) - np.asarray(y)).sum())
+
+    expected = (
+        recipe.volume_bag * l1(np.sqrt(va), np.sqrt(vb))
+        + recipe.boundary_bag * l1(np.sqrt(ba), np.sqrt(bb))
+        + recipe.shapedna * l1(pa["shapedna"], pb["shapedna"])
+        + recipe.d2 * l1(np.sqrt(pa["d2"]), np.sqrt(pb["d2"]))
+        + recipe.d1 * l1(np.sqrt(pa["d1"]), np.sqrt(pb["d1"]))
+    )
+    assert l1(a, b) == pytest.approx(expected, rel=1e-5)
+
+
+def test_a_recipe_refuses_missing_parts_and_bad_weights() -> None:
+    recipe = get_recipe(DEFAULT_RECIPE)
+    volume, boundary, parts = _shape(np.random.default_rng(2))
+    with pytest.raises(ConfigError, match="boundary"):
+        recipe.vector(volume, None, parts)
+    with pytest.raises(ConfigError, match="d1"):
+        recipe.vector(volume, boundary, {k: v for k, v in parts.items() if k != "d1"})
+    with pytest.raises(ConfigError, match="unknown recipe"):
+        get_recipe("nope")
+    with pytest.raises(ConfigError):
+        Recipe("negative", d2=-1.0)
+    with pytest.raises(ConfigError):
+        Recipe("no bag", volume_bag=0.0)
+    with pytest.raises(ConfigError):
+        Recipe("power", power=2.0)
+
+
+def test_log_shapedna_keeps_forty_values_padding_short_spectra() -> None:
+    np.testing.assert_allclose(log_shapedna(np.array([1.0, np.e, np.nan]))[:3], [0, 1, 1])
+    assert log_shapedna(np.array([np.e**2])).tolist() == [2.0] * 40
+    assert log_shapedna(np.array([])).tolist() == [0.0] * 40
+    values = np.arange(1.0, 60.0)
+    np.testing.assert_allclose(log_shapedna(values), np.log(values[:40]))
+
+
+def test_d1_of_a_sphere_is_one_bin_at_its_radius_whatever_its_size() -> None:
+    sphere = trimesh.creation.icosphere(subdivisions=4, radius=3.0)
+    histogram = d1_histogram(sphere)
+    assert histogram.shape == (D1_BINS,) and histogram.sum() == pytest.approx(1.0)
+    # every surface point lies within 0.3 % of the radius, which is the mean distance
+    one = int(1.0 / (D2_RANGE / D1_BINS))
+    assert histogram[one] > 0.99
+    np.testing.assert_array_equal(d1_histogram(sphere.copy().apply_scale(0.01)), histogram)
+
+
+def test_d1_of_a_long_bar_spreads_from_the_centre_to_its_ends() -> None:
+    bar = trimesh.creation.box(extents=(20.0, 0.1, 0.1))
+    histogram = d1_histogram(bar)
+    width = D2_RANGE / D1_BINS
+    below = int(2.0 / width)  # bins that end before 2
+    # |x| uniform on [0, 10]: its mean is 5, so d / mean is uniform on [0, 2)
+    assert histogram[:below].sum() == pytest.approx(below * width / 2, abs=0.01)
+    assert histogram[:below].std() < 0.1 * histogram[:below].mean()
+    assert histogram[below + 1 :].sum() == 0

@@ -197,6 +197,42 @@ def variants(chosen: Recipe) -> dict[str, Recipe]:
     }
 
 
+def recipe_cost(paths: list[Path]) -> str:
+    """Seconds per shape of describing, of the volume bag, and of what the default recipe adds.
+
+    The additions are those an ingest computes for any recipe: D2, D1, ShapeDNA's
+    logs, the boundary bag and the boundary sample. One process, in turn.
+    """
+    from vhks.bof import sample_descriptors
+    from vhks.describe import describe
+    from vhks.mesh import load_mesh
+    from vhks.recipe import global_parts
+
+    words = Vocabulary.default()
+    seconds: dict[str, list[float]] = {"describe": [], "volume bag": [], "recipe's additions": []}
+    for path in paths:
+        mesh = load_mesh(path)
+        clock = time.perf_counter()
+        description = describe(mesh)
+        seconds["describe"].append(time.perf_counter() - clock)
+        clock = time.perf_counter()
+        words.encode(description.descriptor, description.weights)
+        sample_descriptors(description.descriptor, description.weights, 2048)
+        seconds["volume bag"].append(time.perf_counter() - clock)
+        clock = time.perf_counter()
+        global_parts(mesh, description)
+        boundary = bag_weights(description.weights, "boundary")
+        words.encode(description.descriptor, boundary)
+        sample_descriptors(description.descriptor, boundary, 2048)
+        seconds["recipe's additions"].append(time.perf_counter() - clock)
+    lines = ["| step | median s | max s |", "|---|---:|---:|"]
+    for step, values in seconds.items():
+        lines.append(f"| {step} | {np.median(values):.3f} | {np.max(values):.3f} |")
+    share = np.median(seconds["recipe's additions"]) / np.median(seconds["describe"])
+    lines.append(f"\nThe additions cost {100 * share:.1f} % of the median description.")
+    return "\n".join(lines)
+
+
 def _cell(figures: tuple[float, float]) -> str:
     return f"{figures[0]:.1f} / {figures[1]:.1f}"
 
@@ -206,6 +242,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--data", default=os.environ.get("VHKS_DATA", "../shared/data/meshes"))
     parser.add_argument("--out", default="benchmarks/results/retrieval")
     parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument(
+        "--cost-shapes", type=int, default=20, help="TOSCA-5k meshes timed for the cost table"
+    )
     add_report_option(parser, "recipes")
     args = parser.parse_args(argv)
     data, cache = Path(args.data), Path(args.out) / "cache"
@@ -266,6 +305,10 @@ def main(argv: list[str] | None = None) -> int:
         lines.append(f"| {name}, alone | {getattr(classes, field).shape[1]} | {cells} |")
     report.add("## Class retrieval, leave-one-out\n\n" + "\n".join(lines))
     report.add("## Robust suite, mAP % at strength ≤ 5\n\n" + "\n".join(robust_lines))
+    timed = sorted((data / "tosca_5k").glob("*/*.ply"))[: args.cost_shapes]
+    report.add(
+        f"## Cost per shape ({len(timed)} TOSCA-5k meshes, one process)\n\n" + recipe_cost(timed)
+    )
     print(report.markdown())
     print(f"report written to {report.write()}", file=sys.stderr)
     return 0

@@ -128,7 +128,7 @@ class Recipe:
 RECIPES: dict[str, Recipe] = {
     "bag": Recipe("bag"),
     "combined": Recipe(
-        "combined", volume_bag=1.0, boundary_bag=0.94, shapedna=0.034, d2=0.16, d1=0.47, power=0.5
+        "combined", volume_bag=1.0, boundary_bag=0.94, shapedna=0.068, d2=0.16, d1=0.47, power=0.5
     ),
 }
 """The recipes a collection can name. ``bag`` is the paper's volume bag alone (the

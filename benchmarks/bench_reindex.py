@@ -1,13 +1,15 @@
-"""What re-indexing with a collection's own words buys, measured through the service.
+"""What re-indexing with a collection's own words, and a recipe change, buy through the service.
 
 Run ``python benchmarks/bench_reindex.py [--data DIR] [--report FILE]``.
 
 Uploads every SHREC'07 watertight mesh (20 classes × 6) into a fresh server
-(two workers, default settings: the shipped words), measures leave-one-out
-class retrieval through ``POST .../search`` by shape id (mAP and
-nearest-neighbour accuracy), re-indexes the collection with
-``POST .../vocabulary`` and measures again. Uses :mod:`vhks.client`; asserts
-nothing. Without the meshes (``--data`` or ``VHKS_DATA``) it says so and stops.
+(two workers, the shipped words, recipe ``bag``), measures leave-one-out class
+retrieval through ``POST .../search`` by shape id (mAP and nearest-neighbour
+accuracy), re-indexes the collection with ``POST .../vocabulary`` and measures
+again, then re-indexes it to the recipe ``combined`` (composed from the stored
+samples, nothing described again) and measures once more. Uses
+:mod:`vhks.client`; asserts nothing. Without the meshes (``--data`` or
+``VHKS_DATA``) it says so and stops.
 """
 
 from __future__ import annotations
@@ -52,7 +54,7 @@ def main(argv: list[str] | None = None) -> int:
         server = LiveServer(Path(folder)).start()
         try:
             with Client(server.url) as client:
-                client.create_collection("classes")
+                client.create_collection("classes", {"recipe": "bag"})
                 labels = {}
                 jobs = []
                 for path in meshes:
@@ -69,6 +71,11 @@ def main(argv: list[str] | None = None) -> int:
                 finished = client.wait_job(job["id"], timeout=3600)
                 seconds = time.perf_counter() - started
                 own = class_retrieval(client, labels)
+                started = time.perf_counter()
+                switch = client.reindex("classes", recipe="combined")
+                switched = client.wait_job(switch["id"], timeout=3600)
+                switch_seconds = time.perf_counter() - started
+                combined = class_retrieval(client, labels)
         finally:
             server.stop()
     report.add(
@@ -77,13 +84,17 @@ def main(argv: list[str] | None = None) -> int:
                 f"{len(labels)} SHREC'07 watertight meshes in 20 classes, leave-one-out through "
                 "the HTTP API (search by shape id, the query left out).",
                 "",
-                "| words | mAP % | nearest neighbour % |",
-                "|---|---|---|",
-                f"| shipped (default) | {shipped[0]:.1f} | {shipped[1]:.1f} |",
-                f"| fitted to the collection (re-index) | {own[0]:.1f} | {own[1]:.1f} |",
+                "| recipe | words | mAP % | nearest neighbour % |",
+                "|---|---|---|---|",
+                f"| bag | shipped (default) | {shipped[0]:.1f} | {shipped[1]:.1f} |",
+                f"| bag | fitted to the collection (re-index) | {own[0]:.1f} | {own[1]:.1f} |",
+                f"| combined (re-index naming it) | fitted to the collection | {combined[0]:.1f} "
+                f"| {combined[1]:.1f} |",
                 "",
                 f"The re-index job {finished['state']} in {seconds:.1f} s "
-                f"({finished['seconds']:.1f} s in its worker).",
+                f"({finished['seconds']:.1f} s in its worker); the one switching to `combined` "
+                f"{switched['state']} in {switch_seconds:.1f} s ({switched['seconds']:.1f} s "
+                "in its worker), from the stored samples.",
             ]
         )
     )

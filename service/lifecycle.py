@@ -769,10 +769,17 @@ def _job_recipe(job: Job, collection: Collection) -> str:
 
 
 def _unserved(session: Session, collection_id: int, recipe: Recipe) -> list[int]:
-    """Indexed shapes whose stored samples lack what ``recipe`` needs, by id."""
-    return [
-        sample.shape_id for sample in _samples(session, collection_id) if not sample.serves(recipe)
-    ]
+    """Indexed shapes whose stored samples lack what ``recipe`` needs, by id.
+
+    An ingest stores the boundary sample and the parts together, so a shape
+    without a boundary sample was described before recipes; only ids are read.
+    """
+    if not recipe.needs_boundary and not recipe.global_parts:
+        return []
+    query = select(Feature.shape_id).where(
+        Feature.collection_id == collection_id, Feature.boundary_descriptors.is_(None)
+    )
+    return list(session.scalars(query.order_by(Feature.shape_id)))
 
 
 def _unservable(task: ReindexTask) -> dict | None:

@@ -334,6 +334,11 @@ class IndexRegistry:
                 index = self._indexes[collection_id] = BagIndex(dim, self.threads)
             return index
 
+    def fits(self, collection_id: int, dim: int) -> bool:
+        """Whether a vector of length ``dim`` can join the collection's index (or it has none)."""
+        index = self.get(collection_id)
+        return index is None or index.dim == dim
+
     def add(self, collection_id: int, shape_id: int, bag: np.ndarray, card: ShapeCard) -> None:
         """Insert one shape's bag and card."""
         self.get(collection_id, int(bag.shape[0])).add([shape_id], bag[None, :], [card])

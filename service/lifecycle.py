@@ -28,9 +28,9 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Literal
 
-from sqlalchemy import Engine, case, delete, or_, select, update
+from sqlalchemy import Engine, case, delete, insert, or_, select, update
 from sqlalchemy.exc import IntegrityError
-from sqlalchemy.orm import Session, aliased, sessionmaker
+from sqlalchemy.orm import Session, aliased, load_only, sessionmaker
 
 from service.blobs import BlobStore, sha256_hex
 from service.catalog import Catalog
@@ -45,7 +45,7 @@ from service.db.models import (
     aware,
     utcnow,
 )
-from service.db.session import next_id, transaction
+from service.db.session import next_id, reserve_ids, transaction
 from service.describing import recipe_name
 from service.errors import ServiceError, not_found
 from service.index import IndexRegistry, ShapeCard
@@ -427,20 +427,25 @@ class Lifecycle:
             ).first()
             if indexed is None:
                 raise ServiceError("conflict", "no shape is indexed yet: nothing to fit words to")
-            target = target or get_recipe(recipe_name(collection.config))
+            target = target or _known_recipe(recipe_name(collection.config))
             redescribe = _unserved(session, collection.id, target)
-            for shape_id in redescribe:  # described again before the re-index runs
-                session.add(
-                    Job(
-                        id=next_id(session, Job),
-                        kind=JobKind.REDESCRIBE,
-                        collection_id=collection.id,
-                        shape_id=shape_id,
-                        state=JobState.QUEUED,
-                    )
-                )
+            ids = reserve_ids(session, Job, len(redescribe) + 1)
+            if redescribe:  # described again before the re-index runs (its id is the largest)
+                rows = [
+                    {
+                        "id": job_id,
+                        "kind": JobKind.REDESCRIBE,
+                        "collection_id": collection.id,
+                        "shape_id": shape_id,
+                        "state": JobState.QUEUED,
+                        "attempts": 0,
+                        "created_at": utcnow(),
+                    }
+                    for job_id, shape_id in zip(ids, redescribe, strict=False)
+                ]
+                session.execute(insert(Job), rows)
             job = Job(
-                id=next_id(session, Job),
+                id=ids[-1],
                 kind=JobKind.REINDEX,
                 collection_id=collection.id,
                 state=JobState.QUEUED,
@@ -472,8 +477,12 @@ class Lifecycle:
                 recipe = get_recipe(_job_recipe(job, collection))
                 collection.config = {**collection.config, "recipe": recipe.name}
                 words = Vocabulary.load(io.BytesIO(result.vocabulary))
+                # samples are read only for the shapes indexed while the job ran
+                only_vectors = load_only(Feature.shape_id, Feature.bag, Feature.dim)
                 features = session.scalars(
-                    select(Feature).where(Feature.collection_id == collection.id)
+                    select(Feature)
+                    .options(only_vectors)
+                    .where(Feature.collection_id == collection.id)
                 ).all()
                 for feature in features:
                     vector = result.bags.get(feature.shape_id)
@@ -677,7 +686,11 @@ class Lifecycle:
                 collection_id, shape_id = shape.collection_id, shape.id
                 change = record_change(session, self.me.id, collection_id, shape_id)
             bag = result.bag_array()
-            self._indexes.add(collection_id, shape_id, bag, card)
+            if self._indexes.fits(collection_id, len(bag)):
+                self._indexes.add(collection_id, shape_id, bag, card)
+            else:  # another replica changed the recipe; this index has not followed yet
+                with self._sessions() as session:
+                    self._indexes.reload(session, collection_id)
             self._indexes.applied_here(change)
         return JobState.SUCCEEDED
 

@@ -181,11 +181,15 @@ class ShapeOut(BaseModel):
 
 
 class FeaturesOut(BaseModel):
-    """A shape's bag of features: what search by vector compares."""
+    """A shape's vector: what search by vector compares."""
 
     shape_id: int
     dim: int
-    bag: list[float]
+    bag: list[float] = Field(
+        description="the vector under the collection's recipe (for 'bag': the bag of "
+        "features, summing to 1; for 'combined': weighted square roots of the bags and "
+        "shape distributions, and log ShapeDNA)"
+    )
     sample_size: int
     descriptor_dim: int
 

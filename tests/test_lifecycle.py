@@ -15,7 +15,7 @@ from service.blobs import BlobStore
 from service.catalog import Catalog
 from service.config import CollectionConfig
 from service.db.migrate import upgrade
-from service.db.models import Collection, Job, Shape
+from service.db.models import Collection, Feature, Job, Shape
 from service.db.session import make_engine, make_session_factory
 from service.errors import ERRORS, ServiceError, job_failure_status
 from service.index import IndexRegistry
@@ -478,3 +478,33 @@ def test_a_recipe_change_describes_old_shapes_again_first_and_keeps_them_searcha
     assert _stored_recipe(domain, "old") == "combined"
     index = domain.indexes.get(created.collection.id)
     assert index.dim == recipe.dim(DIM) and len(index) == 2
+
+
+def test_an_ingest_after_another_replica_switched_the_recipe_reloads_this_index(domain) -> None:
+    created = domain.lifecycle.create_collection(
+        "moved", SMALL.model_copy(update={"recipe": "bag"})
+    )
+    domain.lifecycle.accept("moved", _upload(trimesh.creation.box(), "a.stl"))
+    (first,) = domain.claim()
+    result = _result(_bag(0), domain.words("moved"))
+    domain.lifecycle.record_ingest(first.job_id, replace(result, recipe="bag"))
+    assert domain.indexes.get(created.collection.id).dim == DIM
+    late = domain.lifecycle.accept("moved", _upload(trimesh.creation.icosphere(), "b.stl"))
+    (second,) = domain.claim()
+
+    recipe = get_recipe("combined")  # another replica's re-index lands: new recipe, vectors
+    words = Vocabulary.load(io.BytesIO(domain.words("moved")))
+    with domain.sessions.begin() as session:
+        collection = session.get(Collection, created.collection.id)
+        collection.config = {**collection.config, "recipe": "combined"}
+        feature = session.scalars(select(Feature)).one()
+        feature.bag = result.sample(feature.shape_id).vector(recipe, words).tobytes()
+        feature.dim = recipe.dim(DIM)
+
+    ingested = _result(_bag(1), domain.words("moved"))  # a worker's result under the new recipe
+    vector = ingested.sample(late.shape.id).vector(recipe, words)
+    ingested = replace(ingested, bag=vector.tobytes(), dim=len(vector))
+    assert domain.lifecycle.record_ingest(second.job_id, ingested) == JobState.SUCCEEDED
+    index = domain.indexes.get(created.collection.id)
+    assert index.dim == recipe.dim(DIM) and len(index) == 2
+    assert index.vector(late.shape.id) is not None

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import signal
 import time
@@ -251,4 +252,41 @@ def test_alembic_head_equals_the_models(tmp_path) -> None:
             "jobs",
         }
         assert connection.exec_driver_sql("PRAGMA journal_mode").scalar() == "wal"
+    engine.dispose()
+
+
+def test_migration_0005_gives_the_empty_default_the_default_recipe_only(tmp_path) -> None:
+    from sqlalchemy import text
+
+    from alembic import command
+    from service.db.migrate import alembic_config, upgrade
+    from service.db.session import make_engine
+
+    url = f"sqlite:///{tmp_path / 'old.db'}"
+    upgrade(url, "0004")
+    engine = make_engine(url)
+    config = '{"target_voxels": 600, "vocabulary": "default"}'
+    with engine.begin() as connection:  # an empty user collection and a used one
+        for collection_id, name in [(7, "empty"), (8, "used")]:
+            connection.execute(
+                text(
+                    "INSERT INTO collections (id, name, config, state, created_at) "
+                    "VALUES (:id, :name, :config, 'ready', '2026-01-01')"
+                ),
+                {"id": collection_id, "name": name, "config": config},
+            )
+        connection.execute(
+            text(
+                "INSERT INTO shapes (id, collection_id, sha256, name, format, size_bytes, "
+                "metadata, state, created_at) VALUES (1, 8, 'x', 'a.ply', 'ply', 1, '{}', "
+                "'indexed', '2026-01-01')"
+            )
+        )
+    upgrade(url)
+    with engine.connect() as connection:
+        rows = connection.execute(text("SELECT name, config FROM collections")).all()
+    recipes = {name: json.loads(config).get("recipe") for name, config in rows}
+    assert recipes == {"default": "combined", "empty": None, "used": None}
+    command.downgrade(alembic_config(url), "0004")  # and back, without the new columns
+    upgrade(url)
     engine.dispose()

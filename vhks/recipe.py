@@ -196,8 +196,8 @@ def log_shapedna(shapedna: np.ndarray, length: int = SHAPEDNA_LENGTH) -> np.ndar
     np.ndarray, shape (length,)
         Zeros when there is no usable value.
     """
-    values = np.asarray(shapedna, dtype=np.float64)[:length]
-    values = values[np.isfinite(values) & (values > 0)]
+    values = np.asarray(shapedna, dtype=np.float64)
+    values = values[np.isfinite(values) & (values > 0)][:length]
     if len(values) == 0:
         return np.zeros(length)
     logs = np.log(values)

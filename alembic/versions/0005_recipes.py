@@ -4,9 +4,13 @@ A collection's config may name a descriptor recipe (``vhks.recipe``). Each shape
 keeps a boundary sample and its word-free parts beside its volume sample, so a
 re-index can compose any recipe's vectors without describing again; a re-index
 job records the recipe it switches to in ``jobs.options``. Existing rows keep
-NULL there: collections holding shapes keep the recipe ``bag`` (their results do
-not change until a re-index names another); collections without a shape (the
-``default`` one of a fresh install) take the default recipe, ``combined``.
+NULL there, and collections keep the recipe ``bag`` (their results do not change
+until a re-index names another) — except the ``default`` collection while it holds
+no shape (a fresh install), which takes the default recipe, ``combined``.
+
+Downgrading removes the redescribe jobs (the older code knows no such kind). Vectors
+of another recipe than ``bag`` stay as they are: re-index such collections with the
+older code, which encodes every shape's volume sample into a bag again.
 
 Revision ID: 0005
 Revises: 0004
@@ -37,16 +41,21 @@ def upgrade() -> None:
         batch.add_column(sa.Column("parts", sa.JSON(), nullable=True))
     with op.batch_alter_table("jobs") as batch:
         batch.add_column(sa.Column("options", sa.JSON(), nullable=True))
-    _empty_collections_take_the_default_recipe()
+    _an_empty_default_takes_the_default_recipe()
 
 
-def _empty_collections_take_the_default_recipe() -> None:
-    collections = sa.table("collections", sa.column("id"), sa.column("config", sa.JSON()))
+def _an_empty_default_takes_the_default_recipe() -> None:
+    if op.get_context().as_sql:  # offline SQL: the data step needs to read rows
+        return
+    collections = sa.table(
+        "collections", sa.column("id"), sa.column("name"), sa.column("config", sa.JSON())
+    )
     shapes = sa.table("shapes", sa.column("collection_id"))
     bind = op.get_bind()
     empty = bind.execute(
         sa.select(collections.c.id, collections.c.config).where(
-            ~sa.exists().where(shapes.c.collection_id == collections.c.id)
+            collections.c.name == "default",
+            ~sa.exists().where(shapes.c.collection_id == collections.c.id),
         )
     ).all()
     for collection_id, config in empty:
@@ -59,6 +68,7 @@ def _empty_collections_take_the_default_recipe() -> None:
 
 
 def downgrade() -> None:
+    op.execute("DELETE FROM jobs WHERE kind = 'redescribe'")
     with op.batch_alter_table("jobs") as batch:
         batch.drop_column("options")
     with op.batch_alter_table("features") as batch:

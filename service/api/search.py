@@ -234,12 +234,17 @@ def _rank(services: Services, collection: CollectionInfo, searches: list[Search]
     index = services.indexes.get(collection.id)
     if index is None:
         return [[] for _ in searches]
-    for _, bag, _ in searches:
-        if bag.shape[0] != index.dim:
+    for body, bag, _ in searches:
+        if bag.shape[0] == index.dim:
+            continue
+        if body.vector is None:  # the service made it: a re-index changed the recipe meanwhile
             raise ServiceError(
-                "validation_error",
-                f"the vector has {bag.shape[0]} values; this collection's bags have {index.dim}",
+                "unavailable", "the collection's vectors changed during this search; retry"
             )
+        raise ServiceError(
+            "validation_error",
+            f"the vector has {bag.shape[0]} values; this collection's vectors have {index.dim}",
+        )
     ranked: list = [None] * len(searches)
     plain = [i for i, (body, _, _) in enumerate(searches) if not body.filter]
     if plain:

@@ -13,6 +13,7 @@ import numpy as np
 from fastapi import APIRouter, File, Form, Header, Query, Response, UploadFile
 from fastapi import Path as FastApiPath
 from fastapi.responses import JSONResponse
+from sqlalchemy.orm import load_only
 
 from service.api.handlers import error_response
 from service.archives import Archive, ArchiveLimits, read_archive
@@ -368,10 +369,11 @@ def get_shape_mesh(name: str, shape_id: ShapeId, services: ServicesDep) -> Respo
 
 @router.get("/shapes/{shape_id}/features", response_model=FeaturesOut, responses=ERRORS)
 def get_shape_features(name: str, shape_id: ShapeId, services: ServicesDep) -> FeaturesOut:
-    """A shape's bag (float32 values summing to 1), for search by vector elsewhere."""
+    """A shape's vector under its collection's recipe (float32), for search by vector elsewhere."""
     shape = _find_shape(services, name, shape_id)
     with services.sessions() as session:
-        feature = session.get(Feature, shape.id)
+        columns = load_only(Feature.dim, Feature.bag, Feature.sample_size, Feature.descriptor_dim)
+        feature = session.get(Feature, shape.id, options=[columns])
     if feature is None:
         raise not_indexed(shape_id, shape.state)
     return FeaturesOut(

@@ -87,13 +87,22 @@ def next_id(session: Session, model: type) -> int:
     its last value and the table's largest id (rows written before the sequence
     existed), so concurrent writers never get the same id.
     """
+    return reserve_ids(session, model, 1)[0]
+
+
+def reserve_ids(session: Session, model: type, count: int) -> range:
+    """``count`` new consecutive ids for rows of ``model``'s table, in one ``UPDATE``.
+
+    See [`next_id`][service.db.session.next_id]; many rows of one write cost one
+    statement instead of one each.
+    """
     table = model.__tablename__
     largest = select(func.coalesce(func.max(model.id), 0)).scalar_subquery()
-    moved = case((IdSequence.last > largest, IdSequence.last), else_=largest) + 1
+    moved = case((IdSequence.last > largest, IdSequence.last), else_=largest) + count
     session.execute(update(IdSequence).where(IdSequence.name == table).values(last=moved))
     value = session.scalar(select(IdSequence.last).where(IdSequence.name == table))
     if value is None:  # a table the migration did not seed
-        value = (session.scalar(select(func.max(model.id))) or 0) + 1
+        value = (session.scalar(select(func.max(model.id))) or 0) + count
         session.add(IdSequence(name=table, last=value))
         session.flush()
-    return int(value)
+    return range(int(value) - count + 1, int(value) + 1)

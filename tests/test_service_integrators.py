@@ -292,6 +292,16 @@ def test_structured_filters_over_http(client) -> None:
     assert bad.status_code == 422 and bad.json()["error"]["code"] == "validation_error"
 
 
+def _finished(client, job_id: int) -> dict:
+    """The job once it succeeded or failed (within two minutes)."""
+    for _ in range(600):
+        job = client.get(f"/v1/jobs/{job_id}").json()
+        if job["state"] in ("succeeded", "failed"):
+            break
+        time.sleep(0.2)
+    return job
+
+
 def _reindex_to_the_bag_recipe(client, ids: list[int]) -> None:
     """A re-index naming a recipe composes it from the stored samples and keeps it."""
     unknown = client.post("/v1/collections/own/vocabulary", json={"recipe": "nope"})
@@ -299,11 +309,7 @@ def _reindex_to_the_bag_recipe(client, ids: list[int]) -> None:
     started = client.post("/v1/collections/own/vocabulary", json={"recipe": "bag"})
     assert started.status_code == 202 and started.json()["redescribe"] == 0, started.text
     job_id = started.json()["job"]["id"]
-    for _ in range(600):
-        job = client.get(f"/v1/jobs/{job_id}").json()
-        if job["state"] in ("succeeded", "failed"):
-            break
-        time.sleep(0.2)
+    job = _finished(client, job_id)
     assert job["state"] == "succeeded", job
     assert client.get("/v1/collections/own").json()["config"]["recipe"] == "bag"
     bag = client.get(f"/v1/collections/own/shapes/{ids[0]}/features").json()["bag"]
@@ -329,11 +335,7 @@ def test_a_collection_reindexed_with_its_own_words_keeps_searching(client) -> No
     again = client.post("/v1/collections/own/vocabulary")
     assert again.status_code in (202, 409)  # 409 while the first is queued or running
     job_id = started.json()["job"]["id"]
-    for _ in range(600):
-        job = client.get(f"/v1/jobs/{job_id}").json()
-        if job["state"] in ("succeeded", "failed"):
-            break
-        time.sleep(0.2)
+    job = _finished(client, job_id)
     assert job["state"] == "succeeded" and job["kind"] == "reindex", job
     collection = client.get("/v1/collections/own").json()
     assert collection["vocabulary"]["source"] == "collection"

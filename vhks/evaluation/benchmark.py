@@ -34,6 +34,7 @@ from vhks.errors import ConfigError
 from vhks.evaluation.metrics import mean_average_precision
 from vhks.evaluation.transformations import STRENGTHS, TRANSFORMATIONS, transform
 from vhks.mesh import load_mesh
+from vhks.recipe import SHAPEDNA_LENGTH
 from vhks.threads import limit_threads, single_threaded_children
 
 logger = logging.getLogger(__name__)
@@ -45,7 +46,6 @@ default recipe (``combined``, [`vhks.recipe`][vhks.recipe]: bags, ShapeDNA, D2 a
 side by side)."""
 WEIGHTINGS: tuple[str, ...] = (*BAG_WEIGHTINGS, "both")
 ISOMETRY_COLLECTIONS: tuple[str, ...] = ("tosca_5k", "sumner")
-SHAPEDNA_LENGTH = 40  # normalized eigenvalues compared by ShapeDNA
 
 
 @dataclass(frozen=True)

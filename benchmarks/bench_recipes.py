@@ -198,10 +198,11 @@ def variants(chosen: Recipe) -> dict[str, Recipe]:
 
 
 def recipe_cost(paths: list[Path]) -> str:
-    """Seconds per shape of describing, of the volume bag, and of what the default recipe adds.
+    """Seconds per shape of describing, and of what follows it under ``bag`` and ``combined``.
 
-    The additions are those an ingest computes for any recipe: D2, D1, ShapeDNA's
-    logs, the boundary bag and the boundary sample. One process, in turn.
+    ``bag``: the volume bag and sample. ``combined``, as an ingest computes it for
+    any recipe: both bags from one soft assignment, both samples, D2, D1 and
+    ShapeDNA's logs. One process, in turn.
     """
     from vhks.bof import sample_descriptors
     from vhks.describe import describe
@@ -209,27 +210,37 @@ def recipe_cost(paths: list[Path]) -> str:
     from vhks.recipe import global_parts
 
     words = Vocabulary.default()
-    seconds: dict[str, list[float]] = {"describe": [], "volume bag": [], "recipe's additions": []}
+    seconds: dict[str, list[float]] = {
+        "describe": [],
+        "bag: after it": [],
+        "combined: after it": [],
+    }
     for path in paths:
         mesh = load_mesh(path)
         clock = time.perf_counter()
         description = describe(mesh)
         seconds["describe"].append(time.perf_counter() - clock)
+        descriptors, volume = description.descriptor, description.weights
         clock = time.perf_counter()
-        words.encode(description.descriptor, description.weights)
-        sample_descriptors(description.descriptor, description.weights, 2048)
-        seconds["volume bag"].append(time.perf_counter() - clock)
+        words.encode(descriptors, volume)
+        sample_descriptors(descriptors, volume, 2048)
+        seconds["bag: after it"].append(time.perf_counter() - clock)
         clock = time.perf_counter()
+        boundary = bag_weights(volume, "boundary")
+        words.encode_weighted(descriptors, [volume, boundary])
+        sample_descriptors(descriptors, volume, 2048)
+        sample_descriptors(descriptors, boundary, 2048)
         global_parts(mesh, description)
-        boundary = bag_weights(description.weights, "boundary")
-        words.encode(description.descriptor, boundary)
-        sample_descriptors(description.descriptor, boundary, 2048)
-        seconds["recipe's additions"].append(time.perf_counter() - clock)
+        seconds["combined: after it"].append(time.perf_counter() - clock)
     lines = ["| step | median s | max s |", "|---|---:|---:|"]
     for step, values in seconds.items():
         lines.append(f"| {step} | {np.median(values):.3f} | {np.max(values):.3f} |")
-    share = np.median(seconds["recipe's additions"]) / np.median(seconds["describe"])
-    lines.append(f"\nThe additions cost {100 * share:.1f} % of the median description.")
+    median = {step: float(np.median(values)) for step, values in seconds.items()}
+    extra = median["combined: after it"] - median["bag: after it"]
+    lines.append(
+        f"\n`combined` adds {extra:.3f} s per shape: "
+        f"{100 * extra / (median['describe'] + median['bag: after it']):.1f} % of the `bag` path."
+    )
     return "\n".join(lines)
 
 

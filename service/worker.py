@@ -209,11 +209,8 @@ def _ingest(task: IngestTask) -> IngestResult:
     # every part is kept, so that any recipe can later be composed without describing again
     parts = global_parts(mesh, description)
     boundary_weights = bag_weights(description.weights, "boundary")
-    bag = recipe.vector(
-        words.encode(description.descriptor, description.weights),
-        words.encode(description.descriptor, boundary_weights),
-        parts,
-    )
+    bags = words.encode_weighted(description.descriptor, [description.weights, boundary_weights])
+    bag = recipe.vector(*bags, parts)
     sample = sample_descriptors(description.descriptor, description.weights, task.sample_size)
     boundary = sample_descriptors(description.descriptor, boundary_weights, task.sample_size)
     thumbnail, view_mesh = _pictures(mesh, description)
@@ -257,13 +254,12 @@ def _query(task: QueryTask) -> QueryResult:
     mesh = load_mesh_bytes(task.data, task.file_type)
     description = describe(mesh, _describe_config(task.config))
     words = _vocabulary(task.vocabulary)
-    boundary_bag = None
+    weightings = [description.weights]
     if recipe.needs_boundary:
-        boundary_weights = bag_weights(description.weights, "boundary")
-        boundary_bag = words.encode(description.descriptor, boundary_weights)
-    volume_bag = words.encode(description.descriptor, description.weights)
+        weightings.append(bag_weights(description.weights, "boundary"))
+    bags = words.encode_weighted(description.descriptor, weightings)
     parts = global_parts(mesh, description, recipe.global_parts)
-    return QueryResult(recipe.vector(volume_bag, boundary_bag, parts).tobytes())
+    return QueryResult(recipe.vector(*bags, parts=parts).tobytes())
 
 
 @_run.register

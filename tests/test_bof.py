@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from vhks import DescribeConfig, describe
-from vhks.bof import Vocabulary, l1_distances, rank, sample_descriptors
+from vhks.bof import Vocabulary, bag_weights, l1_distances, rank, sample_descriptors
 from vhks.errors import ConfigError
 
 from conftest import make_blob
@@ -126,3 +126,16 @@ def test_bad_inputs_are_config_errors(blob_description):
     fitted = Vocabulary(n_words=4).fit(blob_description.descriptor)
     with pytest.raises(ConfigError, match="values"):
         fitted.encode(np.ones((3, 2)))
+
+
+def test_bags_under_several_weightings_equal_their_own_encodes() -> None:
+    rng = np.random.default_rng(3)
+    descriptors = rng.random((300, 6)) + 0.1
+    volume = np.where(rng.random(300) < 0.3, rng.random(300), 1.0)
+    words = Vocabulary(8, seed=0).fit(descriptors)
+    boundary = bag_weights(volume, "boundary")
+    bags = words.encode_weighted(descriptors, [volume, boundary, None])
+    for bag, weights in zip(bags, [volume, boundary, None], strict=True):
+        np.testing.assert_allclose(bag, words.encode(descriptors, weights), rtol=1e-6)
+        assert bag.sum() == pytest.approx(1.0, rel=1e-5)
+    assert np.abs(bags[0] - bags[1]).sum() > 1e-3  # the weightings differ

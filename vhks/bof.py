@@ -156,9 +156,32 @@ class Vocabulary:
         np.ndarray of float32, shape (V,)
             Σ θ(x) m_x / Σ m_x: non-negative, sums to 1.
         """
-        weights = _check_weights(weights, len(descriptors))
-        bag = weights @ self.assign(descriptors) / weights.sum()
-        return bag.astype(np.float32)
+        return self.encode_weighted(descriptors, [weights])[0]
+
+    def encode_weighted(
+        self, descriptors: np.ndarray, weightings: list[np.ndarray | None]
+    ) -> list[np.ndarray]:
+        """Bags of one shape under several cell weightings, assigning its descriptors once.
+
+        Parameters
+        ----------
+        descriptors : np.ndarray, shape (n, D)
+            The shape's local descriptors.
+        weightings : list of np.ndarray, shape (n,) each, or None (uniform)
+            Cell weights of each bag (e.g. the volume, and the boundary of
+            [`bag_weights`][vhks.bof.bag_weights]).
+
+        Returns
+        -------
+        list of np.ndarray of float32, shape (V,) each
+            One bag per weighting, each summing to 1.
+        """
+        theta = self.assign(descriptors)
+        bags = []
+        for weights in weightings:
+            checked = _check_weights(weights, len(descriptors))
+            bags.append((checked @ theta / checked.sum()).astype(np.float32))
+        return bags
 
     def save(self, path: str | Path) -> None:
         """Write the vocabulary to a small ``.npz`` file (words and settings)."""

@@ -38,6 +38,7 @@ from vhks.evaluation.benchmark import (
     collect_queries,
     method_features,
     strength_table,
+    volume_and_boundary_bags,
 )
 from vhks.evaluation.metrics import average_precision
 from vhks.evaluation.report import Report, add_report_option, script_argv
@@ -82,11 +83,10 @@ class Parts:
 def _parts(queries: list[Query], cache: Path, workers: int) -> Parts:
     features = method_features("combined", queries, cache, workers=workers)
     words = Vocabulary.default()
+    bags = np.array([volume_and_boundary_bags(words, f) for f in features])
     return Parts(
-        np.array([words.encode(f["descriptor"], f["weights"]) for f in features]),
-        np.array(
-            [words.encode(f["descriptor"], bag_weights(f["weights"], "boundary")) for f in features]
-        ),
+        bags[:, 0],
+        bags[:, 1],
         np.array([log_shapedna(f["shapedna"]) for f in features]),
         np.array([f["d2"] for f in features]),
         np.array([f["d1"] for f in features]),
@@ -317,9 +317,11 @@ def main(argv: list[str] | None = None) -> int:
     report.add("## Class retrieval, leave-one-out\n\n" + "\n".join(lines))
     report.add("## Robust suite, mAP % at strength ≤ 5\n\n" + "\n".join(robust_lines))
     timed = sorted((data / "tosca_5k").glob("*/*.ply"))[: args.cost_shapes]
-    report.add(
-        f"## Cost per shape ({len(timed)} TOSCA-5k meshes, one process)\n\n" + recipe_cost(timed)
-    )
+    if timed:
+        report.add(
+            f"## Cost per shape ({len(timed)} TOSCA-5k meshes, one process)\n\n"
+            + recipe_cost(timed)
+        )
     print(report.markdown())
     print(f"report written to {report.write()}", file=sys.stderr)
     return 0

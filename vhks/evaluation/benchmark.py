@@ -343,13 +343,18 @@ def _recipe_vectors(
     return np.array(
         [
             recipe.vector(
-                vocabulary.encode(f["descriptor"], f["weights"]),
-                vocabulary.encode(f["descriptor"], bag_weights(f["weights"], "boundary")),
+                *volume_and_boundary_bags(vocabulary, f),
                 {"shapedna": log_shapedna(f["shapedna"]), "d2": f["d2"], "d1": f["d1"]},
             )
             for f in features
         ]
     )
+
+
+def volume_and_boundary_bags(vocabulary: Vocabulary, features: dict) -> list[np.ndarray]:
+    """A shape's volume and boundary bags from one soft assignment, shape (V,) each."""
+    weightings = [features["weights"], bag_weights(features["weights"], "boundary")]
+    return vocabulary.encode_weighted(features["descriptor"], weightings)
 
 
 def _bags(

@@ -50,6 +50,7 @@ nav:
           - vhks.voxelize: reference/voxelize.md
           - vhks.laplacian: reference/laplacian.md
           - vhks.spectrum: reference/spectrum.md
+          - vhks.lanczos: reference/lanczos.md
           - vhks.signatures: reference/signatures.md
           - vhks.bof: reference/bof.md
           - vhks.recipe: reference/recipe.md

@@ -10,6 +10,9 @@ Run ``python benchmarks/bench_solids.py [--data DIR] [--out FILE] [--compare FIL
   the cells, the eigenpairs, how many shapes kept ``k_max`` of them and how
   many had their time unit stretched for it (the cap, not the tolerance, set
   their count), the components, and how many shapes were given a sheet slab.
+* ``--baseline-solver NAME`` describes every shape a second time with that
+  eigen-solver back end, right after the default one, and prints its table, the
+  ratio of the medians and the L1 between the two bags of each shape.
 * ``--out FILE`` writes every shape's bag and figures as JSON; ``--compare
   FILE`` reads such a file from another run (another commit) and prints the
   L1 distance between the two bags of each shape: how far a change of the
@@ -29,6 +32,7 @@ import json
 import os
 import sys
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -83,8 +87,8 @@ def table(rows: dict[str, dict], k_max: int) -> str:
     groups["all"] = list(rows.values())
     lines = [
         "| collection | shapes | median s | p95 s | max s | median cells | median k | "
-        "at k_max | stretched | median components | with slab |",
-        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
+        "median spectrum s | at k_max | stretched | median components | with slab |",
+        "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for name, group in groups.items():
         seconds = np.array([r["seconds"] for r in group])
@@ -93,11 +97,34 @@ def table(rows: dict[str, dict], k_max: int) -> str:
             f"| {name} | {len(group)} | {median:.2f} | {p95:.2f} | {top:.2f} | "
             f"{np.median([r['cells'] for r in group]):.0f} | "
             f"{np.median([r['eigenpairs'] for r in group]):.0f} | "
+            f"{np.median([r['timings']['spectrum'] for r in group]):.2f} | "
             f"{sum(r['eigenpairs'] >= k_max for r in group)} | "
             f"{sum(r['time_stretch'] > 1 for r in group)} | "
             f"{np.median([r['components'] for r in group]):.0f} | "
             f"{sum(r['shell'] for r in group)} |"
         )
+    return "\n".join(lines)
+
+
+def speedup(rows: dict[str, dict], baseline: dict[str, dict]) -> str:
+    """Per collection: the baseline's median time over the default's, whole and spectrum."""
+    groups: dict[str, list[str]] = {}
+    for name in rows:
+        groups.setdefault(name.split("/")[0], []).append(name)
+    groups["all"] = list(rows)
+    lines = [
+        "| collection | median s, baseline / default | median spectrum s, baseline / default |",
+        "|---|---:|---:|",
+    ]
+    for group, names in groups.items():
+
+        def ratio(key, names=names) -> float:
+            default = np.median([key(rows[n]) for n in names])
+            return float(np.median([key(baseline[n]) for n in names]) / default)
+
+        whole = ratio(lambda r: r["seconds"])
+        spectrum = ratio(lambda r: r["timings"]["spectrum"])
+        lines.append(f"| {group} | {whole:.2f}× | {spectrum:.2f}× |")
     return "\n".join(lines)
 
 
@@ -133,6 +160,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--out", help="JSON file for every shape's bag and figures")
     parser.add_argument("--compare", help="JSON file of another run: print the bags' L1 drift")
     parser.add_argument("--limit", type=int, help="only the first N files (a quick look)")
+    parser.add_argument(
+        "--baseline-solver", help="also describe every shape with this solver, for comparison"
+    )
     add_report_option(parser, "solids")
     args = parser.parse_args(argv)
     data = Path(args.data)
@@ -146,16 +176,29 @@ def main(argv: list[str] | None = None) -> int:
     limit_threads()
     config = DescribeConfig()
     vocabulary = Vocabulary.default()
-    rows = {}
+    baseline_config = replace(config, solver=args.baseline_solver or config.solver)
+    rows, baseline = {}, {}
     from tqdm import tqdm
 
     for path in tqdm(files, desc="describe"):
-        rows[str(path.relative_to(data))] = measure(path, vocabulary, config)
+        name = str(path.relative_to(data))
+        rows[name] = measure(path, vocabulary, config)
+        if args.baseline_solver:
+            baseline[name] = measure(path, vocabulary, baseline_config)
     report.add(
         f"{len(rows)} shapes from `{data}`, default settings, one process, one BLAS thread; "
         "time from the file's bytes to the bag of the shipped vocabulary."
     )
     report.add(table(rows, config.k_max))
+    if baseline:
+        report.add(
+            f"The same shapes with `solver={args.baseline_solver!r}`, each described right "
+            "after the default:"
+        )
+        report.add(table(baseline, config.k_max))
+        report.add(speedup(rows, baseline))
+        report.add(f"Bag L1 between the default and `{args.baseline_solver}`:")
+        report.add(drift(rows, baseline))
     if args.compare:
         reference = json.loads(Path(args.compare).read_text())
         report.add(f"Bag L1 against `{args.compare}`:")

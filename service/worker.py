@@ -119,7 +119,7 @@ def _warm_up_native_libraries() -> None:
 
     solid = voxelize(trimesh.creation.box((1.0, 2.0, 3.0)), target_voxels=300)
     laplacian = neumann_laplacian(solid)
-    for solver in ("cholmod", "dense"):
+    for solver in ("lanczos", "dense"):
         eigenpairs(laplacian, solid.mass, 8, solver)
     np.ones((256, 256)) @ np.ones((256, 256))
 

@@ -6,9 +6,11 @@ import itertools
 
 import numpy as np
 import pytest
+import scipy.sparse as sp
 import trimesh
 
 from vhks.errors import ConfigError
+from vhks.lanczos import LanczosError, lanczos_eigenpairs
 from vhks.laplacian import neumann_laplacian
 from vhks.spectrum import (
     eigenpairs,
@@ -44,6 +46,8 @@ def box_solid(a: int, b: int, c: int, pitch: float, supersampling: int = 1):
         ((12, 9, 7), 0.25, "cholmod", 40, 1),
         ((12, 9, 7), 0.25, "superlu", 40, 1),
         ((10, 8, 6), 2.0, "cholmod", 30, 3),
+        ((12, 9, 7), 0.25, "lanczos", 40, 1),
+        ((10, 8, 6), 2.0, "lanczos", 30, 3),
     ],
 )
 def test_box_spectrum_matches_closed_form(dims, pitch, solver, k, supersampling):
@@ -55,20 +59,26 @@ def test_box_spectrum_matches_closed_form(dims, pitch, solver, k, supersampling)
     np.testing.assert_allclose(values[1:], expected[1:], rtol=1e-8)
 
 
-def test_eigenvectors_are_mass_orthonormal(blob_mesh):
+@pytest.mark.parametrize("solver", ["cholmod", "lanczos"])
+def test_eigenvectors_are_mass_orthonormal(blob_mesh, solver):
     solid = voxelize(blob_mesh, pitch=0.12, supersampling=3)
-    _, vectors, _ = eigenpairs(neumann_laplacian(solid), solid.mass, 20, "cholmod")
+    laplacian = neumann_laplacian(solid)
+    values, vectors, _ = eigenpairs(laplacian, solid.mass, 20, solver)
     gram = vectors.T @ (solid.mass[:, None] * vectors)
     np.testing.assert_allclose(gram, np.eye(20), atol=1e-8)
     # the first is the constant 1 / sqrt(V)
     np.testing.assert_allclose(np.abs(vectors[:, 0]), 1 / np.sqrt(solid.volume), rtol=1e-6)
+    # and they are eigenvectors: L psi = lambda psi for psi = sqrt(m) phi
+    psi = np.sqrt(solid.mass)[:, None] * vectors
+    residual = np.linalg.norm(laplacian @ psi - psi * values, axis=0)
+    assert residual.max() < 1e-6 * values.max()
 
 
 def test_solvers_agree_on_a_curved_solid(blob_mesh):
     solid = voxelize(blob_mesh, pitch=0.15, supersampling=3)
     laplacian = neumann_laplacian(solid)
     dense = eigenpairs(laplacian, solid.mass, 25, "dense")[0]
-    for solver in ("cholmod", "superlu"):
+    for solver in ("lanczos", "cholmod", "superlu"):
         np.testing.assert_allclose(
             eigenpairs(laplacian, solid.mass, 25, solver)[0][1:], dense[1:], rtol=1e-8
         )
@@ -166,3 +176,45 @@ def test_a_capped_thin_plate_stretches_its_time_unit():
     assert capped.time_stretch > 1 and capped.truncation_error <= 0.01
     free = describe(plate, DescribeConfig(target_voxels=3000, k_max=30, stretch_times=False))
     assert free.time_stretch == 1 and free.truncation_error > 0.01
+
+
+@pytest.mark.parametrize(("t_min", "capped"), [(8.0, False), (2.0, True)])
+def test_lanczos_finds_every_copy_of_a_cube_s_repeated_eigenvalues(t_min, capped):
+    # 16^3 cells: above the dense size, so auto runs the Lanczos of vhks.lanczos. A single
+    # start vector sees one copy of each level of multiplicity 3 and 6; the check runs
+    # must bring in the others, or the kept values would skip some.
+    solid = box_solid(16, 16, 16, 1.0)
+    spectrum = truncated_spectrum(neumann_laplacian(solid), solid.mass, t_min=t_min, k_max=150)
+    exact = box_spectrum(16, 16, 16, 1.0)
+    k = spectrum.k
+    assert spectrum.solver == "lanczos"
+    assert (spectrum.truncation_error > 0.01) == capped
+    np.testing.assert_allclose(spectrum.eigenvalues[1:], exact[1:k], rtol=1e-9)
+    assert exact[k] - exact[k - 1] > 1e-6 * exact[k]  # cut between groups
+    if not capped:
+        kept = np.cumsum(np.exp(-exact * t_min))
+        assert heat_trace_tail(exact[:k], t_min) <= 0.01 * kept[k - 1]
+
+
+def test_lanczos_sees_every_component_s_null_mode():
+    # two boxes in one operator, not split: the second constant mode is an eigenvalue 0
+    # that the deflation of the first leaves to the Krylov space
+    first, second = box_solid(14, 12, 10, 1.0), box_solid(13, 11, 9, 1.0)
+    laplacian = sp.block_diag([neumann_laplacian(first), neumann_laplacian(second)])
+    mass = np.concatenate([first.mass, second.mass])
+    values, _, used = eigenpairs(sp.csr_array(laplacian), mass, 30, "lanczos")
+    exact = np.sort(np.concatenate([box_spectrum(14, 12, 10, 1.0), box_spectrum(13, 11, 9, 1.0)]))
+    assert used == "lanczos"
+    np.testing.assert_allclose(values[:2], 0.0, atol=1e-10)
+    np.testing.assert_allclose(values[2:], exact[2:30], rtol=1e-9)
+
+
+def test_lanczos_refuses_an_operator_whose_null_vector_is_not_root_mass():
+    solid = box_solid(14, 12, 10, 1.0)
+    laplacian = neumann_laplacian(solid) + sp.eye_array(solid.n_voxels) * 0.05
+    with pytest.raises(LanczosError):
+        lanczos_eigenpairs(laplacian, solid.mass, lambda values, final: 5, 8)
+    # the back end named lanczos falls back to ARPACK for it, with the right answer
+    values, _, used = eigenpairs(sp.csr_array(laplacian), solid.mass, 10, "lanczos")
+    assert used == "cholmod"
+    np.testing.assert_allclose(values, box_spectrum(14, 12, 10, 1.0)[:10] + 0.05, rtol=1e-9)

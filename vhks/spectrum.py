@@ -32,13 +32,15 @@ import scipy.sparse.linalg as sla
 from scipy import special
 
 from vhks.errors import ConfigError
+from vhks.lanczos import LanczosError, factor_solve, lanczos_eigenpairs, shift_for
 
 logger = logging.getLogger(__name__)
 
-SOLVERS: tuple[str, ...] = ("auto", "cholmod", "superlu", "dense")
-"""Eigen-solver back ends: shift-invert Lanczos over CHOLMOD (cholespy) or SuperLU
-factors, or LAPACK on the dense matrix; ``auto`` picks dense for small problems
-and CHOLMOD otherwise."""
+SOLVERS: tuple[str, ...] = ("auto", "lanczos", "cholmod", "superlu", "dense")
+"""Eigen-solver back ends: ``lanczos``, the shift-invert Lanczos of
+[`vhks.lanczos`][vhks.lanczos] that grows until the truncation rule is met; ARPACK's
+shift-invert Lanczos over CHOLMOD (cholespy) or SuperLU factors; or LAPACK on the dense
+matrix. ``auto`` picks dense for small problems and ``lanczos`` otherwise."""
 
 DENSE_MAX_SIZE = 1500
 """Problems up to this size are solved densely by ``auto``."""
@@ -124,14 +126,24 @@ def eigenpairs(
         raise ConfigError(f"unknown solver {solver!r}; choose one of {', '.join(SOLVERS)}")
     if not 1 <= k <= n:
         raise ConfigError(f"cannot compute {k} eigenpairs of a {n} x {n} operator")
-    if solver == "auto":
-        solver = "dense" if n <= DENSE_MAX_SIZE or k >= n - 1 else "cholmod"
+    solver = _resolve(solver, n, k)
     if solver != "dense" and k >= n - 1:
         raise ConfigError(f"{solver} needs k < N - 1 (k={k}, N={n}); use the dense solver")
+    extra = 4 + k // 20 if guard is None else guard
+    if solver == "lanczos":
+        wanted = min(n - 2, k + extra)
+
+        def enough(values: np.ndarray, final: bool) -> int | None:
+            return min(k, len(values)) if final or len(values) >= wanted else None
+
+        try:
+            values, vectors = lanczos_eigenpairs(laplacian, mass, enough, wanted)
+        except LanczosError as error:
+            logger.info("%s; ARPACK instead", error)
+            solver = "cholmod"
     if solver == "dense":
         values, vectors = scipy.linalg.eigh(laplacian.toarray(), subset_by_index=(0, k - 1))
-    else:
-        extra = 4 + k // 20 if guard is None else guard
+    elif solver != "lanczos":
         values, vectors = _shift_invert(laplacian, min(n - 2, k + extra), solver)
     order = np.argsort(values)[:k]
     values = values[order]
@@ -142,11 +154,16 @@ def eigenpairs(
     return values, vectors, solver
 
 
+def _resolve(solver: str, n: int, k: int) -> str:
+    """The back end ``auto`` stands for at this size."""
+    if solver != "auto":
+        return solver
+    return "dense" if n <= DENSE_MAX_SIZE or k >= n - 1 else "lanczos"
+
+
 def _shift_invert(laplacian: sp.sparray, k: int, solver: str) -> tuple[np.ndarray, np.ndarray]:
     n = laplacian.shape[0]
-    # A small negative shift keeps L − σI positive definite: σ = 0 would factor
-    # a singular matrix (the constant mode).
-    sigma = -1e-3 * float(np.median(laplacian.diagonal())) / 6
+    sigma = shift_for(laplacian)
     shifted = sp.csr_array(laplacian - sigma * sp.eye_array(n, format="csr"))
     inverse = _cholmod_inverse(shifted) if solver == "cholmod" else _superlu_inverse(shifted)
     start = np.random.default_rng(0).standard_normal(n)  # reproducible Lanczos start
@@ -156,22 +173,7 @@ def _shift_invert(laplacian: sp.sparray, k: int, solver: str) -> tuple[np.ndarra
 
 
 def _cholmod_inverse(matrix: sp.csr_array) -> sla.LinearOperator:
-    import cholespy
-
-    factor = cholespy.CholeskySolverD(
-        matrix.shape[0],
-        matrix.indptr.astype(np.int32),
-        matrix.indices.astype(np.int32),
-        matrix.data.astype(np.float64),
-        cholespy.MatrixType.CSR,
-    )
-
-    def solve(rhs: np.ndarray) -> np.ndarray:
-        rhs = np.ascontiguousarray(rhs, dtype=np.float64)
-        out = np.empty_like(rhs)
-        factor.solve(rhs, out)
-        return out
-
+    solve = factor_solve(matrix)
     return sla.LinearOperator(matrix.shape, matvec=solve, matmat=solve, dtype=np.float64)
 
 
@@ -270,6 +272,11 @@ def truncated_spectrum(
     if k_max < 1:
         raise ConfigError(f"k_max must be at least 1, got {k_max}")
     limit = min(k_max + 1, n)  # one guard pair beyond the cap to see the gap
+    if _resolve(solver, n, limit) == "lanczos":
+        spectrum = _lanczos_truncated(laplacian, mass, t_min, tol, k_max)
+        if spectrum is not None:
+            return spectrum
+        solver = "cholmod"
     count = _near_limit(initial_count(float(mass.sum()), boundary_area, t_min, tol), limit)
     while True:
         # The cut lands on a gap of the computed pairs, so two guard pairs
@@ -286,6 +293,33 @@ def truncated_spectrum(
     logger.debug("kept %d of %d computed eigenpairs", keep, count)
     values, vectors = values[:keep], vectors[:, :keep]
     return Spectrum(values, vectors, _error(values, t_min), used, mass)
+
+
+def _lanczos_truncated(
+    laplacian: sp.sparray, mass: np.ndarray, t_min: float, tol: float, k_max: int
+) -> Spectrum | None:
+    """The adaptive count from one Lanczos run that grows until the cut is found.
+
+    Two converged pairs beyond those the rule looks at make a repeated group at the
+    edge complete, as the guard pairs of the fixed-count solvers do. None when the
+    Lanczos run cannot serve this operator.
+    """
+    guard = 2
+
+    def cut(values: np.ndarray, final: bool) -> int | None:
+        usable = values[: max(1, len(values) - guard)]
+        keep = _adaptive_cut(usable, t_min, tol, k_max)
+        if keep is None and final:
+            keep = _last_gap(usable, min(k_max, len(usable)))
+        return keep
+
+    try:
+        values, vectors = lanczos_eigenpairs(laplacian, mass, cut, k_max + 1 + guard)
+    except LanczosError as error:
+        logger.info("%s; ARPACK instead", error)
+        return None
+    vectors = vectors / np.sqrt(mass)[:, None]
+    return Spectrum(values, vectors, _error(values, t_min), "lanczos", mass)
 
 
 def _near_limit(count: int, limit: int) -> int:

@@ -192,3 +192,24 @@ def test_the_summary_says_what_the_solid_is():
     assert solid["components"] == 1 and solid["shell"]
     assert solid["shell_thickness"] > 0 and 0 < solid["sheet_fraction"] < 1
     assert solid["volume"] == pytest.approx(description.volume)
+
+
+def test_block_inside_test_equals_the_voxel_one():
+    # two overlapping boxes, one of them inverted: the per-block search of the column
+    # ends must give exactly the per-voxel answer, in the same order
+    from vhks.rays import GridRays
+    from vhks.voxelize import grid_for_bounds, oriented_surface
+
+    first = trimesh.creation.box((2.0, 1.0, 1.0))
+    second = trimesh.creation.box((1.0, 2.0, 1.3))
+    second.invert()
+    surface = oriented_surface(trimesh.util.concatenate([first, second]))
+    r = 3
+    origin, shape = grid_for_bounds(surface.bounds, 0.1)
+    rays = GridRays(surface.triangles, origin, shape, 0.1, surface.part)
+    cells = np.random.default_rng(0).integers(0, np.array(shape) // r, size=(200, 3))
+    offsets = np.stack(np.unravel_index(np.arange(r**3), (r, r, r)), axis=1)
+    voxels = (cells[:, None, :] * r + offsets[None]).reshape(-1, 3)
+    blocks = rays.inside_blocks(cells, r)
+    np.testing.assert_array_equal(blocks, rays.inside(voxels))
+    assert 0 < blocks.sum() < len(blocks)

@@ -26,6 +26,7 @@ of all three.
 from __future__ import annotations
 
 import itertools
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -147,6 +148,43 @@ class GridRays:
             total = prefix[end] - prefix[start]
             votes.append((winding != 0, total == 0))
         return vote(votes)
+
+    def inside_blocks(self, cells: np.ndarray, r: int) -> np.ndarray:
+        """Inside test at every voxel of r³ blocks: cells of a grid r times coarser.
+
+        Equal to ``inside`` at the block's voxels, in the order of
+        ``(cells[:, None] * r + offsets).reshape(-1, 3)`` with ``offsets`` the r³
+        offsets in C order; the start and end of each column are searched once per
+        block row rather than once per voxel.
+
+        Parameters
+        ----------
+        cells : np.ndarray of int, shape (C, 3)
+            Coarse cell indices.
+        r : int
+            Voxels per cell edge.
+
+        Returns
+        -------
+        np.ndarray of bool, shape (C · r³,)
+        """
+        steps = np.arange(r)
+        grid = [
+            (cells[:, axis] * r).reshape(-1, 1, 1, 1) + steps.reshape(shape)
+            for axis, shape in enumerate([(1, r, 1, 1), (1, 1, r, 1), (1, 1, 1, r)])
+        ]
+        votes = []
+        for axis, (keys, prefix) in enumerate(self._axes):
+            u_axis, v_axis = (a for a in range(3) if a != axis)
+            nv, nw = self.shape[v_axis], self.shape[axis]
+            # the column does not change along the ray's own axis: one search per row
+            column = (grid[u_axis] * nv + grid[v_axis]) * (nw + 1)
+            start = np.searchsorted(keys, column, side="left")
+            end = np.searchsorted(keys, column + nw, side="right")
+            before = np.searchsorted(keys, column + grid[axis], side="right")
+            winding = prefix[before] - prefix[start]
+            votes.append((winding != 0, prefix[end] == prefix[start]))
+        return vote(votes).reshape(-1)
 
 
 def column_hits(
@@ -316,22 +354,58 @@ def _column_crossings(
     span_v = spans[tri, 1]
     iu = lo[tri, 0] + local // span_v
     iv = lo[tri, 1] + local % span_v
-    point = np.stack([iu, iv], axis=1).astype(np.float64)
-    corners = plane[tri]
-    edge = [
-        _edge_function(corners[:, a], corners[:, b], point) for a, b in ((1, 2), (2, 0), (0, 1))
-    ]
-    values = np.stack([e[0] for e in edge], axis=1)
-    signs = np.stack([e[1] for e in edge], axis=1)
-    area = values.sum(axis=1)
-    hit = (signs[:, 0] == signs[:, 1]) & (signs[:, 1] == signs[:, 2]) & (area != 0)
-    weights = values[hit] / area[hit, None]
+    pu, pv = iu.astype(np.float64), iv.astype(np.float64)
+    values, signs = [], []
+    for a, b in ((1, 2), (2, 0), (0, 1)):
+        value, sign = _edge_function(_Edge.of(plane[:, a], plane[:, b]), tri, pu, pv)
+        values.append(value)
+        signs.append(sign)
+    area = values[0] + values[1] + values[2]
+    hit = (signs[0] == signs[1]) & (signs[1] == signs[2]) & (area != 0)
+    weights = np.stack([v[hit] for v in values], axis=1) / area[hit, None]
     hit_depth = np.einsum("ij,ij->i", weights, depth[tri[hit]])
     sign = np.where(area[hit] > 0, 1, -1).astype(np.int8)
     return iu[hit], iv[hit], hit_depth, sign, tri[hit]
 
 
-def _edge_function(a: np.ndarray, b: np.ndarray, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+@dataclass(frozen=True)
+class _Edge:
+    """One edge of each triangle, its end points in lexicographic order.
+
+    Attributes
+    ----------
+    first_u, first_v : np.ndarray, shape (M,)
+        The lexicographically first end point.
+    du, dv : np.ndarray, shape (M,)
+        Second end point less the first.
+    tie : np.ndarray of int8, shape (M,)
+        Sign a point on the edge's line gets when moved by (ε, ε²).
+    orientation : np.ndarray of int8, shape (M,)
+        −1 where the ordering swapped the edge's end points, else +1.
+    """
+
+    first_u: np.ndarray
+    first_v: np.ndarray
+    du: np.ndarray
+    dv: np.ndarray
+    tie: np.ndarray
+    orientation: np.ndarray
+
+    @classmethod
+    def of(cls, a: np.ndarray, b: np.ndarray) -> _Edge:
+        """The edges from corners ``a`` to ``b``, both of shape (M, 2)."""
+        swap = (a[:, 0] > b[:, 0]) | ((a[:, 0] == b[:, 0]) & (a[:, 1] > b[:, 1]))
+        first = np.where(swap[:, None], b, a)
+        second = np.where(swap[:, None], a, b)
+        du, dv = (second - first).T
+        tie = np.sign(np.where(dv != 0, -dv, du)).astype(np.int8)
+        orientation = np.where(swap, -1, 1).astype(np.int8)
+        return cls(first[:, 0], first[:, 1], du, dv, tie, orientation)
+
+
+def _edge_function(
+    edge: _Edge, tri: np.ndarray, pu: np.ndarray, pv: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
     """Signed area of (a, b, p) and its sign under a symbolic perturbation of p.
 
     The value is computed with the edge's end points in lexicographic order and
@@ -341,9 +415,11 @@ def _edge_function(a: np.ndarray, b: np.ndarray, p: np.ndarray) -> tuple[np.ndar
 
     Parameters
     ----------
-    a, b : np.ndarray, shape (H, 2)
-        Edge end points.
-    p : np.ndarray, shape (H, 2)
+    edge : _Edge
+        One edge of each of M triangles.
+    tri : np.ndarray of int64, shape (H,)
+        Triangle of each query.
+    pu, pv : np.ndarray, shape (H,)
         Query points.
 
     Returns
@@ -353,12 +429,9 @@ def _edge_function(a: np.ndarray, b: np.ndarray, p: np.ndarray) -> tuple[np.ndar
     sign : np.ndarray of int8, shape (H,)
         Never zero.
     """
-    swap = (a[:, 0] > b[:, 0]) | ((a[:, 0] == b[:, 0]) & (a[:, 1] > b[:, 1]))
-    first = np.where(swap[:, None], b, a)
-    second = np.where(swap[:, None], a, b)
-    du, dv = (second - first).T
-    value = du * (p[:, 1] - first[:, 1]) - dv * (p[:, 0] - first[:, 0])
-    tie = np.where(dv != 0, -dv, du)
-    sign = np.sign(np.where(value != 0, value, tie)).astype(np.int8)
-    orientation = np.where(swap, -1, 1)
-    return value * orientation, sign * orientation.astype(np.int8)
+    value = edge.du[tri] * (pv - edge.first_v[tri]) - edge.dv[tri] * (pu - edge.first_u[tri])
+    sign = np.sign(value).astype(np.int8)
+    zero = sign == 0
+    sign[zero] = edge.tie[tri[zero]]
+    orientation = edge.orientation[tri]
+    return value * orientation, sign * orientation

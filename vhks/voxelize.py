@@ -508,7 +508,7 @@ def cut_cells(
     surface_index = np.argwhere(surface_cells)
     offsets = np.stack(np.unravel_index(np.arange(r**3), (r, r, r)), axis=1)
     fine_points = (surface_index[:, None, :] * r + offsets[None]).reshape(-1, 3)
-    fine_inside = fine_rays.inside(fine_points)
+    fine_inside = fine_rays.inside_blocks(surface_index, r)
     if len(slab):
         fine_inside |= np.isin(np.ravel_multi_index(fine_points.T, fine_shape), slab)
     surface_blocks = fine_inside.reshape(-1, r, r, r)

@@ -301,10 +301,12 @@ def _axis_winding(
     u_axis, v_axis = (a for a in range(3) if a != axis)
     nu, nv, nw = shape[u_axis], shape[v_axis], shape[axis]
     keys, signs = _crossing_keys(triangles, origin, shape, pitch, axis, part)
-    counts = np.bincount(keys, weights=signs, minlength=nu * nv * (nw + 1))
-    toggles = np.rint(counts).astype(np.int32).reshape(nu, nv, nw + 1)
+    # integer toggles added in place: a weighted bincount would make a float64 grid
+    toggles = np.zeros(nu * nv * (nw + 1), dtype=np.int32)
+    np.add.at(toggles, keys, signs)
+    toggles = toggles.reshape(nu, nv, nw + 1)
     winding = np.cumsum(toggles[:, :, :nw], axis=2, dtype=np.int32)
-    valid_columns = toggles.sum(axis=2) == 0
+    valid_columns = winding[:, :, -1] + toggles[:, :, nw] == 0
     return np.moveaxis(winding != 0, 2, axis), valid_columns
 
 

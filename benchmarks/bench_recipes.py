@@ -1,6 +1,8 @@
 """Descriptor recipes: how the default recipe's weights were chosen, and what it gives.
 
-Run ``python benchmarks/bench_recipes.py [--data DIR] [--out DIR] [--report FILE]``.
+Run ``python benchmarks/bench_recipes.py [--data DIR] [--out DIR] [--report FILE]``;
+``--cost-only`` measures the cost table alone (describe with either eigen-solver, then
+each recipe's work), reported to ``docs/results/recipe-cost.md``.
 It reuses (or fills) the benchmark's descriptor cache under ``OUT/cache``: VHKS
 features (bags, ShapeDNA) and D2/D1 of every shape of
 
@@ -30,6 +32,7 @@ from pathlib import Path
 import numpy as np
 
 from vhks.bof import Vocabulary, bag_weights
+from vhks.describe import DescribeConfig
 from vhks.evaluation.benchmark import (
     ISOMETRY_COLLECTIONS,
     TRANSFORMATIONS,
@@ -41,8 +44,9 @@ from vhks.evaluation.benchmark import (
     volume_and_boundary_bags,
 )
 from vhks.evaluation.metrics import average_precision
-from vhks.evaluation.report import Report, add_report_option, script_argv
+from vhks.evaluation.report import Report, add_report_option, default_report_path, script_argv
 from vhks.recipe import DEFAULT_RECIPE, Recipe, get_recipe, log_shapedna
+from vhks.threads import limit_threads
 
 GRID = {
     "boundary_bag": (0.0, 0.5, 1.0),
@@ -210,8 +214,10 @@ def recipe_cost(paths: list[Path]) -> str:
     from vhks.recipe import global_parts
 
     words = Vocabulary.default()
+    arpack = DescribeConfig(solver="cholmod")
     seconds: dict[str, list[float]] = {
         "describe": [],
+        "describe, ARPACK (`solver='cholmod'`)": [],
         "bag: after it": [],
         "combined: after it": [],
     }
@@ -220,6 +226,9 @@ def recipe_cost(paths: list[Path]) -> str:
         clock = time.perf_counter()
         description = describe(mesh)
         seconds["describe"].append(time.perf_counter() - clock)
+        clock = time.perf_counter()
+        describe(mesh, arpack)
+        seconds["describe, ARPACK (`solver='cholmod'`)"].append(time.perf_counter() - clock)
         descriptors, volume = description.descriptor, description.weights
         clock = time.perf_counter()
         words.encode(descriptors, volume)
@@ -241,7 +250,33 @@ def recipe_cost(paths: list[Path]) -> str:
         f"\n`combined` adds {extra:.3f} s per shape: "
         f"{100 * extra / (median['describe'] + median['bag: after it']):.1f} % of the `bag` path."
     )
+    before = median["describe, ARPACK (`solver='cholmod'`)"] + median["bag: after it"]
+    now = median["describe"] + median["combined: after it"]
+    lines.append(
+        f"An ingest's description then costs {now:.3f} s (describe, `combined`) against "
+        f"{before:.3f} s for ARPACK's describe and `bag`, the path before the Lanczos solver "
+        f"and the recipes: {now / before:.2f}×."
+    )
     return "\n".join(lines)
+
+
+def _cost_only(data: Path, args: argparse.Namespace, argv: list[str] | None) -> int:
+    timed = sorted((data / "tosca_5k").glob("*/*.ply"))[: args.cost_shapes]
+    if not timed:
+        print(f"(tosca_5k missing under {data}: skipped)")
+        return 0
+    path = args.report
+    if path == str(default_report_path("recipes")):
+        path = str(default_report_path("recipe-cost"))
+    report = Report("Ingestion cost per shape by recipe and solver", path, script_argv(argv))
+    limit_threads()
+    report.add(
+        f"{len(timed)} TOSCA-5k meshes, one process, one BLAS thread, each step in turn.\n\n"
+        + recipe_cost(timed)
+    )
+    print(report.markdown())
+    print(f"report written to {report.write()}", file=sys.stderr)
+    return 0
 
 
 def _cell(figures: tuple[float, float]) -> str:
@@ -256,9 +291,16 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--cost-shapes", type=int, default=20, help="TOSCA-5k meshes timed for the cost table"
     )
+    parser.add_argument(
+        "--cost-only",
+        action="store_true",
+        help="only the cost table, reported to docs/results/recipe-cost.md unless --report",
+    )
     add_report_option(parser, "recipes")
     args = parser.parse_args(argv)
     data, cache = Path(args.data), Path(args.out) / "cache"
+    if args.cost_only:
+        return _cost_only(data, args, argv)
     shrec, soups = data / "shrec07_watertight", data / "psb_soups"
     robust_queries = collect_queries(data)
     if not robust_queries or not shrec.is_dir() or not soups.is_dir():

@@ -218,3 +218,43 @@ def test_lanczos_refuses_an_operator_whose_null_vector_is_not_root_mass():
     values, _, used = eigenpairs(sp.csr_array(laplacian), solid.mass, 10, "lanczos")
     assert used == "cholmod"
     np.testing.assert_allclose(values, box_spectrum(14, 12, 10, 1.0)[:10] + 0.05, rtol=1e-9)
+
+
+def _operator_with_spectrum(values: np.ndarray, seed: int) -> tuple[sp.csr_array, np.ndarray]:
+    """A dense symmetric operator with these eigenvalues and the null vector sqrt(m)."""
+    n = len(values)
+    mass = np.random.default_rng(1).uniform(0.5, 2.0, n)
+    basis = np.random.default_rng(seed).standard_normal((n, n))
+    basis[:, 0] = np.sqrt(mass)
+    q, _ = np.linalg.qr(basis)
+    q[:, 0] *= np.sign(q[:, 0] @ np.sqrt(mass))
+    values = np.array(values, dtype=float)
+    values[0] = 0.0
+    operator = (q * values) @ q.T
+    operator = (operator + operator.T) / 2
+    operator -= np.outer(q[:, 0], q[:, 0]) * (q[:, 0] @ operator @ q[:, 0])
+    return sp.csr_array(operator), mass
+
+
+def test_lanczos_separates_copies_from_a_near_coincident_cluster():
+    # groups 1e-5 apart (past the group gap, far below one step of the spectrum): the check
+    # run must not take a Ritz value that mixes a missed copy with its neighbours as settled
+    values = np.r_[0.0, 1.0, 1.0, 1 + 2e-5, 1 + 4e-5, 1 + 4e-5, 1 + 6e-5, 1 + 6e-5]
+    values = np.r_[values, np.linspace(1.05, 10.0, 400 - len(values))]
+    for seed in range(30):
+        operator, mass = _operator_with_spectrum(values, seed)
+        for k in (3, 4, 6):
+            found, _, used = eigenpairs(operator, mass, k, "lanczos")
+            assert used == "lanczos"
+            np.testing.assert_allclose(found, values[:k], atol=1e-9)
+
+
+@pytest.mark.parametrize(("dims", "k"), [((6, 5, 4), 117), ((6, 6, 6), 108), ((4, 4, 4), 32)])
+def test_lanczos_on_small_symmetric_boxes_is_exact_or_hands_over(dims, k):
+    # small, highly symmetric problems: the Krylov space may fill the whole space (then a
+    # dense solve serves it), and a restarted run must not reuse an earlier start
+    solid = box_solid(*dims, 1.0)
+    values, vectors, _ = eigenpairs(neumann_laplacian(solid), solid.mass, k, "lanczos")
+    np.testing.assert_allclose(values[1:], box_spectrum(*dims, 1.0)[1:k], rtol=1e-9)
+    gram = vectors.T @ (solid.mass[:, None] * vectors)
+    np.testing.assert_allclose(gram, np.eye(k), atol=1e-8)

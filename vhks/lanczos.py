@@ -38,7 +38,7 @@ logger = logging.getLogger(__name__)
 LANCZOS_TOL = 1e-8
 """Relative residual ‖W y − θ y‖ ≤ tol · θ at which a Ritz pair counts as converged."""
 
-CERTIFY_TOL = 1e-4
+CERTIFY_TOL = 1e-6
 """Relative residual at which the extreme Ritz value of a check run is trusted to say
 whether a copy of a repeated eigenvalue was missed."""
 
@@ -46,6 +46,7 @@ CHECK_STEPS = 16
 """Lanczos steps of a check run before its first look at the Ritz values."""
 
 _EPS = float(np.finfo(np.float64).eps)
+_GROUP_GAP = 1e-6  # relative gap below which two eigenvalues form one group (as in vhks.spectrum)
 _SEMI_ORTHOGONAL = math.sqrt(_EPS)
 
 Chooser = Callable[[np.ndarray, bool], "int | None"]
@@ -94,7 +95,10 @@ def shift_for(laplacian: sp.sparray) -> float:
     float
         σ < 0, 1 / length²: σ = 0 would factor a singular matrix (the null mode).
     """
-    return -1e-3 * float(np.median(laplacian.diagonal())) / 6
+    diagonal = laplacian.diagonal()
+    # isolated cells have an empty row: the median of those would be no scale
+    positive = diagonal[diagonal > 0]
+    return -1e-3 * float(np.median(positive) if len(positive) else 1.0) / 6
 
 
 def factor_solve(matrix: sp.sparray) -> Callable[[np.ndarray], np.ndarray]:
@@ -133,7 +137,9 @@ def factor_solve(matrix: sp.sparray) -> Callable[[np.ndarray], np.ndarray]:
 class _Recurrence:
     """The Lanczos vectors, the tridiagonal T and the orthogonality estimates."""
 
-    def __init__(self, solve, deflated: np.ndarray, capacity: int, seed: int) -> None:
+    def __init__(
+        self, solve, deflated: np.ndarray, capacity: int, rng: np.random.Generator
+    ) -> None:
         n = deflated.shape[1]
         self.solve, self.deflated, self.n = solve, deflated, n
         self.basis = np.empty((capacity + 1, n))
@@ -147,17 +153,22 @@ class _Recurrence:
         self._force = False
         self._norm = 0.0
         self._noise = math.sqrt(n) * _EPS / 2
-        self.basis[0] = self._random_unit(np.random.default_rng(seed), 0)
-        self._rng = np.random.default_rng(seed + 1)
+        self._rng = rng
+        self.basis[0] = self._random_unit(0)
 
     @property
     def capacity(self) -> int:
         return len(self.alpha)
 
-    def _random_unit(self, rng: np.random.Generator, size: int) -> np.ndarray:
-        vector = rng.standard_normal(self.n)
-        vector -= (self.deflated @ vector) @ self.deflated
-        norm = self._orthogonalize(vector, size, float(np.linalg.norm(vector)))
+    def _random_unit(self, size: int) -> np.ndarray:
+        """A random unit vector orthogonal to the deflated vectors and the first ``size``."""
+        vector = self._rng.standard_normal(self.n)
+        start = float(np.linalg.norm(vector))
+        for _ in range(2):  # each projection leaves round-off along the other's vectors
+            vector -= (self.deflated @ vector) @ self.deflated
+            norm = self._orthogonalize(vector, size, float(np.linalg.norm(vector)))
+        if norm <= 1e-8 * start:
+            raise LanczosError("no direction is left outside the known pairs")
         return vector / norm
 
     def _grow(self) -> None:
@@ -195,7 +206,7 @@ class _Recurrence:
             self.reorthogonalized += 1
         if beta <= _EPS * self._norm * self.n:
             # an invariant subspace: go on from a fresh direction, T decouples
-            self.basis[j + 1] = self._random_unit(self._rng, j + 1)
+            self.basis[j + 1] = self._random_unit(j + 1)
             beta = 0.0
             omega[: j + 1] = self._noise
         else:
@@ -291,8 +302,8 @@ def lanczos_eigenpairs(
     Raises
     ------
     LanczosError
-        When √m is not the null vector, or the space reaches N − 2 vectors before
-        ``choose`` settles (tiny problems; use a dense solver there).
+        When √m is not the null vector, or the Krylov space would fill the whole space
+        before ``choose`` settles (small problems: a dense solver serves them).
     """
     n = laplacian.shape[0]
     null = null_vector(laplacian, mass)
@@ -303,16 +314,18 @@ def lanczos_eigenpairs(
     known = _Pairs(np.zeros(1), null[None, :])
     runs = 0
     while True:
+        # one random stream per run: no run may start where an earlier one went
+        rng = np.random.default_rng(np.random.SeedSequence([seed, runs]))
         final = len(known.values) >= min(max_pairs, n - 2)
         keep = choose(known.values, final)
         if keep is None:
             # grow: a run orthogonal to the known pairs, until the rule settles a count
-            found = _counting_run(solve, sigma, known, choose, max_pairs, tol, seed + runs)
+            found = _counting_run(solve, sigma, known, choose, max_pairs, tol, rng)
         else:
             # check: a fresh start finds the copies of repeated eigenvalues that the
             # earlier runs missed (a single start vector sees one copy of each)
             boundary = known.values[min(keep, len(known.values) - 1)]
-            found = _missed_pairs(solve, sigma, known, boundary, tol, seed + runs)
+            found = _missed_pairs(solve, sigma, known, boundary, tol, rng)
             if found is None:
                 break
         runs += 1
@@ -320,7 +333,10 @@ def lanczos_eigenpairs(
             raise LanczosError("a Lanczos run converged no new pair")
         known = known.merged(found)
     logger.debug("Lanczos: %d runs, kept %d of %d pairs", runs, keep, len(known.values))
-    return known.values[:keep], known.vectors[:keep].T
+    values = known.values[:keep].copy()
+    # round-off leaves ~1e-16 ||L|| where other components' constants are exact zeros
+    values[values < 1e-10 * float(laplacian.diagonal().max())] = 0.0
+    return values, known.vectors[:keep].T
 
 
 class _Pairs:
@@ -335,11 +351,15 @@ class _Pairs:
         return _Pairs(values[order], np.vstack([self.vectors, other.vectors])[order])
 
 
-def _start(solve, known: _Pairs, max_pairs: int, seed: int) -> tuple[_Recurrence, int]:
+def _start(
+    solve, known: _Pairs, max_pairs: int, rng: np.random.Generator
+) -> tuple[_Recurrence, int]:
     """A recurrence orthogonal to the known pairs, and the room left for it."""
     n = known.vectors.shape[1]
     room = n - len(known.values) - 1
-    run = _Recurrence(solve, known.vectors, min(room + 1, 2 * max_pairs + 32), seed)
+    if room < 1:
+        raise LanczosError("no room is left for a Lanczos run outside the known pairs")
+    run = _Recurrence(solve, known.vectors, min(room + 1, 2 * max_pairs + 32), rng)
     return run, room
 
 
@@ -355,48 +375,63 @@ def _converged_pairs(run: _Recurrence, sigma: float, theta, ritz, count: int) ->
 
 
 def _counting_run(
-    solve, sigma: float, known: _Pairs, choose: Chooser, max_pairs: int, tol: float, seed: int
+    solve,
+    sigma: float,
+    known: _Pairs,
+    choose: Chooser,
+    max_pairs: int,
+    tol: float,
+    rng: np.random.Generator,
 ) -> _Pairs:
     """Grow a run until ``choose``, given its converged pairs with the known ones, settles."""
-    run, room = _start(solve, known, max_pairs, seed)
+    run, room = _start(solve, known, max_pairs, rng)
     check_at = min(room, 2 * max_pairs, 24)
     while True:
         run.step()
         exhausted = run.size >= room
         if run.size < check_at and not exhausted:
             continue
+        if exhausted:
+            raise LanczosError(f"{run.size} Lanczos vectors exhaust the space: a dense problem")
         theta, ritz, converged = run.ritz(tol)
         values = np.concatenate([known.values, sigma + 1.0 / theta[:converged]])
-        final = len(values) >= max_pairs or exhausted
-        if exhausted or (converged and choose(np.sort(values), final) is not None):
+        final = len(values) >= max_pairs
+        if converged and choose(np.sort(values), final) is not None:
             return _converged_pairs(run, sigma, theta, ritz, converged)
         check_at = run.size + max(8, run.size // 12)
 
 
 def _missed_pairs(
-    solve, sigma: float, known: _Pairs, boundary: float, tol: float, seed: int
+    solve, sigma: float, known: _Pairs, boundary: float, tol: float, rng: np.random.Generator
 ) -> _Pairs | None:
     """Eigenpairs below ``boundary`` orthogonal to the known ones, or None if there are none.
 
-    Lanczos finds the extreme eigenvalue of the deflated operator first: once its Ritz
-    pair has converged to ``CERTIFY_TOL`` and lies at or above the boundary, no missed
-    eigenvalue lies below it. Otherwise the run goes on until every Ritz value below the
-    boundary has converged to ``tol``.
+    Lanczos finds the extreme eigenvalue of W on the deflated space first; a missed
+    eigenvalue below the boundary would be that extreme (the largest θ = 1 / (λ − σ)). The
+    top Ritz value θ with residual ρ has an eigenvalue of W within ρ. Once ρ ≤
+    ``CERTIFY_TOL`` θ and θ + ρ is below the boundary's θ, nothing was missed. A Ritz value
+    that mixes a missed copy with eigenvalues just past the boundary straddles it, and the
+    run goes on until they separate. Otherwise the run goes on until every Ritz value at
+    or below the boundary has converged to ``tol``, and returns the converged pairs.
     """
-    run, room = _start(solve, known, CHECK_STEPS, seed)
+    run, room = _start(solve, known, CHECK_STEPS, rng)
     check_at = min(room, CHECK_STEPS)
     while True:
         run.step()
         exhausted = run.size >= room
         if run.size < check_at and not exhausted:
             continue
+        if exhausted:
+            raise LanczosError(f"{run.size} Lanczos vectors exhaust the space: a dense problem")
         theta, ritz, converged = run.ritz(tol)
-        values = sigma + 1.0 / theta
-        top_settled = run.residual(theta, ritz, 0) <= CERTIFY_TOL * theta[0]
-        if top_settled and values[0] >= boundary:
+        residual = run.residual(theta, ritz, 0)
+        edge = 1.0 / (boundary - sigma)  # the boundary as an eigenvalue of W
+        if residual <= CERTIFY_TOL * theta[0] and theta[0] + residual < edge:
             logger.debug("Lanczos check: %d vectors, nothing missed", run.size)
             return None
-        below = int(np.sum(values < boundary))
-        if exhausted or (top_settled and converged >= below):
+        # Ritz values at or beyond the boundary (a copy of the boundary's own group
+        # included): return them once they have all converged
+        beyond = int(np.sum(theta >= edge * (1 - _GROUP_GAP)))
+        if converged >= max(beyond, 1):
             return _converged_pairs(run, sigma, theta, ritz, converged)
         check_at = run.size + max(4, run.size // 8)

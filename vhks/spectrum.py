@@ -139,8 +139,8 @@ def eigenpairs(
         try:
             values, vectors = lanczos_eigenpairs(laplacian, mass, enough, wanted)
         except LanczosError as error:
-            logger.info("%s; ARPACK instead", error)
-            solver = "cholmod"
+            solver = _fallback(n, k)
+            logger.info("%s; %s instead", error, solver)
     if solver == "dense":
         values, vectors = scipy.linalg.eigh(laplacian.toarray(), subset_by_index=(0, k - 1))
     elif solver != "lanczos":
@@ -159,6 +159,11 @@ def _resolve(solver: str, n: int, k: int) -> str:
     if solver != "auto":
         return solver
     return "dense" if n <= DENSE_MAX_SIZE or k >= n - 1 else "lanczos"
+
+
+def _fallback(n: int, k: int) -> str:
+    """The back end that serves a problem the Lanczos run cannot."""
+    return "dense" if n <= DENSE_MAX_SIZE or k >= n - 1 else "cholmod"
 
 
 def _shift_invert(laplacian: sp.sparray, k: int, solver: str) -> tuple[np.ndarray, np.ndarray]:
@@ -276,7 +281,7 @@ def truncated_spectrum(
         spectrum = _lanczos_truncated(laplacian, mass, t_min, tol, k_max)
         if spectrum is not None:
             return spectrum
-        solver = "cholmod"
+        solver = _fallback(n, limit)
     count = _near_limit(initial_count(float(mass.sum()), boundary_area, t_min, tol), limit)
     while True:
         # The cut lands on a gap of the computed pairs, so two guard pairs
@@ -316,7 +321,7 @@ def _lanczos_truncated(
     try:
         values, vectors = lanczos_eigenpairs(laplacian, mass, cut, k_max + 1 + guard)
     except LanczosError as error:
-        logger.info("%s; ARPACK instead", error)
+        logger.info("%s; another back end instead", error)
         return None
     vectors = vectors / np.sqrt(mass)[:, None]
     return Spectrum(values, vectors, _error(values, t_min), "lanczos", mass)

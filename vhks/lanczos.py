@@ -27,7 +27,7 @@ from __future__ import annotations
 
 import logging
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 
 import numpy as np
 import scipy.linalg
@@ -385,20 +385,13 @@ def _counting_run(
 ) -> _Pairs:
     """Grow a run until ``choose``, given its converged pairs with the known ones, settles."""
     run, room = _start(solve, known, max_pairs, rng)
-    check_at = min(room, 2 * max_pairs, 24)
-    while True:
-        run.step()
-        exhausted = run.size >= room
-        if run.size < check_at and not exhausted:
-            continue
-        if exhausted:
-            raise LanczosError(f"{run.size} Lanczos vectors exhaust the space: a dense problem")
+    for _ in _looks(run, room, min(2 * max_pairs, 24), lambda size: max(8, size // 12)):
         theta, ritz, converged = run.ritz(tol)
         values = np.concatenate([known.values, sigma + 1.0 / theta[:converged]])
         final = len(values) >= max_pairs
         if converged and choose(np.sort(values), final) is not None:
             return _converged_pairs(run, sigma, theta, ritz, converged)
-        check_at = run.size + max(8, run.size // 12)
+    raise AssertionError("unreachable: _looks ends by raising")
 
 
 def _missed_pairs(
@@ -415,14 +408,7 @@ def _missed_pairs(
     or below the boundary has converged to ``tol``, and returns the converged pairs.
     """
     run, room = _start(solve, known, CHECK_STEPS, rng)
-    check_at = min(room, CHECK_STEPS)
-    while True:
-        run.step()
-        exhausted = run.size >= room
-        if run.size < check_at and not exhausted:
-            continue
-        if exhausted:
-            raise LanczosError(f"{run.size} Lanczos vectors exhaust the space: a dense problem")
+    for _ in _looks(run, room, CHECK_STEPS, lambda size: max(4, size // 8)):
         theta, ritz, converged = run.ritz(tol)
         residual = run.residual(theta, ritz, 0)
         edge = 1.0 / (boundary - sigma)  # the boundary as an eigenvalue of W
@@ -434,4 +420,27 @@ def _missed_pairs(
         beyond = int(np.sum(theta >= edge * (1 - _GROUP_GAP)))
         if converged >= max(beyond, 1):
             return _converged_pairs(run, sigma, theta, ritz, converged)
-        check_at = run.size + max(4, run.size // 8)
+    raise AssertionError("unreachable: _looks ends by raising")
+
+
+def _looks(
+    run: _Recurrence, room: int, first: int, spacing: Callable[[int], int]
+) -> Iterator[None]:
+    """Grow a run, pausing for a look at its Ritz values now and then.
+
+    The first look comes after ``first`` steps, each next one ``spacing(size)`` steps
+    later (an eigendecomposition of T at every step would cost more than the steps).
+
+    Raises
+    ------
+    LanczosError
+        When the run reaches ``room`` vectors: the space is then too small for Lanczos.
+    """
+    look_at = first
+    while True:
+        run.step()
+        if run.size >= room:
+            raise LanczosError(f"{run.size} Lanczos vectors exhaust the space: a dense problem")
+        if run.size >= look_at:
+            yield
+            look_at = run.size + spacing(run.size)

@@ -18,9 +18,12 @@ Laplacians of a few ten thousand cells that costs more than the sparse solves. H
   says how many to keep. The adaptive truncation of [`vhks.spectrum`][vhks.spectrum]
   thus needs neither a guessed count nor a second, larger solve.
 
-Like any single-vector Krylov method, it finds the further copies of a repeated
-eigenvalue late (round-off brings them in); the caller's guard pairs and the group
-rule of [`vhks.spectrum`][vhks.spectrum] deal with this as they do for ARPACK.
+A single start vector sees one copy of each repeated eigenvalue (the others come in
+late, through round-off). So once the rule has settled a count, check runs start afresh
+from random vectors orthogonal to every pair found and look for eigenvalues below the
+cut: the extreme one of the deflated operator converges first. Each copy found is added
+and the count settled again, until a check run finds none. On a cube, whose levels have
+multiplicity 3 and 6, the kept spectrum then equals the closed form.
 """
 
 from __future__ import annotations
@@ -56,7 +59,7 @@ it must return a count."""
 
 
 class LanczosError(RuntimeError):
-    """The Krylov space reached its size limit before the caller's rule was met."""
+    """The operator or its size does not suit this Lanczos: another back end must serve it."""
 
 
 def null_vector(laplacian: sp.sparray, mass: np.ndarray) -> np.ndarray | None:

@@ -303,11 +303,13 @@ def truncated_spectrum(
 def _lanczos_truncated(
     laplacian: sp.sparray, mass: np.ndarray, t_min: float, tol: float, k_max: int
 ) -> Spectrum | None:
-    """The adaptive count from one Lanczos run that grows until the cut is found.
+    """The adaptive count from a Lanczos run that grows until the cut is found.
 
-    Two converged pairs beyond those the rule looks at make a repeated group at the
-    edge complete, as the guard pairs of the fixed-count solvers do. None when the
-    Lanczos run cannot serve this operator.
+    The check runs of [`vhks.lanczos`][vhks.lanczos] then add any missed copy of a
+    repeated eigenvalue below the cut, and the cut is settled again. Two converged pairs
+    beyond those the rule looks at make a repeated group at the edge complete, as the
+    guard pairs of the fixed-count solvers do. None when the Lanczos run cannot serve
+    this operator.
     """
     guard = 2
 

@@ -261,7 +261,7 @@ def recipe_cost(paths: list[Path]) -> str:
 
 
 def _cost_only(data: Path, args: argparse.Namespace, argv: list[str] | None) -> int:
-    timed = sorted((data / "tosca_5k").glob("*/*.ply"))[: args.cost_shapes]
+    timed = _timed_shapes(data, args.cost_shapes)
     if not timed:
         print(f"(tosca_5k missing under {data}: skipped)")
         return 0
@@ -274,6 +274,16 @@ def _cost_only(data: Path, args: argparse.Namespace, argv: list[str] | None) -> 
         f"{len(timed)} TOSCA-5k meshes, one process, one BLAS thread, each step in turn.\n\n"
         + recipe_cost(timed)
     )
+    return _publish(report)
+
+
+def _timed_shapes(data: Path, count: int) -> list[Path]:
+    """The TOSCA-5k meshes the cost table times."""
+    return sorted((data / "tosca_5k").glob("*/*.ply"))[:count]
+
+
+def _publish(report: Report) -> int:
+    """Print the report, write it, and say where."""
     print(report.markdown())
     print(f"report written to {report.write()}", file=sys.stderr)
     return 0
@@ -358,15 +368,13 @@ def main(argv: list[str] | None = None) -> int:
         lines.append(f"| {name}, alone | {getattr(classes, field).shape[1]} | {cells} |")
     report.add("## Class retrieval, leave-one-out\n\n" + "\n".join(lines))
     report.add("## Robust suite, mAP % at strength ≤ 5\n\n" + "\n".join(robust_lines))
-    timed = sorted((data / "tosca_5k").glob("*/*.ply"))[: args.cost_shapes]
+    timed = _timed_shapes(data, args.cost_shapes)
     if timed:
         report.add(
             f"## Cost per shape ({len(timed)} TOSCA-5k meshes, one process)\n\n"
             + recipe_cost(timed)
         )
-    print(report.markdown())
-    print(f"report written to {report.write()}", file=sys.stderr)
-    return 0
+    return _publish(report)
 
 
 if __name__ == "__main__":

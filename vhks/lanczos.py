@@ -49,7 +49,9 @@ CHECK_STEPS = 16
 """Lanczos steps of a check run before its first look at the Ritz values."""
 
 _EPS = float(np.finfo(np.float64).eps)
-_GROUP_GAP = 1e-6  # relative gap below which two eigenvalues form one group (as in vhks.spectrum)
+GROUP_GAP = 1e-6
+"""Relative gap below which two eigenvalues form one group (a repeated eigenvalue)."""
+
 _SEMI_ORTHOGONAL = math.sqrt(_EPS)
 
 Chooser = Callable[[np.ndarray, bool], "int | None"]
@@ -420,7 +422,7 @@ def _missed_pairs(
             return None
         # Ritz values at or beyond the boundary (a copy of the boundary's own group
         # included): return them once they have all converged
-        beyond = int(np.sum(theta >= edge * (1 - _GROUP_GAP)))
+        beyond = int(np.sum(theta >= edge * (1 - GROUP_GAP)))
         if converged >= max(beyond, 1):
             return _converged_pairs(run, sigma, theta, ritz, converged)
     raise AssertionError("unreachable: _looks ends by raising")

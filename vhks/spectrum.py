@@ -32,7 +32,13 @@ import scipy.sparse.linalg as sla
 from scipy import special
 
 from vhks.errors import ConfigError
-from vhks.lanczos import LanczosError, factor_solve, lanczos_eigenpairs, shift_for
+from vhks.lanczos import (
+    GROUP_GAP,
+    LanczosError,
+    factor_solve,
+    lanczos_eigenpairs,
+    shift_for,
+)
 
 logger = logging.getLogger(__name__)
 
@@ -45,7 +51,6 @@ matrix. ``auto`` picks dense for small problems and ``lanczos`` otherwise."""
 DENSE_MAX_SIZE = 1500
 """Problems up to this size are solved densely by ``auto``."""
 
-_GROUP_GAP = 1e-6  # relative gap below which two eigenvalues form one group
 _ARPACK_TOL = 1e-8  # eigenvalues agree with tol=0 far below any truncation tolerance, for less work
 
 
@@ -392,7 +397,7 @@ def _weyl_tail(k: int, lam_k: float, lam: float, t: float) -> float:
 
 def _has_gap(values: np.ndarray, i: int) -> bool:
     """True when pairs [0, i) and [i, ...) are not in one repeated group."""
-    return values[i] - values[i - 1] > _GROUP_GAP * max(abs(values[i]), 1e-300)
+    return values[i] - values[i - 1] > GROUP_GAP * max(abs(values[i]), 1e-300)
 
 
 def _adaptive_cut(values: np.ndarray, t_min: float, tol: float, k_max: int) -> int | None:

@@ -1,15 +1,23 @@
-"""In-memory search indexes: one faiss ``IndexIDMap2(IndexFlat(d, METRIC_L1))`` per collection.
+"""In-memory search indexes: exact L1 search over each collection's vectors with faiss.
 
-Rebuilt from the ``features`` table at start, updated when a job succeeds or a
-shape is deleted. Searches take a shared lock and updates an exclusive one, so
-concurrent searches run together and never see a half-applied update.
+A collection's vectors are dealt by shape id to slices, one faiss
+``IndexIDMap2(IndexFlat(d, METRIC_L1))`` each, which one search scans in
+parallel threads (``IndexShards``) and merges: a single query's flat scan is
+bound by one core's memory bandwidth, and faiss splits work over queries, not
+over the stored vectors. Rebuilt from the ``features`` table at start, updated
+when a job succeeds or a shape is deleted. Searches take a shared lock and
+updates an exclusive one, so concurrent searches run together and never see a
+half-applied update.
 """
 
 from __future__ import annotations
 
+import functools
 import logging
+import os
 import threading
 from collections.abc import Iterator, Sequence
+from concurrent.futures import ThreadPoolExecutor
 from contextlib import contextmanager
 from dataclasses import dataclass
 
@@ -80,13 +88,21 @@ class BagIndex:
     dim : int
         Bag length V.
     threads : int
-        OpenMP threads of one search; 0 keeps OpenMP's default (one per core).
+        Threads of one search, each scanning one slice of the vectors; 0: one per core.
     """
 
     def __init__(self, dim: int, threads: int = 0) -> None:
         self.dim = dim
         self.threads = threads
-        self._index = faiss.IndexIDMap2(faiss.IndexFlat(dim, faiss.METRIC_L1))
+        count = threads or os.cpu_count() or 1
+        self._slices = [
+            faiss.IndexIDMap2(faiss.IndexFlat(dim, faiss.METRIC_L1)) for _ in range(count)
+        ]
+        self._searcher = self._slices[0]
+        if count > 1:
+            self._searcher = faiss.IndexShards(dim, True, False)  # threaded, ids kept as stored
+            for part in self._slices:
+                self._searcher.add_shard(part)
         self._cards: dict[int, ShapeCard] = {}
         self._payload: PayloadIndex | None = None
         """The cards' metadata for filters: built by the first filter, then kept up to date."""
@@ -94,7 +110,19 @@ class BagIndex:
         self._payload_lock = threading.Lock()
 
     def __len__(self) -> int:
-        return int(self._index.ntotal)
+        return sum(int(part.ntotal) for part in self._slices)
+
+    def _dealt(self, ids: np.ndarray) -> Iterator[tuple[faiss.Index, np.ndarray]]:
+        """Each slice holding some of ``ids``, with the mask of those ids."""
+        slots = ids % len(self._slices)
+        for slot, part in enumerate(self._slices):
+            mask = slots == slot
+            if mask.any():
+                yield part, mask
+
+    def _changed(self) -> None:
+        if len(self._slices) > 1:
+            self._searcher.syncWithSubIndexes()
 
     def add(
         self, ids: Sequence[int] | np.ndarray, bags: np.ndarray, cards: Sequence[ShapeCard]
@@ -103,8 +131,10 @@ class BagIndex:
         ids = np.asarray(ids, dtype=np.int64)
         bags = np.ascontiguousarray(bags, dtype=np.float32).reshape(len(ids), self.dim)
         with self._lock.writing():
-            self._index.remove_ids(ids)
-            self._index.add_with_ids(bags, ids)
+            for part, mask in self._dealt(ids):
+                part.remove_ids(ids[mask])
+                part.add_with_ids(np.ascontiguousarray(bags[mask]), ids[mask])
+            self._changed()
             self._cards.update(zip(ids.tolist(), cards, strict=True))
             if self._payload is not None:
                 for shape_id, card in zip(ids.tolist(), cards, strict=True):
@@ -114,7 +144,9 @@ class BagIndex:
         """Drop bags by shape id (unknown ids are ignored)."""
         ids = np.asarray(ids, dtype=np.int64)
         with self._lock.writing():
-            self._index.remove_ids(ids)
+            for part, mask in self._dealt(ids):
+                part.remove_ids(ids[mask])
+            self._changed()
             for shape_id in ids.tolist():
                 self._cards.pop(shape_id, None)
                 if self._payload is not None:
@@ -146,7 +178,7 @@ class BagIndex:
         """The stored bag of a shape, shape (V,), or None."""
         with self._lock.reading():
             try:
-                return self._index.reconstruct(int(shape_id))
+                return self._slices[int(shape_id) % len(self._slices)].reconstruct(int(shape_id))
             except RuntimeError:
                 return None
 
@@ -170,20 +202,16 @@ class BagIndex:
             Per query: int64 ids and float32 distances, shape (m,) each.
         """
         queries = np.ascontiguousarray(bags, dtype=np.float32).reshape(-1, self.dim)
-        if self.threads:  # OpenMP thread counts belong to the calling (request) thread
-            faiss.omp_set_num_threads(self.threads)
+        if len(self._slices) == 1:  # a batch of queries then runs in this (request) thread
+            faiss.omp_set_num_threads(1)
         with self._lock.reading():
             wanted = min(k + TIE_MARGIN, len(self))
             if wanted == 0:
                 return [(np.empty(0, np.int64), np.empty(0, np.float32))] * len(queries)
-            params, selector, bits = None, None, None
-            if allowed is not None:
-                # the selector and its bitmap must outlive the search (SWIG keeps no reference)
-                selector, bits = _selector(np.asarray(allowed, dtype=np.int64))
-                params = faiss.SearchParameters()
-                params.sel = selector
-            distances, ids = self._index.search(queries, wanted, params=params)
-            del selector, bits
+            if allowed is None:
+                distances, ids = self._searcher.search(queries, wanted)
+            else:
+                distances, ids = self._filtered(queries, wanted, allowed)
         ranked = []
         for row_ids, row_distances in zip(ids, distances, strict=True):
             keep = row_ids >= 0
@@ -191,6 +219,23 @@ class BagIndex:
             order = np.lexsort((row_ids, row_distances))[:k]
             ranked.append((row_ids[order], row_distances[order]))
         return ranked
+
+    def _filtered(
+        self, queries: np.ndarray, wanted: int, allowed: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Each slice's nearest allowed vectors side by side, shape (n, slices × wanted)."""
+        # the selector and its bitmap must outlive the search (SWIG keeps no reference)
+        selector, bits = _selector(np.asarray(allowed, dtype=np.int64))
+
+        def scan(part: faiss.Index) -> tuple[np.ndarray, np.ndarray]:
+            # one parameter object per slice: IndexIDMap2 writes its id translation into it
+            params = faiss.SearchParameters()
+            params.sel = selector
+            return part.search(queries, wanted, params=params)
+
+        found = list(_slice_pool().map(scan, self._slices))
+        del bits
+        return np.hstack([d for d, _ in found]), np.hstack([i for _, i in found])
 
     def search(
         self, bag: np.ndarray, k: int, allowed: np.ndarray | None = None
@@ -213,6 +258,12 @@ class BagIndex:
             m = min(k, number of candidates).
         """
         return self.search_many(np.asarray(bag)[None, :], k, allowed)[0]
+
+
+@functools.cache
+def _slice_pool() -> ThreadPoolExecutor:
+    """The threads that scan slices for filtered searches, shared by every index."""
+    return ThreadPoolExecutor(os.cpu_count() or 1, thread_name_prefix="slice-scan")
 
 
 BITMAP_IDS = 2**24
@@ -240,7 +291,7 @@ class IndexRegistry:
     Parameters
     ----------
     threads : int
-        OpenMP threads per search (see :class:`BagIndex`).
+        Threads of one search (see :class:`BagIndex`).
     """
 
     def __init__(self, threads: int = 0) -> None:

@@ -69,7 +69,11 @@ class Settings(BaseSettings):
     )
     job_max_attempts: int = Field(3, ge=1, le=10, description="tries of a job whose worker died")
     search_threads: int = Field(
-        0, ge=0, le=256, description="OpenMP threads of one index search (0: one per core)"
+        0,
+        ge=0,
+        le=256,
+        description="threads of one index search, each scanning a slice of the "
+        "collection (0: one per core)",
     )
     max_waiting: int = Field(
         16,

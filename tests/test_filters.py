@@ -112,3 +112,33 @@ def test_a_filtered_search_returns_only_allowed_ids_whatever_their_size() -> Non
     small = index.matching(parse_filter({"must": [{"key": "n", "range": {"lt": 3}}]}))
     found, _ = index.search(bags[0], 10, small)
     assert sorted(found.tolist()) == [1, 2]
+
+
+def test_a_sliced_index_answers_like_a_single_scan() -> None:
+    from service.index import BagIndex, ShapeCard
+
+    rng = np.random.default_rng(5)
+    single, sliced = BagIndex(6, threads=1), BagIndex(6, threads=3)
+    for step in range(6):
+        ids = rng.choice(500, size=60, replace=False)
+        bags = rng.random((60, 6)).astype(np.float32)
+        cards = [ShapeCard(str(i), None, {"step": step}) for i in ids]
+        dropped = rng.choice(500, size=10, replace=False) if step % 2 else []
+        for index in (single, sliced):
+            index.add(ids, bags, cards)
+            index.remove(dropped)
+    gone = rng.choice(500, size=25, replace=False)
+    single.remove(gone)
+    sliced.remove(gone)
+    assert len(sliced) == len(single)
+    queries = rng.random((8, 6)).astype(np.float32)
+    allowed = np.sort(rng.choice(500, size=40, replace=False))
+    for query in queries:
+        for subset in (None, allowed):
+            expected, expected_distances = single.search(query, 12, subset)
+            found, distances = sliced.search(query, 12, subset)
+            assert found.tolist() == expected.tolist()
+            np.testing.assert_array_equal(distances, expected_distances)
+    kept = int(expected[0])
+    np.testing.assert_array_equal(sliced.vector(kept), single.vector(kept))
+    assert sliced.vector(int(gone[0])) is None

@@ -141,13 +141,15 @@ def _timed(client: httpx.Client, bodies: list[dict], out: list[float]) -> None:
         reply.raise_for_status()
 
 
-def search_latency(size: int, requests: int, clients: int, dim: int = DIM) -> list[str]:
-    """Rows of the latency table for one database size."""
+def search_latency(
+    size: int, requests: int, clients: int, dim: int = DIM, threads: int = 0
+) -> list[str]:
+    """Rows of the latency table for one database size, vector length and search threads."""
     rows = []
     rng = np.random.default_rng(size)
     with tempfile.TemporaryDirectory() as folder:
         fill_database(Path(folder), size, dim=dim)
-        server = LiveServer(Path(folder)).start()
+        server = LiveServer(Path(folder), {"VHKS_SEARCH_THREADS": str(threads)}).start()
         try:
             for kind in ("vector", "id"):
                 with server.client() as client:
@@ -156,8 +158,8 @@ def search_latency(size: int, requests: int, clients: int, dim: int = DIM) -> li
                     _timed(client, _queries(kind, requests, size, rng, dim), single)
                 p50, p99 = percentiles(single)
                 rows.append(
-                    f"| {size:,} | {dim} | {kind} | 1 | {p50:.2f} | {p99:.2f} | "
-                    f"{1 / np.mean(single):.0f} |"
+                    f"| {size:,} | {dim} | {threads or 'per core'} | {kind} | 1 | {p50:.2f} | "
+                    f"{p99:.2f} | {1 / np.mean(single):.0f} |"
                 )
                 per_client = [
                     _queries(kind, requests // clients, size, rng, dim) for _ in range(clients)
@@ -171,8 +173,8 @@ def search_latency(size: int, requests: int, clients: int, dim: int = DIM) -> li
                 many = [seconds for _, part in parts for seconds in part]
                 p50, p99 = percentiles(many)
                 rows.append(
-                    f"| {size:,} | {dim} | {kind} | {clients} | {p50:.2f} | {p99:.2f} | "
-                    f"{len(many) / elapsed:.0f} |"
+                    f"| {size:,} | {dim} | {threads or 'per core'} | {kind} | {clients} | "
+                    f"{p50:.2f} | {p99:.2f} | {len(many) / elapsed:.0f} |"
                 )
         finally:
             server.stop()
@@ -207,6 +209,12 @@ def main(argv: list[str] | None = None) -> int:
         default=f"{DIM}",
         help="comma-separated vector lengths to measure search at (64: the bag recipe)",
     )
+    parser.add_argument(
+        "--search-threads",
+        default="0",
+        help="comma-separated VHKS_SEARCH_THREADS of the server to measure search with "
+        "(0: one per core, the default; 1: one scan, as before the index had slices)",
+    )
     args = parser.parse_args(argv)
     report = Report("Service benchmark", args.report, script_argv(argv))
     lines = []
@@ -215,12 +223,14 @@ def main(argv: list[str] | None = None) -> int:
     lines += [
         "Search latency (client-side, localhost, k = 10, ms):",
         "",
-        "| stored vectors | dim | query | clients | p50 ms | p99 ms | requests/s |",
-        "|---:|---:|---|---:|---:|---:|---:|",
+        "| stored vectors | dim | search threads | query | clients | p50 ms | p99 ms "
+        "| requests/s |",
+        "|---:|---:|---:|---|---:|---:|---:|---:|",
     ]
-    for dim in (int(d) for d in args.dims.split(",") if d):
-        for size in (int(s) for s in args.sizes.split(",") if s):
-            lines += search_latency(size, args.requests, args.clients, dim)
+    for threads in (int(t) for t in args.search_threads.split(",") if t):
+        for dim in (int(d) for d in args.dims.split(",") if d):
+            for size in (int(s) for s in args.sizes.split(",") if s):
+                lines += search_latency(size, args.requests, args.clients, dim, threads)
     report.add("\n".join(lines))
     sys.stdout.write(report.markdown())
     sys.stdout.write(f"report written to {report.write()}\n")

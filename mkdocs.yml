@@ -55,6 +55,7 @@ nav:
           - vhks.bof: reference/bof.md
           - vhks.recipe: reference/recipe.md
           - vhks.surface: reference/surface.md
+          - vhks.solid_surface: reference/solid_surface.md
           - vhks.shape_distribution: reference/shape_distribution.md
           - vhks.synthetic: reference/synthetic.md
           - vhks.render: reference/render.md

@@ -31,6 +31,9 @@ logger = logging.getLogger(__name__)
 
 DEFAULT_VOCABULARY = "data/default_vocabulary.npz"
 """Package-relative path of the shipped vocabulary."""
+SURFACE_VOCABULARY = "data/surface_vocabulary.npz"
+"""Package-relative path of the shipped words of the solid's boundary HKS
+([`vhks.solid_surface`][vhks.solid_surface])."""
 BAG_WEIGHTINGS: tuple[str, ...] = ("volume", "boundary")
 """Cell weights a bag can integrate with (see [`bag_weights`][vhks.bof.bag_weights])."""
 DEFAULT_SIGMA_SCALE = 0.7
@@ -206,9 +209,22 @@ class Vocabulary:
         itself (``vhks vocabulary --out vhks/data/default_vocabulary.npz`` rebuilds it;
         see [`vhks.synthetic.synthetic_vocabulary`][vhks.synthetic.synthetic_vocabulary]).
         """
+        return cls._shipped(DEFAULT_VOCABULARY)
+
+    @classmethod
+    def surface(cls) -> Vocabulary:
+        """The shipped words of the solid's boundary HKS, fixed for every collection.
+
+        64 words trained on the same synthetic shapes as [`default`][vhks.bof.Vocabulary.default]
+        (``vhks vocabulary --surface --out vhks/data/surface_vocabulary.npz`` rebuilds them).
+        """
+        return cls._shipped(SURFACE_VOCABULARY)
+
+    @classmethod
+    def _shipped(cls, name: str) -> Vocabulary:
         from importlib import resources
 
-        with resources.as_file(resources.files("vhks") / DEFAULT_VOCABULARY) as path:
+        with resources.as_file(resources.files("vhks") / name) as path:
             return cls.load(path)
 
     @classmethod

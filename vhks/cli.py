@@ -259,13 +259,18 @@ def _add_vocabulary(sub: argparse.ArgumentParser) -> None:
     sub.add_argument("--shapes", type=int, default=24, help="synthetic training shapes")
     sub.add_argument("--words", type=int, default=64, help="vocabulary size")
     sub.add_argument("--seed", type=int, default=0)
+    sub.add_argument(
+        "--surface",
+        action="store_true",
+        help="fit the words of the solid's boundary HKS (the shipped surface_vocabulary.npz)",
+    )
 
 
 def run_vocabulary(args: argparse.Namespace) -> int:
     """Run ``vhks vocabulary``: train words on synthetic shapes and save them."""
     from vhks.synthetic import synthetic_vocabulary
 
-    vocabulary = synthetic_vocabulary(args.shapes, args.seed, args.words)
+    vocabulary = synthetic_vocabulary(args.shapes, args.seed, args.words, surface=args.surface)
     vocabulary.save(args.out)
     sys.stdout.write(
         f"{args.words} words from {args.shapes} synthetic shapes (sigma {vocabulary.sigma_:.4f}, "

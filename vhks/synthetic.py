@@ -137,8 +137,9 @@ def synthetic_vocabulary(
     n_words: int = 64,
     samples_per_shape: int = 2000,
     config=None,
+    surface: bool = False,
 ):
-    """Train a vocabulary on synthetic shapes: the recipe of the shipped default.
+    """Train a vocabulary on synthetic shapes: the recipe of the shipped words.
 
     The shapes are those of [`training_shapes`][vhks.synthetic.training_shapes].
 
@@ -151,10 +152,15 @@ def synthetic_vocabulary(
     n_words : int
         Vocabulary size.
     samples_per_shape : int
-        Descriptors sampled from each shape (volume-proportional).
+        Descriptors sampled from each shape (volume-proportional, or area-proportional
+        with ``surface``).
     config : DescribeConfig, optional
         Descriptor settings; the defaults when omitted (the vocabulary only fits
         descriptors computed with the same settings).
+    surface : bool
+        Fit the words of the solid's boundary HKS
+        ([`vhks.solid_surface.boundary_hks`][vhks.solid_surface.boundary_hks]) instead
+        of the VHKS words.
 
     Returns
     -------
@@ -163,13 +169,13 @@ def synthetic_vocabulary(
     """
     from vhks.bof import Vocabulary, sample_descriptors
     from vhks.describe import DescribeConfig, describe
+    from vhks.solid_surface import boundary_hks
 
     config = config or DescribeConfig()
     samples = []
     for i, shape in enumerate(training_shapes(count, seed)):
         description = describe(shape, config)
-        sample = sample_descriptors(
-            description.descriptor, description.weights, samples_per_shape, seed + i
-        )
+        local = boundary_hks(description) if surface else description
+        sample = sample_descriptors(local.descriptor, local.weights, samples_per_shape, seed + i)
         samples.append(sample.descriptors)
     return Vocabulary(n_words=n_words, seed=seed).fit(np.concatenate(samples))

@@ -53,6 +53,7 @@ GRID = {
     "shapedna": (0.0, 0.125, 0.25, 0.5),
     "d2": (0.0, 0.06, 0.125),
     "d1": (0.0, 0.06, 0.125, 0.25),
+    "surface_bag": (0.0, 0.5, 0.75, 1.0, 1.5),
 }
 """Weights tried per part, in units of the part's median L1 (the volume bag's is 1)."""
 
@@ -66,17 +67,19 @@ class Parts:
     shapedna: np.ndarray
     d2: np.ndarray
     d1: np.ndarray
+    surface: np.ndarray
     labels: np.ndarray
     seconds: np.ndarray
 
     def vectors(self, recipe: Recipe) -> np.ndarray:
         """The recipe's vectors of the set, shape (n, dim)."""
+        rows = zip(
+            self.volume, self.boundary, self.shapedna, self.d2, self.d1, self.surface, strict=True
+        )
         return np.array(
             [
-                recipe.vector(v, b, {"shapedna": s, "d2": d2, "d1": d1})
-                for v, b, s, d2, d1 in zip(
-                    self.volume, self.boundary, self.shapedna, self.d2, self.d1, strict=True
-                )
+                recipe.vector(v, b, {"shapedna": s, "d2": d2, "d1": d1, "surface_bag": surface})
+                for v, b, s, d2, d1, surface in rows
             ]
         )
 
@@ -94,6 +97,7 @@ def _parts(queries: list[Query], cache: Path, workers: int) -> Parts:
         np.array([log_shapedna(f["shapedna"]) for f in features]),
         np.array([f["d2"] for f in features]),
         np.array([f["d1"] for f in features]),
+        np.array([f["surface_bag"] for f in features]),
         np.array([q.label for q in queries]),
         np.array([float(f["seconds"]) for f in features]),
     )
@@ -154,6 +158,7 @@ def _median_l1(parts: Parts) -> dict[str, float]:
         "shapedna": parts.shapedna,
         "d2": np.sqrt(parts.d2),
         "d1": np.sqrt(parts.d1),
+        "surface_bag": np.sqrt(parts.surface),
     }
     return {name: float(np.median(_l1(v)[upper])) for name, v in values.items()}
 
@@ -194,19 +199,21 @@ def variants(chosen: Recipe) -> dict[str, Recipe]:
         "bag (the paper's, power 1)": get_recipe("bag"),
         "√bag": Recipe("v", power=0.5),
         "√bag + √boundary": Recipe("v", boundary_bag=default.boundary_bag, power=0.5),
-        "+ ShapeDNA": replace(default, d2=0.0, d1=0.0),
-        "+ ShapeDNA + D2": replace(default, d1=0.0),
-        f"default ({DEFAULT_RECIPE})": default,
+        "+ ShapeDNA": replace(default, d2=0.0, d1=0.0, surface_bag=0.0),
+        "+ ShapeDNA + D2": replace(default, d1=0.0, surface_bag=0.0),
+        "+ ShapeDNA + D2 + D1 (combined)": get_recipe("combined"),
+        f"default ({DEFAULT_RECIPE}: + surface bag)": default,
         "grid's best (this run)": chosen,
     }
 
 
 def recipe_cost(paths: list[Path]) -> str:
-    """Seconds per shape of describing, and of what follows it under ``bag`` and ``combined``.
+    """Seconds per shape of describing, and of what follows it under each recipe.
 
-    ``bag``: the volume bag and sample. ``combined``, as an ingest computes it for
-    any recipe: both bags from one soft assignment, both samples, D2, D1 and
-    ShapeDNA's logs. One process, in turn.
+    ``bag``: the volume bag and sample. ``combined``: both bags from one soft
+    assignment, both samples, D2, D1 and ShapeDNA's logs. ``combined_surface``, as
+    an ingest computes it for any recipe: all that and the surface bag. One
+    process, in turn.
     """
     from vhks.bof import sample_descriptors
     from vhks.describe import describe
@@ -220,6 +227,7 @@ def recipe_cost(paths: list[Path]) -> str:
         "describe, ARPACK (`solver='cholmod'`)": [],
         "bag: after it": [],
         "combined: after it": [],
+        "combined_surface: after it": [],
     }
     for path in paths:
         mesh = load_mesh(path)
@@ -239,21 +247,29 @@ def recipe_cost(paths: list[Path]) -> str:
         words.encode_weighted(descriptors, [volume, boundary])
         sample_descriptors(descriptors, volume, 2048)
         sample_descriptors(descriptors, boundary, 2048)
-        global_parts(mesh, description)
+        global_parts(mesh, description, ("shapedna", "d2", "d1"))
         seconds["combined: after it"].append(time.perf_counter() - clock)
+        clock = time.perf_counter()
+        words.encode_weighted(descriptors, [volume, boundary])
+        sample_descriptors(descriptors, volume, 2048)
+        sample_descriptors(descriptors, boundary, 2048)
+        global_parts(mesh, description)
+        seconds["combined_surface: after it"].append(time.perf_counter() - clock)
     lines = ["| step | median s | max s |", "|---|---:|---:|"]
     for step, values in seconds.items():
         lines.append(f"| {step} | {np.median(values):.3f} | {np.max(values):.3f} |")
     median = {step: float(np.median(values)) for step, values in seconds.items()}
-    extra = median["combined: after it"] - median["bag: after it"]
-    lines.append(
-        f"\n`combined` adds {extra:.3f} s per shape: "
-        f"{100 * extra / (median['describe'] + median['bag: after it']):.1f} % of the `bag` path."
-    )
+    bag_path = median["describe"] + median["bag: after it"]
+    for recipe in ("combined", "combined_surface"):
+        extra = median[f"{recipe}: after it"] - median["bag: after it"]
+        lines.append(
+            f"\n`{recipe}` adds {extra:.3f} s per shape: {100 * extra / bag_path:.1f} % of the "
+            "`bag` path."
+        )
     before = median["describe, ARPACK (`solver='cholmod'`)"] + median["bag: after it"]
-    now = median["describe"] + median["combined: after it"]
+    now = median["describe"] + median["combined_surface: after it"]
     lines.append(
-        f"An ingest's description then costs {now:.3f} s (describe, `combined`) against "
+        f"An ingest's description then costs {now:.3f} s (describe, every part) against "
         f"{before:.3f} s for ARPACK's describe and `bag`, the path before the Lanczos solver "
         f"and the recipes: {now / before:.2f}×."
     )
@@ -336,7 +352,7 @@ def main(argv: list[str] | None = None) -> int:
         f"descriptor cache `{cache}`; {time.perf_counter() - start:.0f} s."
     )
     report.add("## Grid on the selection data (top 10 of the score)\n\n" + "\n".join(grid_lines))
-    weights = {n: round(getattr(chosen, n), 4) for n in ("boundary_bag", "shapedna", "d2", "d1")}
+    weights = {n: round(getattr(chosen, n), 4) for n in GRID}
     report.add(f"Grid's best recipe, weights against the volume bag's 1: {weights}.")
     sets = {
         "T+S classes": classes,
@@ -359,7 +375,7 @@ def main(argv: list[str] | None = None) -> int:
         if not robust_lines:
             robust_lines = ["| recipe | " + " | ".join(row) + " |", "|---|" + "---:|" * len(row)]
         robust_lines.append(f"| {name} | " + " | ".join(f"{v:.2f}" for v in row.values()) + " |")
-    baselines = {"D2 (Osada et al.)": "d2", "log ShapeDNA": "shapedna"}
+    baselines = {"D2 (Osada et al.)": "d2", "log ShapeDNA": "shapedna", "surface bag": "surface"}
     for name, field in baselines.items():
         cells = " | ".join(
             "{:.1f} / {:.1f}".format(*leave_one_out(getattr(p, field), p.labels))

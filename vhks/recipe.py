@@ -10,9 +10,12 @@ a flat L1 index. Parts:
 - ``shapedna``: the log of the first [`SHAPEDNA_LENGTH`][vhks.recipe.SHAPEDNA_LENGTH]
   volume-normalized non-zero eigenvalues λ V^(2/3) (volumetric ShapeDNA);
 - ``d2`` and ``d1``: the shape distributions of the surface
-  ([`vhks.shape_distribution`][vhks.shape_distribution]).
+  ([`vhks.shape_distribution`][vhks.shape_distribution]);
+- ``surface_bag``: the bag of the surface HKS of the solid's boundary
+  ([`vhks.solid_surface`][vhks.solid_surface]) over the shipped surface words
+  ([`Vocabulary.surface`][vhks.bof.Vocabulary.surface]), the same for every collection.
 
-Histogram parts (the bags, D2, D1) enter as square roots when ``power`` is ½:
+Histogram parts (the bags, D2, D1, the surface bag) enter as square roots when ``power`` is ½:
 L1 between square roots weighs a change in a rare bin as much as one in a
 common bin (a Hellinger-like distance), which ranked classes better than the
 raw fractions. The weights fold in the typical L1 of each part, so each weight
@@ -22,19 +25,32 @@ in the benchmark reports.
 
 from __future__ import annotations
 
+import logging
 from dataclasses import dataclass
 
 import numpy as np
 import trimesh
 
+from vhks.bof import Vocabulary
 from vhks.describe import Description
-from vhks.errors import ConfigError
+from vhks.errors import ConfigError, MeshError
 from vhks.shape_distribution import D1_BINS, D2_BINS, d1_histogram, d2_histogram
+from vhks.solid_surface import boundary_hks
+
+logger = logging.getLogger(__name__)
 
 SHAPEDNA_LENGTH = 40
 """Normalized eigenvalues in the ShapeDNA part."""
 
-GLOBAL_PARTS: dict[str, int] = {"shapedna": SHAPEDNA_LENGTH, "d2": D2_BINS, "d1": D1_BINS}
+SURFACE_WORDS = 64
+"""Words of the shipped surface vocabulary: the length of the surface bag."""
+
+GLOBAL_PARTS: dict[str, int] = {
+    "shapedna": SHAPEDNA_LENGTH,
+    "d2": D2_BINS,
+    "d1": D1_BINS,
+    "surface_bag": SURFACE_WORDS,
+}
 """Parts that need no words, with their lengths: computed once per shape and stored."""
 
 
@@ -46,11 +62,11 @@ class Recipe:
     ----------
     name : str
         The name collections refer to it by.
-    volume_bag, boundary_bag, shapedna, d2, d1 : float
+    volume_bag, boundary_bag, shapedna, d2, d1, surface_bag : float
         Weight of each part; a part's contribution to the L1 distance is
         multiplied by it.
     power : float
-        Power applied to the histogram parts (bags, D2, D1) before weighting:
+        Power applied to the histogram parts (bags, D2, D1, surface bag) before weighting:
         1 keeps the fractions, ½ takes square roots.
     """
 
@@ -60,10 +76,12 @@ class Recipe:
     shapedna: float = 0.0
     d2: float = 0.0
     d1: float = 0.0
+    surface_bag: float = 0.0
     power: float = 1.0
 
     def __post_init__(self) -> None:
         weights = [self.volume_bag, self.boundary_bag, self.shapedna, self.d2, self.d1]
+        weights.append(self.surface_bag)
         if min(weights) < 0 or self.volume_bag <= 0:
             raise ConfigError("recipe weights must be ≥ 0, with a positive volume bag")
         if not 0 < self.power <= 1:
@@ -130,11 +148,23 @@ RECIPES: dict[str, Recipe] = {
     "combined": Recipe(
         "combined", volume_bag=1.0, boundary_bag=0.94, shapedna=0.068, d2=0.16, d1=0.47, power=0.5
     ),
+    "combined_surface": Recipe(
+        "combined_surface",
+        volume_bag=1.0,
+        boundary_bag=0.94,
+        shapedna=0.068,
+        d2=0.16,
+        d1=0.47,
+        surface_bag=0.75,
+        power=0.5,
+    ),
 }
 """The recipes a collection can name. ``bag`` is the paper's volume bag alone (the
-vectors of collections made before recipes); ``combined`` is the default."""
+vectors of collections made before recipes); ``combined`` adds the boundary bag,
+ShapeDNA, D2 and D1 (the default of collections made before the surface bag);
+``combined_surface`` adds the surface bag to it and is the default."""
 
-DEFAULT_RECIPE = "combined"
+DEFAULT_RECIPE = "combined_surface"
 """The recipe of new collections and of the library's default vectors."""
 
 
@@ -170,8 +200,8 @@ def global_parts(
     -------
     dict of str to np.ndarray
         ``shapedna``: log λ V^(2/3), shape (40,), dimensionless, padded with its last
-        value when the spectrum holds fewer; ``d2`` (64,) and ``d1`` (32,):
-        fractions summing to 1.
+        value when the spectrum holds fewer; ``d2`` (64,), ``d1`` (32,) and
+        ``surface_bag`` (64,): fractions summing to 1.
     """
     parts: dict[str, np.ndarray] = {}
     if "shapedna" in names:
@@ -180,7 +210,23 @@ def global_parts(
         parts["d2"] = d2_histogram(mesh)
     if "d1" in names:
         parts["d1"] = d1_histogram(mesh)
+    if "surface_bag" in names:
+        parts["surface_bag"] = surface_bag(description)
     return parts
+
+
+def surface_bag(description: Description) -> np.ndarray:
+    """The bag of the solid's boundary HKS over the shipped surface words, shape (64,).
+
+    A solid whose boundary has no usable surface gets the uniform bag (logged), so
+    that a shape the volumetric part describes is never refused for its surface.
+    """
+    try:
+        surface = boundary_hks(description)
+    except MeshError as exc:
+        logger.warning("no boundary surface HKS (%s): uniform surface bag", exc)
+        return np.full(SURFACE_WORDS, 1.0 / SURFACE_WORDS)
+    return Vocabulary.surface().encode(surface.descriptor, surface.weights)
 
 
 def log_shapedna(shapedna: np.ndarray, length: int = SHAPEDNA_LENGTH) -> np.ndarray:

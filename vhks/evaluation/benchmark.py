@@ -140,11 +140,13 @@ def compute_features(method: str, query: Query, seed: int, config: DescribeConfi
     dict
         ``descriptor`` (N × D) and ``weights`` (N); for ``vhks`` also
         ``shapedna`` (L normalized eigenvalues of the same spectrum, NaN-padded),
-        ``eigenpairs`` and ``sheet_fraction``; for ``d2`` the histogram as a
+        ``eigenpairs``, ``sheet_fraction`` and ``surface_bag`` (the solid's boundary
+        HKS over the shipped surface words); for ``d2`` the histogram as a
         one-row descriptor; plus ``seconds`` (from the file's bytes on).
     """
     import time
 
+    from vhks.recipe import surface_bag
     from vhks.shape_distribution import d1_histogram, d2_histogram
     from vhks.surface import surface_hks
 
@@ -168,6 +170,7 @@ def compute_features(method: str, query: Query, seed: int, config: DescribeConfi
             out["shapedna"] = np.pad(dna, (0, SHAPEDNA_LENGTH - len(dna)), constant_values=np.nan)
             out["eigenpairs"] = len(description.eigenvalues)
             out["sheet_fraction"] = description.solid["sheet_fraction"]
+            out["surface_bag"] = surface_bag(description)
     out["seconds"] = time.perf_counter() - start
     return out
 
@@ -269,7 +272,7 @@ def method_features(
     ]
 
 
-REQUIRED_KEYS = {"vhks": "shapedna", "d2": "d1"}
+REQUIRED_KEYS = {"vhks": "surface_bag", "d2": "d1"}
 """A key each cached method's files must hold (older files lack it and are recomputed)."""
 
 
@@ -344,7 +347,12 @@ def _recipe_vectors(
         [
             recipe.vector(
                 *volume_and_boundary_bags(vocabulary, f),
-                {"shapedna": log_shapedna(f["shapedna"]), "d2": f["d2"], "d1": f["d1"]},
+                {
+                    "shapedna": log_shapedna(f["shapedna"]),
+                    "d2": f["d2"],
+                    "d1": f["d1"],
+                    "surface_bag": f["surface_bag"],
+                },
             )
             for f in features
         ]

@@ -6,7 +6,7 @@ Uploads every SHREC'07 watertight mesh (20 classes × 6) into a fresh server
 (two workers, the shipped words, recipe ``bag``), measures leave-one-out class
 retrieval through ``POST .../search`` by shape id (mAP and nearest-neighbour
 accuracy), re-indexes the collection with ``POST .../vocabulary`` and measures
-again, then re-indexes it to the recipe ``combined`` (composed from the stored
+again, then re-indexes it to the default recipe (composed from the stored
 samples, nothing described again) and measures once more. Uses
 :mod:`vhks.client`; asserts nothing. Without the meshes (``--data`` or
 ``VHKS_DATA``) it says so and stops.
@@ -27,6 +27,7 @@ from service.testing import LiveServer
 from vhks.client import Client
 from vhks.evaluation.metrics import average_precision
 from vhks.evaluation.report import Report, add_report_option, script_argv
+from vhks.recipe import DEFAULT_RECIPE
 
 
 def class_retrieval(client: Client, labels: dict[int, str]) -> tuple[float, float]:
@@ -72,7 +73,7 @@ def main(argv: list[str] | None = None) -> int:
                 seconds = time.perf_counter() - started
                 own = class_retrieval(client, labels)
                 started = time.perf_counter()
-                switch = client.reindex("classes", recipe="combined")
+                switch = client.reindex("classes", recipe=DEFAULT_RECIPE)
                 switched = client.wait_job(switch["id"], timeout=3600)
                 switch_seconds = time.perf_counter() - started
                 combined = class_retrieval(client, labels)
@@ -88,11 +89,12 @@ def main(argv: list[str] | None = None) -> int:
                 "|---|---|---|---|",
                 f"| bag | shipped (default) | {shipped[0]:.1f} | {shipped[1]:.1f} |",
                 f"| bag | fitted to the collection (re-index) | {own[0]:.1f} | {own[1]:.1f} |",
-                f"| combined (re-index naming it) | fitted to the collection | {combined[0]:.1f} "
-                f"| {combined[1]:.1f} |",
+                f"| {DEFAULT_RECIPE} (re-index naming it) | fitted to the collection "
+                f"| {combined[0]:.1f} | {combined[1]:.1f} |",
                 "",
                 f"The re-index job {finished['state']} in {seconds:.1f} s "
-                f"({finished['seconds']:.1f} s in its worker); the one switching to `combined` "
+                f"({finished['seconds']:.1f} s in its worker); the one switching to "
+                f"`{DEFAULT_RECIPE}` "
                 f"{switched['state']} in {switch_seconds:.1f} s ({switched['seconds']:.1f} s "
                 "in its worker), from the stored samples.",
             ]

@@ -49,8 +49,9 @@ class CollectionConfig(BaseModel):
     vocabulary: VocabularyKind | None = None
     recipe: RecipeName = Field(
         DEFAULT_RECIPE,
-        description="how a shape's parts make its one vector (vhks.recipe): 'combined' "
-        "(bags, ShapeDNA, D2 and D1) or 'bag' (the volume bag alone)",
+        description="how a shape's parts make its one vector (vhks.recipe): "
+        "'combined_surface' (bags, ShapeDNA, D2, D1 and the solid's boundary HKS bag), "
+        "'combined' (the same without the boundary HKS bag) or 'bag' (the volume bag alone)",
     )
 
     @model_validator(mode="after")

@@ -28,7 +28,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Literal
 
-from sqlalchemy import Engine, case, delete, insert, or_, select, update
+from sqlalchemy import Engine, String, case, cast, delete, insert, or_, select, update
 from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session, aliased, load_only, sessionmaker
 
@@ -785,13 +785,19 @@ def _unserved(session: Session, collection_id: int, recipe: Recipe) -> list[int]
     """Indexed shapes whose stored samples lack what ``recipe`` needs, by id.
 
     An ingest stores the boundary sample and the parts together, so a shape
-    without a boundary sample was described before recipes; only ids are read.
+    without a boundary sample was described before recipes, and one whose parts
+    do not name a part was described before that part existed. Only ids are read:
+    a part's name is looked for in the parts' JSON text, where only keys are strings.
     """
     if not recipe.needs_boundary and not recipe.global_parts:
         return []
-    query = select(Feature.shape_id).where(
-        Feature.collection_id == collection_id, Feature.boundary_descriptors.is_(None)
-    )
+    parts_text = cast(Feature.parts, String)
+    lacking = [
+        Feature.boundary_descriptors.is_(None),
+        Feature.parts.is_(None),
+        *(~parts_text.like(f'%"{name}"%') for name in recipe.global_parts),
+    ]
+    query = select(Feature.shape_id).where(Feature.collection_id == collection_id, or_(*lacking))
     return list(session.scalars(query.order_by(Feature.shape_id)))
 
 

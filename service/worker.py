@@ -122,6 +122,7 @@ def _warm_up_native_libraries() -> None:
     for solver in ("lanczos", "dense"):
         eigenpairs(laplacian, solid.mass, 8, solver)
     np.ones((256, 256)) @ np.ones((256, 256))
+    import skimage.measure  # noqa: F401  (the surface bag's marching cubes: its shared libraries)
 
 
 def _on_alarm(_signum, _frame) -> None:

@@ -508,3 +508,28 @@ def test_an_ingest_after_another_replica_switched_the_recipe_reloads_this_index(
     index = domain.indexes.get(created.collection.id)
     assert index.dim == recipe.dim(DIM) and len(index) == 2
     assert index.vector(late.shape.id) is not None
+
+
+def test_shapes_described_before_a_part_existed_are_described_again_for_a_recipe_using_it(
+    domain,
+) -> None:
+    created = domain.lifecycle.create_collection(
+        "older", SMALL.model_copy(update={"recipe": "combined"})
+    )
+    for i, mesh in enumerate([trimesh.creation.box(), trimesh.creation.icosphere()]):
+        domain.lifecycle.accept("older", _upload(mesh, f"{i}.stl"))
+        (job,) = domain.claim()
+        result = _result(_bag(i), domain.words("older"))
+        if i == 0:  # stored before the surface bag existed
+            result = replace(
+                result, parts={k: v for k, v in result.parts.items() if k != "surface_bag"}
+            )
+        assert domain.lifecycle.record_ingest(job.job_id, result) == JobState.SUCCEEDED
+    assert domain.indexes.get(created.collection.id).dim == get_recipe("combined").dim(DIM)
+    from service.lifecycle import _unserved
+
+    with domain.sessions() as session:
+        assert _unserved(session, created.collection.id, get_recipe("combined")) == []
+    started = domain.lifecycle.start_reindex("older", "combined_surface")
+    assert started.redescribe == 1
+    assert [c.kind for c in domain.claim()] == [JobKind.REDESCRIBE]

@@ -41,7 +41,7 @@ def test_the_l1_of_two_vectors_is_the_weighted_sum_of_their_parts_l1() -> None:
     recipe = get_recipe(DEFAULT_RECIPE)
     (va, ba, pa), (vb, bb, pb) = _shape(rng), _shape(rng)
     a, b = recipe.vector(va, ba, pa), recipe.vector(vb, bb, pb)
-    assert len(a) == recipe.dim(64) == DEFAULT_DIM == 64 + 64 + 40 + 64 + 32
+    assert len(a) == recipe.dim(64) == DEFAULT_DIM == 64 + 64 + 40 + 64 + 32 + 64
 
     def l1(x, y) -> float:
         return float(np.abs(np.asarray(x) - np.asarray(y)).sum())
@@ -52,6 +52,7 @@ def test_the_l1_of_two_vectors_is_the_weighted_sum_of_their_parts_l1() -> None:
         + recipe.shapedna * l1(pa["shapedna"], pb["shapedna"])
         + recipe.d2 * l1(np.sqrt(pa["d2"]), np.sqrt(pb["d2"]))
         + recipe.d1 * l1(np.sqrt(pa["d1"]), np.sqrt(pb["d1"]))
+        + recipe.surface_bag * l1(np.sqrt(pa["surface_bag"]), np.sqrt(pb["surface_bag"]))
     )
     assert l1(a, b) == pytest.approx(expected, rel=1e-5)
 
@@ -71,6 +72,28 @@ def test_a_recipe_refuses_missing_parts_and_bad_weights() -> None:
         Recipe("no bag", volume_bag=0.0)
     with pytest.raises(ConfigError):
         Recipe("power", power=2.0)
+
+
+def test_the_combined_recipe_keeps_its_vector_when_the_default_moves_on() -> None:
+    # collections made with it keep comparing their stored vectors with new ones
+    volume, boundary, parts = _shape(np.random.default_rng(3))
+    combined = get_recipe("combined")
+    assert combined.global_parts == ("shapedna", "d2", "d1") and combined.dim(64) == 264
+    without_surface = {k: v for k, v in parts.items() if k != "surface_bag"}
+    np.testing.assert_array_equal(
+        combined.vector(volume, boundary, parts), combined.vector(volume, boundary, without_surface)
+    )
+
+
+def test_the_surface_bag_is_a_bag_of_the_shipped_surface_words() -> None:
+    from vhks.describe import describe
+    from vhks.recipe import SURFACE_WORDS, global_parts
+
+    sphere, box = trimesh.creation.icosphere(3), trimesh.creation.box((2.0, 1.0, 0.5))
+    bags = [global_parts(m, describe(m), ("surface_bag",))["surface_bag"] for m in (sphere, box)]
+    for bag in bags:
+        assert bag.shape == (SURFACE_WORDS,) and bag.sum() == pytest.approx(1.0)
+    assert np.abs(bags[0] - bags[1]).sum() > 0.1
 
 
 def test_log_shapedna_keeps_forty_values_padding_short_spectra() -> None:

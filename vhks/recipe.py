@@ -155,7 +155,7 @@ RECIPES: dict[str, Recipe] = {
         shapedna=0.068,
         d2=0.16,
         d1=0.47,
-        surface_bag=0.75,
+        surface_bag=0.605,
         power=0.5,
     ),
 }

@@ -285,7 +285,6 @@ def _cost_only(data: Path, args: argparse.Namespace, argv: list[str] | None) -> 
     if path == str(default_report_path("recipes")):
         path = str(default_report_path("recipe-cost"))
     report = Report("Ingestion cost per shape by recipe and solver", path, script_argv(argv))
-    limit_threads()
     report.add(
         f"{len(timed)} TOSCA-5k meshes, one process, one BLAS thread, each step in turn.\n\n"
         + recipe_cost(timed)
@@ -325,6 +324,7 @@ def main(argv: list[str] | None = None) -> int:
     add_report_option(parser, "recipes")
     args = parser.parse_args(argv)
     data, cache = Path(args.data), Path(args.out) / "cache"
+    limit_threads()  # the cost table times one BLAS thread, as a service worker runs
     if args.cost_only:
         return _cost_only(data, args, argv)
     shrec, soups = data / "shrec07_watertight", data / "psb_soups"

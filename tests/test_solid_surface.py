@@ -16,8 +16,8 @@ def test_a_spheres_boundary_has_its_area_volume_and_laplace_spectrum() -> None:
     assert surface.is_watertight
     assert abs(surface.area / (4 * np.pi * radius**2) - 1) < 0.01
     assert abs(surface.volume / (4 / 3 * np.pi * radius**3) - 1) < 0.01  # outward normals
-    # the sphere's Laplace-Beltrami spectrum: l(l + 1) / R², multiplicity 2l + 1
-    values = boundary_hks(description).eigenvalues * radius**2
+    # the sphere's Laplace-Beltrami spectrum: l(l + 1) / R², multiplicity 2l + 1 (R in cells)
+    values = boundary_hks(description).eigenvalues * (radius / description.pitch) ** 2
     assert abs(values[0]) < 1e-8
     np.testing.assert_allclose(values[1:4], 2.0, rtol=0.01)
     np.testing.assert_allclose(values[4:9], 6.0, rtol=0.015)

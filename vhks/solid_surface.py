@@ -46,24 +46,27 @@ def fill_grid(description: Description) -> tuple[np.ndarray, np.ndarray]:
     -------
     grid : np.ndarray of float32, shape (a, b, c)
         Fill fraction per cell, in [0, 1].
-    corner : np.ndarray, shape (3,)
-        Mesh-unit position of the centre of grid cell (0, 0, 0).
+    low : np.ndarray of int, shape (3,)
+        Index (in the description's voxel indices) of grid cell (0, 0, 0).
     """
     low = description.voxels.min(axis=0) - 1
     cells = description.voxels - low
     grid = np.zeros(tuple(cells.max(axis=0) + 2), dtype=np.float32)
     fill = description.weights / description.pitch**3
     grid[tuple(cells.T)] = np.clip(fill, 0.0, 1.0)
-    return grid, description.origin + low * description.pitch
+    return grid, low
 
 
-def boundary_surface(description: Description) -> trimesh.Trimesh:
-    """The solid's boundary as a closed triangle mesh, in mesh units.
+def boundary_surface(description: Description, in_cells: bool = False) -> trimesh.Trimesh:
+    """The solid's boundary as a closed triangle mesh.
 
     Parameters
     ----------
     description : Description
         A described solid.
+    in_cells : bool
+        Give the vertices in voxel-index coordinates (a pitch of 1) instead of mesh
+        units: the same numbers whatever the mesh's units.
 
     Returns
     -------
@@ -77,13 +80,15 @@ def boundary_surface(description: Description) -> trimesh.Trimesh:
     """
     if len(description.weights) == 0:
         raise MeshError("the solid has no cells")
-    grid, corner = fill_grid(description)
+    grid, low = fill_grid(description)
     # a solid of cut cells only (a thin sheet) may nowhere reach ½: then take half its fill
     level = min(SURFACE_LEVEL, 0.5 * float(grid.max()))
     vertices, faces, _, _ = marching_cubes(grid, level)
+    vertices = vertices + low
+    if not in_cells:
+        vertices = description.origin + vertices * description.pitch
     # scikit-image winds the triangles with their normals towards higher fill: turn them outward
-    surface = trimesh.Trimesh(corner + vertices * description.pitch, faces[:, ::-1], process=True)
-    return _largest_pieces(surface)
+    return _largest_pieces(trimesh.Trimesh(vertices, faces[:, ::-1], process=True))
 
 
 def _largest_pieces(surface: trimesh.Trimesh) -> trimesh.Trimesh:
@@ -108,6 +113,8 @@ def boundary_hks(description: Description, k: int = SURFACE_EIGENPAIRS) -> Surfa
     Returns
     -------
     SurfaceDescription
-        Per-vertex signatures (times in units of the surface's area) and vertex areas.
+        Per-vertex signatures (times in units of the surface's area) and vertex areas,
+        in voxel units (cell areas): the signatures K·A do not depend on units, and
+        the eigen-solver works on the same numbers for a mesh of any size.
     """
-    return surface_hks(boundary_surface(description), k=k)
+    return surface_hks(boundary_surface(description, in_cells=True), k=k)

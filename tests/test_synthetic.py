@@ -46,6 +46,16 @@ def test_shipped_vocabulary_loads_and_encodes():
     assert np.count_nonzero(bag > 0.01) >= 5
 
 
+def test_surface_words_fit_the_boundary_hks_of_the_shipped_words_shapes():
+    config = DescribeConfig(target_voxels=1200, k_max=60)
+    words = synthetic_vocabulary(
+        count=2, n_words=8, samples_per_shape=300, config=config, surface=True
+    )
+    assert words.words_.shape == (8, 6)  # six surface HKS times
+    shipped = Vocabulary.surface()
+    assert shipped.words_.shape == (64, 6) and shipped.log
+
+
 def test_cli_vocabulary(tmp_path, capsys):
     out = tmp_path / "words.npz"
     assert main(["vocabulary", "--out", str(out), "--shapes", "2", "--words", "8"]) == 0

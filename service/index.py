@@ -1,13 +1,15 @@
 """In-memory search indexes: exact L1 search over each collection's vectors with faiss.
 
 A collection's vectors are dealt by shape id to slices, one faiss
-``IndexIDMap2(IndexFlat(d, METRIC_L1))`` each, which one search scans in
-parallel threads (``IndexShards``) and merges: a single query's flat scan is
-bound by one core's memory bandwidth, and faiss splits work over queries, not
-over the stored vectors. Rebuilt from the ``features`` table at start, updated
-when a job succeeds or a shape is deleted. Searches take a shared lock and
-updates an exclusive one, so concurrent searches run together and never see a
-half-applied update.
+``IndexIDMap2(IndexFlat(d, METRIC_L1))`` each. One query over a large collection
+scans its slices in parallel threads (a pool shared by every collection) and
+merges them: a single query's flat scan is bound by one core's memory bandwidth,
+and faiss splits work over queries, not over the stored vectors. A batch of
+queries scans the slices in turn, faiss spreading the queries over cores.
+
+Rebuilt from the ``features`` table at start, updated when a job succeeds or a
+shape is deleted. Searches take a shared lock and updates an exclusive one, so
+concurrent searches run together and never see a half-applied update.
 """
 
 from __future__ import annotations
@@ -17,7 +19,7 @@ import logging
 import os
 import threading
 from collections.abc import Iterator, Sequence
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import ThreadPoolExecutor, wait
 from contextlib import contextmanager
 from dataclasses import dataclass
 
@@ -98,11 +100,6 @@ class BagIndex:
         self._slices = [
             faiss.IndexIDMap2(faiss.IndexFlat(dim, faiss.METRIC_L1)) for _ in range(count)
         ]
-        self._searcher = self._slices[0]
-        if count > 1:
-            self._searcher = faiss.IndexShards(dim, True, False)  # threaded, ids kept as stored
-            for part in self._slices:
-                self._searcher.add_shard(part)
         self._cards: dict[int, ShapeCard] = {}
         self._payload: PayloadIndex | None = None
         """The cards' metadata for filters: built by the first filter, then kept up to date."""
@@ -120,10 +117,6 @@ class BagIndex:
             if mask.any():
                 yield part, mask
 
-    def _changed(self) -> None:
-        if len(self._slices) > 1:
-            self._searcher.syncWithSubIndexes()
-
     def add(
         self, ids: Sequence[int] | np.ndarray, bags: np.ndarray, cards: Sequence[ShapeCard]
     ) -> None:
@@ -134,7 +127,6 @@ class BagIndex:
             for part, mask in self._dealt(ids):
                 part.remove_ids(ids[mask])
                 part.add_with_ids(np.ascontiguousarray(bags[mask]), ids[mask])
-            self._changed()
             self._cards.update(zip(ids.tolist(), cards, strict=True))
             if self._payload is not None:
                 for shape_id, card in zip(ids.tolist(), cards, strict=True):
@@ -146,7 +138,6 @@ class BagIndex:
         with self._lock.writing():
             for part, mask in self._dealt(ids):
                 part.remove_ids(ids[mask])
-            self._changed()
             for shape_id in ids.tolist():
                 self._cards.pop(shape_id, None)
                 if self._payload is not None:
@@ -202,16 +193,13 @@ class BagIndex:
             Per query: int64 ids and float32 distances, shape (m,) each.
         """
         queries = np.ascontiguousarray(bags, dtype=np.float32).reshape(-1, self.dim)
-        if len(self._slices) == 1:  # a batch of queries then runs in this (request) thread
-            faiss.omp_set_num_threads(1)
+        if self.threads:  # OpenMP thread counts belong to the calling (request) thread
+            faiss.omp_set_num_threads(self.threads)
         with self._lock.reading():
             wanted = min(k + TIE_MARGIN, len(self))
             if wanted == 0:
                 return [(np.empty(0, np.int64), np.empty(0, np.float32))] * len(queries)
-            if allowed is None:
-                distances, ids = self._searcher.search(queries, wanted)
-            else:
-                distances, ids = self._filtered(queries, wanted, allowed)
+            distances, ids = self._scan(queries, wanted, allowed)
         ranked = []
         for row_ids, row_distances in zip(ids, distances, strict=True):
             keep = row_ids >= 0
@@ -220,22 +208,29 @@ class BagIndex:
             ranked.append((row_ids[order], row_distances[order]))
         return ranked
 
-    def _filtered(
-        self, queries: np.ndarray, wanted: int, allowed: np.ndarray
+    def _scan(
+        self, queries: np.ndarray, wanted: int, allowed: np.ndarray | None
     ) -> tuple[np.ndarray, np.ndarray]:
-        """Each slice's nearest allowed vectors side by side, shape (n, slices × wanted)."""
+        """The ``wanted`` nearest (allowed) vectors of each query, shape (n, wanted) each."""
         # the selector and its bitmap must outlive the search (SWIG keeps no reference)
-        selector, bits = _selector(np.asarray(allowed, dtype=np.int64))
+        selector, bits = (None, None) if allowed is None else _selector(allowed)
 
         def scan(part: faiss.Index) -> tuple[np.ndarray, np.ndarray]:
-            # one parameter object per slice: IndexIDMap2 writes its id translation into it
-            params = faiss.SearchParameters()
-            params.sel = selector
+            params = None
+            if selector is not None:  # one object per slice: IndexIDMap2 writes into it
+                params = faiss.SearchParameters()
+                params.sel = selector
             return part.search(queries, wanted, params=params)
 
-        found = list(_slice_pool().map(scan, self._slices))
+        parallel = len(queries) == 1 and len(self) * self.dim >= PARALLEL_SCAN_VALUES
+        if parallel and len(self._slices) > 1:
+            futures = [_slice_pool().submit(scan, part) for part in self._slices]
+            wait(futures)  # every scan ends before the read lock is released, even on an error
+            found = _nearest((future.result() for future in futures), wanted)
+        else:
+            found = _nearest(map(scan, self._slices), wanted)
         del bits
-        return np.hstack([d for d, _ in found]), np.hstack([i for _, i in found])
+        return found
 
     def search(
         self, bag: np.ndarray, k: int, allowed: np.ndarray | None = None
@@ -260,10 +255,39 @@ class BagIndex:
         return self.search_many(np.asarray(bag)[None, :], k, allowed)[0]
 
 
+PARALLEL_SCAN_VALUES = 2**23
+"""Stored values (vectors × length) from which one query scans the slices in parallel:
+below, handing them to threads costs more than it saves."""
+
+
 @functools.cache
 def _slice_pool() -> ThreadPoolExecutor:
-    """The threads that scan slices for filtered searches, shared by every index."""
+    """The threads that scan slices, shared by every index."""
     return ThreadPoolExecutor(os.cpu_count() or 1, thread_name_prefix="slice-scan")
+
+
+def _nearest(
+    found: Iterator[tuple[np.ndarray, np.ndarray]], wanted: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """The ``wanted`` smallest (distance, id) per row of the slices' results, merged in turn.
+
+    Parameters
+    ----------
+    found : iterator of (distances, ids)
+        Per slice, shape (n, wanted) each; ids -1 (distance +max) pad a short slice.
+
+    Returns
+    -------
+    distances, ids : np.ndarray, shape (n, wanted)
+    """
+    distances, ids = next(found)
+    for more_distances, more_ids in found:
+        distances = np.hstack([distances, more_distances])
+        ids = np.hstack([ids, more_ids])
+        order = np.lexsort((ids, distances), axis=1)[:, :wanted]
+        distances = np.take_along_axis(distances, order, axis=1)
+        ids = np.take_along_axis(ids, order, axis=1)
+    return distances, ids
 
 
 BITMAP_IDS = 2**24

@@ -114,8 +114,12 @@ def test_a_filtered_search_returns_only_allowed_ids_whatever_their_size() -> Non
     assert sorted(found.tolist()) == [1, 2]
 
 
-def test_a_sliced_index_answers_like_a_single_scan() -> None:
+@pytest.mark.parametrize("parallel_from", [0, 2**62])
+def test_a_sliced_index_answers_like_a_single_scan(monkeypatch, parallel_from) -> None:
+    from service import index as index_module
     from service.index import BagIndex, ShapeCard
+
+    monkeypatch.setattr(index_module, "PARALLEL_SCAN_VALUES", parallel_from)  # threads or not
 
     rng = np.random.default_rng(5)
     single, sliced = BagIndex(6, threads=1), BagIndex(6, threads=3)
@@ -139,6 +143,9 @@ def test_a_sliced_index_answers_like_a_single_scan() -> None:
             found, distances = sliced.search(query, 12, subset)
             assert found.tolist() == expected.tolist()
             np.testing.assert_array_equal(distances, expected_distances)
+    batches = single.search_many(queries, 12, allowed), sliced.search_many(queries, 12, allowed)
+    for (expected, _), (found, _) in zip(*batches, strict=True):
+        assert found.tolist() == expected.tolist()
     kept = int(expected[0])
     np.testing.assert_array_equal(sliced.vector(kept), single.vector(kept))
     assert sliced.vector(int(gone[0])) is None

@@ -53,3 +53,13 @@ def test_a_sheet_without_volume_still_has_a_surface() -> None:
     surface = boundary_surface(describe(bent))
     # both sides of the slab the sheet is given
     assert surface.is_watertight and abs(surface.area / 4.0 - 1) < 0.1
+
+
+def test_a_solid_without_a_surface_gets_the_uniform_surface_bag() -> None:
+    from dataclasses import replace
+
+    from vhks.recipe import SURFACE_WORDS, surface_bag
+
+    empty = replace(describe(trimesh.creation.box()), weights=np.zeros(1))
+    empty = replace(empty, voxels=empty.voxels[:1])
+    np.testing.assert_allclose(surface_bag(empty), np.full(SURFACE_WORDS, 1 / SURFACE_WORDS))

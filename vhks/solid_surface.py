@@ -81,9 +81,14 @@ def boundary_surface(description: Description, in_cells: bool = False) -> trimes
     if len(description.weights) == 0:
         raise MeshError("the solid has no cells")
     grid, low = fill_grid(description)
+    if not grid.max() > 0:
+        raise MeshError("the solid's cells hold no volume")
     # a solid of cut cells only (a thin sheet) may nowhere reach ½: then take half its fill
     level = min(SURFACE_LEVEL, 0.5 * float(grid.max()))
-    vertices, faces, _, _ = marching_cubes(grid, level)
+    try:
+        vertices, faces, _, _ = marching_cubes(grid, level)
+    except (RuntimeError, ValueError) as exc:  # no surface crosses the level
+        raise MeshError(f"the solid has no boundary surface: {exc}") from None
     vertices = vertices + low
     if not in_cells:
         vertices = description.origin + vertices * description.pitch

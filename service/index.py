@@ -176,7 +176,7 @@ class BagIndex:
     def search_many(
         self, bags: np.ndarray, k: int, allowed: np.ndarray | None = None
     ) -> list[tuple[np.ndarray, np.ndarray]]:
-        """The k nearest bags of each query in one faiss call, ties broken by id.
+        """The k nearest bags of each query, ties broken by id.
 
         Parameters
         ----------
@@ -213,7 +213,9 @@ class BagIndex:
     ) -> tuple[np.ndarray, np.ndarray]:
         """The ``wanted`` nearest (allowed) vectors of each query, shape (n, wanted) each."""
         # the selector and its bitmap must outlive the search (SWIG keeps no reference)
-        selector, bits = (None, None) if allowed is None else _selector(allowed)
+        selector, bits = None, None
+        if allowed is not None:
+            selector, bits = _selector(np.asarray(allowed, dtype=np.int64))
 
         def scan(part: faiss.Index) -> tuple[np.ndarray, np.ndarray]:
             params = None

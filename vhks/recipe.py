@@ -26,7 +26,7 @@ in the benchmark reports.
 from __future__ import annotations
 
 import logging
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import trimesh
@@ -143,21 +143,14 @@ class Recipe:
         return values if self.power == 1 else values**self.power
 
 
+_COMBINED = Recipe(
+    "combined", volume_bag=1.0, boundary_bag=0.94, shapedna=0.068, d2=0.16, d1=0.47, power=0.5
+)
+
 RECIPES: dict[str, Recipe] = {
     "bag": Recipe("bag"),
-    "combined": Recipe(
-        "combined", volume_bag=1.0, boundary_bag=0.94, shapedna=0.068, d2=0.16, d1=0.47, power=0.5
-    ),
-    "combined_surface": Recipe(
-        "combined_surface",
-        volume_bag=1.0,
-        boundary_bag=0.94,
-        shapedna=0.068,
-        d2=0.16,
-        d1=0.47,
-        surface_bag=0.605,
-        power=0.5,
-    ),
+    "combined": _COMBINED,
+    "combined_surface": replace(_COMBINED, name="combined_surface", surface_bag=0.605),
 }
 """The recipes a collection can name. ``bag`` is the paper's volume bag alone (the
 vectors of collections made before recipes); ``combined`` adds the boundary bag,

@@ -76,7 +76,7 @@ def main(argv: list[str] | None = None) -> int:
                 switch = client.reindex("classes", recipe=DEFAULT_RECIPE)
                 switched = client.wait_job(switch["id"], timeout=3600)
                 switch_seconds = time.perf_counter() - started
-                combined = class_retrieval(client, labels)
+                switched_maps = class_retrieval(client, labels)
         finally:
             server.stop()
     report.add(
@@ -90,7 +90,7 @@ def main(argv: list[str] | None = None) -> int:
                 f"| bag | shipped (default) | {shipped[0]:.1f} | {shipped[1]:.1f} |",
                 f"| bag | fitted to the collection (re-index) | {own[0]:.1f} | {own[1]:.1f} |",
                 f"| {DEFAULT_RECIPE} (re-index naming it) | fitted to the collection "
-                f"| {combined[0]:.1f} | {combined[1]:.1f} |",
+                f"| {switched_maps[0]:.1f} | {switched_maps[1]:.1f} |",
                 "",
                 f"The re-index job {finished['state']} in {seconds:.1f} s "
                 f"({finished['seconds']:.1f} s in its worker); the one switching to "

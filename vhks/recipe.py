@@ -25,6 +25,7 @@ in the benchmark reports.
 
 from __future__ import annotations
 
+import functools
 import logging
 from dataclasses import dataclass, replace
 
@@ -219,7 +220,13 @@ def surface_bag(description: Description) -> np.ndarray:
     except MeshError as exc:
         logger.warning("no boundary surface HKS (%s): uniform surface bag", exc)
         return np.full(SURFACE_WORDS, 1.0 / SURFACE_WORDS)
-    return Vocabulary.surface().encode(surface.descriptor, surface.weights)
+    return _surface_words().encode(surface.descriptor, surface.weights)
+
+
+@functools.cache
+def _surface_words() -> Vocabulary:
+    """The shipped surface words, read once per process (every ingest encodes with them)."""
+    return Vocabulary.surface()
 
 
 def log_shapedna(shapedna: np.ndarray, length: int = SHAPEDNA_LENGTH) -> np.ndarray:

@@ -76,7 +76,7 @@ def boundary_surface(description: Description, in_cells: bool = False) -> trimes
     Raises
     ------
     MeshError
-        If the solid has no cells.
+        If the solid has no cells, no volume in them, or no surface through them.
     """
     if len(description.weights) == 0:
         raise MeshError("the solid has no cells")

@@ -56,6 +56,7 @@ nav:
           - vhks.recipe: reference/recipe.md
           - vhks.surface: reference/surface.md
           - vhks.solid_surface: reference/solid_surface.md
+          - vhks.harmonics: reference/harmonics.md
           - vhks.shape_distribution: reference/shape_distribution.md
           - vhks.synthetic: reference/synthetic.md
           - vhks.render: reference/render.md

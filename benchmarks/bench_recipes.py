@@ -14,9 +14,13 @@ features (bags, ShapeDNA) and D2/D1 of every shape of
 The weights are chosen on the selection data only, by a grid over each part's
 weight in units of that part's median L1 on the TOSCA + Sumner classes: the
 score is the mean of three mAPs — TOSCA + Sumner classes, SHREC'07 selection
-half, and the robust suite (mean over its rows at strength ≤ 5). Then every
-variant and the chosen weights are reported on all sets in the same run, with
-the shipped words (what a new collection uses). Asserts nothing.
+half, and the robust suite (mean over its rows at strength ≤ 5). The weight of
+the shell harmonics in ``combined_rigid`` is chosen after, on top of the
+default's weights, by a score for rigid objects: the mean of the SHREC'07
+selection half's mAP and of the robust rows other than isometry (a bent shape
+is another rigid object). Then every variant and the chosen weights are
+reported on all sets in the same run, with the shipped words (what a new
+collection uses). Asserts nothing.
 """
 
 from __future__ import annotations
@@ -57,10 +61,14 @@ GRID = {
 }
 """Weights tried per part, in units of the part's median L1 (the volume bag's is 1)."""
 
+RIGID_GRID = (0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0)
+"""Weights of the shell harmonics tried for ``combined_rigid``, in the same units."""
+
 
 @dataclass
 class Parts:
-    """Every part of each shape of one set: bags with the shipped words, ShapeDNA, D2, D1."""
+    """Every part of each shape of one set: bags with the shipped words, ShapeDNA, D2, D1,
+    the surface bag and the shell harmonics."""
 
     volume: np.ndarray
     boundary: np.ndarray
@@ -68,18 +76,19 @@ class Parts:
     d2: np.ndarray
     d1: np.ndarray
     surface: np.ndarray
+    harmonics: np.ndarray
     labels: np.ndarray
     seconds: np.ndarray
 
     def vectors(self, recipe: Recipe) -> np.ndarray:
         """The recipe's vectors of the set, shape (n, dim)."""
-        rows = zip(
-            self.volume, self.boundary, self.shapedna, self.d2, self.d1, self.surface, strict=True
-        )
+        names = ("shapedna", "d2", "d1", "surface_bag", "harmonics")
+        fields = (self.shapedna, self.d2, self.d1, self.surface, self.harmonics)
+        rows = zip(self.volume, self.boundary, *fields, strict=True)
         return np.array(
             [
-                recipe.vector(v, b, {"shapedna": s, "d2": d2, "d1": d1, "surface_bag": surface})
-                for v, b, s, d2, d1, surface in rows
+                recipe.vector(volume, boundary, dict(zip(names, parts, strict=True)))
+                for volume, boundary, *parts in rows
             ]
         )
 
@@ -98,6 +107,7 @@ def _parts(queries: list[Query], cache: Path, workers: int) -> Parts:
         np.array([f["d2"] for f in features]),
         np.array([f["d1"] for f in features]),
         np.array([f["surface_bag"] for f in features]),
+        np.array([f["harmonics"] for f in features]),
         np.array([q.label for q in queries]),
         np.array([float(f["seconds"]) for f in features]),
     )
@@ -159,6 +169,7 @@ def _median_l1(parts: Parts) -> dict[str, float]:
         "d2": np.sqrt(parts.d2),
         "d1": np.sqrt(parts.d1),
         "surface_bag": np.sqrt(parts.surface),
+        "harmonics": np.sqrt(parts.harmonics),
     }
     return {name: float(np.median(_l1(v)[upper])) for name, v in values.items()}
 
@@ -192,7 +203,39 @@ def choose(selection: dict, robust: tuple[Parts, list[Query]]) -> tuple[Recipe, 
     return best, lines
 
 
-def variants(chosen: Recipe) -> dict[str, Recipe]:
+def choose_rigid(
+    chosen: Recipe, selection: dict, robust: tuple[Parts, list[Query]]
+) -> tuple[Recipe, list[str]]:
+    """The weight of the shell harmonics on top of ``chosen`` that rigid objects score best.
+
+    Returns the recipe and a table of every weight tried: the rigid score (SHREC'07
+    selection half and the robust rows but isometry), the default's score, and the rows.
+    """
+    scale = _median_l1(selection["tosca + sumner classes"])
+    rows = []
+    for value in (0.0, *RIGID_GRID):
+        recipe = replace(chosen, harmonics=value * scale["volume_bag"] / scale["harmonics"])
+        maps = [class_map(parts, recipe)[0] for parts in selection.values()]
+        rows_robust = robust_rows(*robust, recipe)
+        rigid_rows = [v for name, v in rows_robust.items() if name != "isometry"]
+        rigid = float(np.mean([maps[1], np.mean(rigid_rows)]))
+        score = float(np.mean([*maps, np.mean(list(rows_robust.values()))]))
+        rows.append((rigid, value, recipe, score, maps, rows_robust["isometry"], rigid_rows))
+    lines = [
+        "| harmonics | rigid score | score | T+S classes | SHREC'07 half A | isometry "
+        "| other robust rows |",
+        "|---:|---:|---:|---:|---:|---:|---:|",
+    ]
+    for rigid, value, _, score, maps, isometry, rigid_rows in rows:
+        lines.append(
+            f"| {value:g} | {rigid:.2f} | {score:.2f} | {maps[0]:.1f} | {maps[1]:.1f} "
+            f"| {isometry:.2f} | {np.mean(rigid_rows):.2f} |"
+        )
+    best = max(rows, key=lambda row: row[0])[2]
+    return replace(best, name="grid's rigid"), lines
+
+
+def variants(chosen: Recipe, rigid: Recipe) -> dict[str, Recipe]:
     """The recipes compared: the paper's bag, each step towards the default, the choice."""
     default = get_recipe(DEFAULT_RECIPE)
     return {
@@ -204,16 +247,22 @@ def variants(chosen: Recipe) -> dict[str, Recipe]:
         "+ ShapeDNA + D2 + D1 (combined)": get_recipe("combined"),
         f"default ({DEFAULT_RECIPE}: + surface bag)": default,
         "grid's best (this run)": chosen,
+        "combined_rigid (+ shell harmonics)": get_recipe("combined_rigid"),
+        "grid's rigid best (this run)": rigid,
     }
+
+
+COSTED = ("combined", "combined_surface", "combined_rigid")
+"""Recipes the cost table times; the last holds every part, as every ingest computes."""
 
 
 def recipe_cost(paths: list[Path]) -> str:
     """Seconds per shape of describing, and of what follows it under each recipe.
 
     ``bag``: the volume bag and sample. ``combined``: both bags from one soft
-    assignment, both samples, D2, D1 and ShapeDNA's logs. ``combined_surface``, as
-    an ingest computes it for any recipe: all that and the surface bag. One
-    process, in turn.
+    assignment, both samples, D2, D1 and ShapeDNA's logs. ``combined_surface``: and
+    the surface bag. ``combined_rigid``, as an ingest computes it for any recipe: all
+    that and the shell harmonics. One process, in turn.
     """
     from vhks.bof import sample_descriptors
     from vhks.describe import describe
@@ -228,6 +277,7 @@ def recipe_cost(paths: list[Path]) -> str:
         "bag: after it": [],
         "combined: after it": [],
         "combined_surface: after it": [],
+        "combined_rigid: after it": [],
     }
     for path in paths:
         mesh = load_mesh(path)
@@ -242,7 +292,7 @@ def recipe_cost(paths: list[Path]) -> str:
         words.encode(descriptors, volume)
         sample_descriptors(descriptors, volume, 2048)
         seconds["bag: after it"].append(time.perf_counter() - clock)
-        for recipe in ("combined", "combined_surface"):
+        for recipe in COSTED:
             clock = time.perf_counter()
             boundary = bag_weights(volume, "boundary")
             words.encode_weighted(descriptors, [volume, boundary])
@@ -255,14 +305,14 @@ def recipe_cost(paths: list[Path]) -> str:
         lines.append(f"| {step} | {np.median(values):.3f} | {np.max(values):.3f} |")
     median = {step: float(np.median(values)) for step, values in seconds.items()}
     bag_path = median["describe"] + median["bag: after it"]
-    for recipe in ("combined", "combined_surface"):
+    for recipe in COSTED:
         extra = median[f"{recipe}: after it"] - median["bag: after it"]
         lines.append(
             f"\n`{recipe}` adds {extra:.3f} s per shape: {100 * extra / bag_path:.1f} % of the "
             "`bag` path."
         )
     before = median["describe, ARPACK (`solver='cholmod'`)"] + median["bag: after it"]
-    now = median["describe"] + median["combined_surface: after it"]
+    now = median["describe"] + median[f"{COSTED[-1]}: after it"]
     lines.append(
         f"An ingest's description then costs {now:.3f} s (describe, every part) against "
         f"{before:.3f} s for ARPACK's describe and `bag`, the path before the Lanczos solver "
@@ -349,6 +399,13 @@ def main(argv: list[str] | None = None) -> int:
     report.add("## Grid on the selection data (top 10 of the score)\n\n" + "\n".join(grid_lines))
     weights = {n: round(getattr(chosen, n), 4) for n in GRID}
     report.add(f"Grid's best recipe, weights against the volume bag's 1: {weights}.")
+    rigid, rigid_lines = choose_rigid(chosen, selection, robust)
+    report.add(
+        "## Shell harmonics on top of the grid's best (`combined_rigid`)\n\n"
+        + "\n".join(rigid_lines)
+        + f"\n\nBest rigid score: harmonics weight {rigid.harmonics:.4f} against the volume "
+        "bag's 1."
+    )
     sets = {
         "T+S classes": classes,
         "SHREC'07 A": shrec_parts.subset(half_a),
@@ -361,7 +418,7 @@ def main(argv: list[str] | None = None) -> int:
         "|---|---:|" + "---:|" * len(sets),
     ]
     robust_lines = []
-    for name, recipe in variants(chosen).items():
+    for name, recipe in variants(chosen, rigid).items():
         cells = " | ".join(
             "{:.1f} / {:.1f}".format(*class_map(parts, recipe)) for parts in sets.values()
         )
@@ -370,7 +427,12 @@ def main(argv: list[str] | None = None) -> int:
         if not robust_lines:
             robust_lines = ["| recipe | " + " | ".join(row) + " |", "|---|" + "---:|" * len(row)]
         robust_lines.append(f"| {name} | " + " | ".join(f"{v:.2f}" for v in row.values()) + " |")
-    baselines = {"D2 (Osada et al.)": "d2", "log ShapeDNA": "shapedna", "surface bag": "surface"}
+    baselines = {
+        "D2 (Osada et al.)": "d2",
+        "log ShapeDNA": "shapedna",
+        "surface bag": "surface",
+        "shell harmonics (Kazhdan et al.)": "harmonics",
+    }
     for name, field in baselines.items():
         cells = " | ".join(
             "{:.1f} / {:.1f}".format(*leave_one_out(getattr(p, field), p.labels))

@@ -51,7 +51,8 @@ class CollectionConfig(BaseModel):
         DEFAULT_RECIPE,
         description="how a shape's parts make its one vector (vhks.recipe): "
         "'combined_surface' (bags, ShapeDNA, D2, D1 and the solid's boundary HKS bag), "
-        "'combined' (the same without the boundary HKS bag) or 'bag' (the volume bag alone)",
+        "'combined_rigid' (the same and the solid's shell harmonics, for rigid objects), "
+        "'combined' (without the boundary HKS bag) or 'bag' (the volume bag alone)",
     )
 
     @model_validator(mode="after")

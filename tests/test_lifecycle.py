@@ -510,8 +510,11 @@ def test_an_ingest_after_another_replica_switched_the_recipe_reloads_this_index(
     assert index.vector(late.shape.id) is not None
 
 
+@pytest.mark.parametrize(
+    ("part", "recipe"), [("surface_bag", "combined_surface"), ("harmonics", "combined_rigid")]
+)
 def test_shapes_described_before_a_part_existed_are_described_again_for_a_recipe_using_it(
-    domain,
+    domain, part: str, recipe: str
 ) -> None:
     created = domain.lifecycle.create_collection(
         "older", SMALL.model_copy(update={"recipe": "combined"})
@@ -520,16 +523,14 @@ def test_shapes_described_before_a_part_existed_are_described_again_for_a_recipe
         domain.lifecycle.accept("older", _upload(mesh, f"{i}.stl"))
         (job,) = domain.claim()
         result = _result(_bag(i), domain.words("older"))
-        if i == 0:  # stored before the surface bag existed
-            result = replace(
-                result, parts={k: v for k, v in result.parts.items() if k != "surface_bag"}
-            )
+        if i == 0:  # stored before the part existed
+            result = replace(result, parts={k: v for k, v in result.parts.items() if k != part})
         assert domain.lifecycle.record_ingest(job.job_id, result) == JobState.SUCCEEDED
     assert domain.indexes.get(created.collection.id).dim == get_recipe("combined").dim(DIM)
     from service.lifecycle import _unserved
 
     with domain.sessions() as session:
         assert _unserved(session, created.collection.id, get_recipe("combined")) == []
-    started = domain.lifecycle.start_reindex("older", "combined_surface")
+    started = domain.lifecycle.start_reindex("older", recipe)
     assert started.redescribe == 1
     assert [c.kind for c in domain.claim()] == [JobKind.REDESCRIBE]

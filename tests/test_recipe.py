@@ -85,6 +85,24 @@ def test_the_combined_recipe_keeps_its_vector_when_the_default_moves_on() -> Non
     )
 
 
+def test_the_rigid_recipe_is_the_default_with_the_shell_harmonics_appended() -> None:
+    volume, boundary, parts = _shape(np.random.default_rng(4))
+    default, rigid = get_recipe(DEFAULT_RECIPE), get_recipe("combined_rigid")
+    assert rigid.harmonics > 0 and default.harmonics == 0
+    assert rigid.global_parts == (*default.global_parts, "harmonics")
+    vector = rigid.vector(volume, boundary, parts)
+    assert len(vector) == rigid.dim(64) == DEFAULT_DIM + 64
+    np.testing.assert_array_equal(vector[:DEFAULT_DIM], default.vector(volume, boundary, parts))
+    expected = rigid.harmonics * np.sqrt(parts["harmonics"])
+    np.testing.assert_allclose(vector[DEFAULT_DIM:], expected, rtol=1e-6)
+    without = {k: v for k, v in parts.items() if k != "harmonics"}
+    np.testing.assert_array_equal(  # the default never reads the part
+        default.vector(volume, boundary, parts), default.vector(volume, boundary, without)
+    )
+    with pytest.raises(ConfigError, match="harmonics"):
+        rigid.vector(volume, boundary, without)
+
+
 def test_the_surface_bag_is_a_bag_of_the_shipped_surface_words() -> None:
     from vhks.describe import describe
     from vhks.recipe import SURFACE_WORDS, global_parts

@@ -13,14 +13,17 @@ a flat L1 index. Parts:
   ([`vhks.shape_distribution`][vhks.shape_distribution]);
 - ``surface_bag``: the bag of the surface HKS of the solid's boundary
   ([`vhks.solid_surface`][vhks.solid_surface]) over the shipped surface words
-  ([`Vocabulary.surface`][vhks.bof.Vocabulary.surface]), the same for every collection.
+  ([`Vocabulary.surface`][vhks.bof.Vocabulary.surface]), the same for every collection;
+- ``harmonics``: the spherical-harmonic energies of the solid's mass in radial
+  shells ([`vhks.harmonics`][vhks.harmonics]): its extrinsic form, which changes
+  when a shape bends.
 
-Histogram parts (the bags, D2, D1, the surface bag) enter as square roots when ``power`` is ½:
-L1 between square roots weighs a change in a rare bin as much as one in a
-common bin (a Hellinger-like distance), which ranked classes better than the
-raw fractions. The weights fold in the typical L1 of each part, so each weight
-says how much that part counts. How they were chosen, and on which shapes, is
-in the benchmark reports.
+Histogram parts (the bags, D2, D1, the surface bag, the harmonics) enter as
+square roots when ``power`` is ½: L1 between square roots weighs a change in a
+rare bin as much as one in a common bin (a Hellinger-like distance), which
+ranked classes better than the raw fractions. The weights fold in the typical
+L1 of each part, so each weight says how much that part counts. How they were
+chosen, and on which shapes, is in the benchmark reports.
 """
 
 from __future__ import annotations
@@ -35,6 +38,7 @@ import trimesh
 from vhks.bof import Vocabulary
 from vhks.describe import Description
 from vhks.errors import ConfigError, MeshError
+from vhks.harmonics import HARMONICS_LENGTH, shell_harmonics
 from vhks.shape_distribution import D1_BINS, D2_BINS, d1_histogram, d2_histogram
 from vhks.solid_surface import boundary_hks
 
@@ -51,6 +55,7 @@ GLOBAL_PARTS: dict[str, int] = {
     "d2": D2_BINS,
     "d1": D1_BINS,
     "surface_bag": SURFACE_WORDS,
+    "harmonics": HARMONICS_LENGTH,
 }
 """Parts that need no words, with their lengths: computed once per shape and stored."""
 
@@ -63,12 +68,12 @@ class Recipe:
     ----------
     name : str
         The name collections refer to it by.
-    volume_bag, boundary_bag, shapedna, d2, d1, surface_bag : float
+    volume_bag, boundary_bag, shapedna, d2, d1, surface_bag, harmonics : float
         Weight of each part; a part's contribution to the L1 distance is
         multiplied by it.
     power : float
-        Power applied to the histogram parts (bags, D2, D1, surface bag) before weighting:
-        1 keeps the fractions, ½ takes square roots.
+        Power applied to the histogram parts (bags, D2, D1, surface bag, harmonics) before
+        weighting: 1 keeps the fractions, ½ takes square roots.
     """
 
     name: str
@@ -78,11 +83,12 @@ class Recipe:
     d2: float = 0.0
     d1: float = 0.0
     surface_bag: float = 0.0
+    harmonics: float = 0.0
     power: float = 1.0
 
     def __post_init__(self) -> None:
         weights = [self.volume_bag, self.boundary_bag, self.shapedna, self.d2, self.d1]
-        weights.append(self.surface_bag)
+        weights += [self.surface_bag, self.harmonics]
         if min(weights) < 0 or self.volume_bag <= 0:
             raise ConfigError("recipe weights must be ≥ 0, with a positive volume bag")
         if not 0 < self.power <= 1:
@@ -148,15 +154,23 @@ _COMBINED = Recipe(
     "combined", volume_bag=1.0, boundary_bag=0.94, shapedna=0.068, d2=0.16, d1=0.47, power=0.5
 )
 
+_COMBINED_SURFACE = replace(_COMBINED, name="combined_surface", surface_bag=0.605)
+
+RIGID_HARMONICS = 4.87
+"""Weight of the shell harmonics in ``combined_rigid``."""
+
 RECIPES: dict[str, Recipe] = {
     "bag": Recipe("bag"),
     "combined": _COMBINED,
-    "combined_surface": replace(_COMBINED, name="combined_surface", surface_bag=0.605),
+    "combined_surface": _COMBINED_SURFACE,
+    "combined_rigid": replace(_COMBINED_SURFACE, name="combined_rigid", harmonics=RIGID_HARMONICS),
 }
 """The recipes a collection can name. ``bag`` is the paper's volume bag alone (the
 vectors of collections made before recipes); ``combined`` adds the boundary bag,
 ShapeDNA, D2 and D1 (the default of collections made before the surface bag);
-``combined_surface`` adds the surface bag to it and is the default."""
+``combined_surface`` adds the surface bag to it and is the default;
+``combined_rigid`` adds the shell harmonics to that, for collections of rigid
+objects (parts, products, assets), where a bent shape is another shape."""
 
 DEFAULT_RECIPE = "combined_surface"
 """The recipe of new collections and of the library's default vectors."""
@@ -195,7 +209,7 @@ def global_parts(
     dict of str to np.ndarray
         ``shapedna``: log λ V^(2/3), shape (40,), dimensionless, padded with its last
         value when the spectrum holds fewer; ``d2`` (64,), ``d1`` (32,) and
-        ``surface_bag`` (64,): fractions summing to 1.
+        ``surface_bag`` (64,) and ``harmonics`` (64,): fractions summing to 1.
     """
     parts: dict[str, np.ndarray] = {}
     if "shapedna" in names:
@@ -206,6 +220,8 @@ def global_parts(
         parts["d1"] = d1_histogram(mesh)
     if "surface_bag" in names:
         parts["surface_bag"] = surface_bag(description)
+    if "harmonics" in names:
+        parts["harmonics"] = shell_harmonics(description.voxels, description.weights)
     return parts
 
 

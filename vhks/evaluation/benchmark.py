@@ -140,12 +140,14 @@ def compute_features(method: str, query: Query, seed: int, config: DescribeConfi
     dict
         ``descriptor`` (N × D) and ``weights`` (N); for ``vhks`` also
         ``shapedna`` (L normalized eigenvalues of the same spectrum, NaN-padded),
-        ``eigenpairs``, ``sheet_fraction`` and ``surface_bag`` (the solid's boundary
-        HKS over the shipped surface words); for ``d2`` the histogram as a
+        ``eigenpairs``, ``sheet_fraction``, ``surface_bag`` (the solid's boundary
+        HKS over the shipped surface words) and ``harmonics`` (its shell
+        harmonics); for ``d2`` the histogram as a
         one-row descriptor; plus ``seconds`` (from the file's bytes on).
     """
     import time
 
+    from vhks.harmonics import shell_harmonics
     from vhks.recipe import surface_bag
     from vhks.shape_distribution import d1_histogram, d2_histogram
     from vhks.surface import surface_hks
@@ -171,6 +173,7 @@ def compute_features(method: str, query: Query, seed: int, config: DescribeConfi
             out["eigenpairs"] = len(description.eigenvalues)
             out["sheet_fraction"] = description.solid["sheet_fraction"]
             out["surface_bag"] = surface_bag(description)
+            out["harmonics"] = shell_harmonics(description.voxels, description.weights)
     out["seconds"] = time.perf_counter() - start
     return out
 
@@ -272,7 +275,7 @@ def method_features(
     ]
 
 
-REQUIRED_KEYS = {"vhks": "surface_bag", "d2": "d1"}
+REQUIRED_KEYS = {"vhks": "harmonics", "d2": "d1"}
 """A key each cached method's files must hold (older files lack it and are recomputed)."""
 
 
@@ -352,6 +355,7 @@ def _recipe_vectors(
                     "d2": f["d2"],
                     "d1": f["d1"],
                     "surface_bag": f["surface_bag"],
+                    "harmonics": f["harmonics"],
                 },
             )
             for f in features

@@ -1,0 +1,84 @@
+"""Shell harmonics: the spherical-harmonic energies of a solid's mass in radial shells.
+
+Kazhdan, Funkhouser and Rusinkiewicz's rotation-invariant descriptor (2003),
+taken over the described cells: the mass is centred on its centroid, radii are
+measured in units of its RMS radius (so the descriptor ignores the scale), and
+split into [`SHELLS`][vhks.harmonics.SHELLS] shells between the centre and
+[`SHELL_REACH`][vhks.harmonics.SHELL_REACH] RMS radii, each cell shared
+linearly between its two nearest shells. Within a shell, the mass on the sphere
+of directions is expanded in spherical harmonics; the energy of each degree l,
+Σ_m |a_lm|², does not change under a rotation or a reflection.
+
+It sees the solid's extrinsic form (where its mass lies around the centre),
+which separates rigid objects that the intrinsic signatures find alike, and it
+changes when a shape bends: a recipe for collections of rigid objects uses it.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.special import sph_harm_y
+
+SHELLS = 8
+"""Radial shells."""
+
+DEGREES = 8
+"""Spherical-harmonic degrees per shell, l = 0 … DEGREES − 1."""
+
+SHELL_REACH = 2.5
+"""Outer radius of the last shell, in RMS radii of the mass (farther cells count in it)."""
+
+HARMONICS_LENGTH = SHELLS * DEGREES
+"""Values of the descriptor."""
+
+
+def shell_harmonics(centers: np.ndarray, mass: np.ndarray) -> np.ndarray:
+    """The shell-harmonic amplitudes of a solid, as fractions.
+
+    Parameters
+    ----------
+    centers : np.ndarray, shape (N, 3)
+        Cell centres (any length unit: the radii are normalized).
+    mass : np.ndarray, shape (N,)
+        Volume of the solid in each cell (any unit, positive total).
+
+    Returns
+    -------
+    np.ndarray of float64, shape (HARMONICS_LENGTH,)
+        √(Σ_m |a_lm|²) per shell (outer index) and degree (inner index), divided by
+        their sum: dimensionless, summing to 1.
+    """
+    share = np.asarray(mass, dtype=np.float64)
+    share = share / share.sum()
+    offsets = np.asarray(centers, dtype=np.float64)
+    offsets = offsets - share @ offsets
+    radii = np.linalg.norm(offsets, axis=1)
+    rms = float(np.sqrt(share @ radii**2))
+    scaled = radii / rms if rms > 0 else np.zeros_like(radii)
+    at_centre = radii <= 1e-9 * rms  # rounding leaves the centroid's own cell a tiny offset
+    polar = np.arccos(np.clip(offsets[:, 2] / np.maximum(radii, 1e-300), -1.0, 1.0))
+    azimuth = np.arctan2(offsets[:, 1], offsets[:, 0])
+    position = np.clip(scaled / SHELL_REACH * SHELLS - 0.5, 0.0, SHELLS - 1)
+    inner = np.floor(position).astype(np.int64)
+    outer = np.minimum(inner + 1, SHELLS - 1)
+    to_outer = position - inner
+    energies = np.zeros((SHELLS, DEGREES))
+    for degree in range(DEGREES):
+        for order in range(degree + 1):
+            harmonic = share * sph_harm_y(degree, order, polar, azimuth)
+            if degree > 0:  # a cell at the centre has no direction: it only adds to l = 0
+                harmonic[at_centre] = 0.0
+            coefficients = _per_shell(harmonic * (1 - to_outer), inner) + _per_shell(
+                harmonic * to_outer, outer
+            )
+            # a real function's a_l,−m is the conjugate of a_l,m: count m > 0 twice
+            energies[:, degree] += (1 if order == 0 else 2) * np.abs(coefficients) ** 2
+    amplitudes = np.sqrt(energies).ravel()
+    return amplitudes / amplitudes.sum()
+
+
+def _per_shell(values: np.ndarray, shells: np.ndarray) -> np.ndarray:
+    """Sums of complex values per shell, shape (SHELLS,)."""
+    real = np.bincount(shells, weights=values.real, minlength=SHELLS)
+    imaginary = np.bincount(shells, weights=values.imag, minlength=SHELLS)
+    return real + 1j * imaginary

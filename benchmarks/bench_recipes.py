@@ -67,8 +67,7 @@ RIGID_GRID = (0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0)
 
 @dataclass
 class Parts:
-    """Every part of each shape of one set: bags with the shipped words, ShapeDNA, D2, D1,
-    the surface bag and the shell harmonics."""
+    """Every part of each shape of one set (bags with the shipped words, the word-free parts)."""
 
     volume: np.ndarray
     boundary: np.ndarray

@@ -187,8 +187,8 @@ class FeaturesOut(BaseModel):
     dim: int
     bag: list[float] = Field(
         description="the vector under the collection's recipe (for 'bag': the bag of "
-        "features, summing to 1; for 'combined': weighted square roots of the bags and "
-        "shape distributions, and log ShapeDNA)"
+        "features, summing to 1; for the 'combined' recipes: weighted square roots of the "
+        "bags, shape distributions and (combined_rigid) shell harmonics, and log ShapeDNA)"
     )
     sample_size: int
     descriptor_dim: int

@@ -73,3 +73,29 @@ def test_the_harmonics_of_a_described_solid_tell_a_plate_from_a_rod() -> None:
     reference = part(plate)
     noise = np.abs(part(turned) - reference).sum()
     assert noise < 0.5 * np.abs(part(rod) - reference).sum()
+
+
+def test_a_cell_next_to_the_centroid_moves_the_harmonics_continuously() -> None:
+    # a symmetric ball puts its centroid on a cell; nudging that cell's mass shifts the
+    # centroid by a hair and must not hand the cell a full-weight random direction
+    axis = np.arange(-6, 7)
+    cells = np.stack(np.meshgrid(axis, axis, axis, indexing="ij"), -1).reshape(-1, 3)
+    cells = cells[np.linalg.norm(cells, axis=1) <= 6].astype(float)
+    mass = np.ones(len(cells))
+    nudged = mass.copy()
+    nudged[np.argmin(np.linalg.norm(cells - [1, 0, 0], axis=1))] += 1e-4
+    change = np.abs(np.sqrt(shell_harmonics(cells, nudged)) - np.sqrt(shell_harmonics(cells, mass)))
+    # a full-weight direction for the centre cell would move it by about 0.34 (as recipes
+    # compare it, square roots); the symmetry-forbidden degrees waking up leave < 0.005
+    assert change.sum() < 0.02
+
+
+def test_one_point_gives_the_centre_shell_and_no_mass_is_refused() -> None:
+    from vhks.errors import MeshError
+
+    point = shell_harmonics(np.full((3, 3), 7.0), np.array([0.1, 0.2, 0.3]))
+    np.testing.assert_allclose(point, np.eye(HARMONICS_LENGTH)[0], atol=1e-12)
+    with pytest.raises(MeshError):
+        shell_harmonics(np.zeros((2, 3)), np.zeros(2))
+    with pytest.raises(MeshError):
+        shell_harmonics(np.array([[0, 0, np.nan]]), np.ones(1))

@@ -1,4 +1,4 @@
-"""Shell harmonics: the spherical-harmonic energies of a solid's mass in radial shells.
+"""Shell harmonics: the spherical-harmonic amplitudes of a solid's mass in radial shells.
 
 Kazhdan, Funkhouser and Rusinkiewicz's rotation-invariant descriptor (2003),
 taken over the described cells: the mass is centred on its centroid, radii are
@@ -7,7 +7,10 @@ split into [`SHELLS`][vhks.harmonics.SHELLS] shells between the centre and
 [`SHELL_REACH`][vhks.harmonics.SHELL_REACH] RMS radii, each cell shared
 linearly between its two nearest shells. Within a shell, the mass on the sphere
 of directions is expanded in spherical harmonics; the energy of each degree l,
-Σ_m |a_lm|², does not change under a rotation or a reflection.
+Σ_m |a_lm|², does not change under a rotation or a reflection. The descriptor
+holds the amplitudes √(Σ_m |a_lm|²) as fractions of their sum. A cell near the
+centre has no stable direction: its weight in the degrees l > 0 fades in
+linearly over the first half shell.
 
 It sees the solid's extrinsic form (where its mass lies around the centre),
 which separates rigid objects that the intrinsic signatures find alike, and it
@@ -19,6 +22,8 @@ from __future__ import annotations
 import numpy as np
 from scipy.special import sph_harm_y
 
+from vhks.errors import MeshError
+
 SHELLS = 8
 """Radial shells."""
 
@@ -27,6 +32,10 @@ DEGREES = 8
 
 SHELL_REACH = 2.5
 """Outer radius of the last shell, in RMS radii of the mass (farther cells count in it)."""
+
+CENTRE_RADIUS = SHELL_REACH / SHELLS / 2
+"""Radius (RMS radii) within which a cell's direction counts in proportion to its radius:
+the middle of the first shell."""
 
 HARMONICS_LENGTH = SHELLS * DEGREES
 """Values of the descriptor."""
@@ -47,15 +56,27 @@ def shell_harmonics(centers: np.ndarray, mass: np.ndarray) -> np.ndarray:
     np.ndarray of float64, shape (HARMONICS_LENGTH,)
         √(Σ_m |a_lm|²) per shell (outer index) and degree (inner index), divided by
         their sum: dimensionless, summing to 1.
+
+    Raises
+    ------
+    MeshError
+        If the mass is not positive and finite, or a centre is not finite.
     """
     share = np.asarray(mass, dtype=np.float64)
-    share = share / share.sum()
-    offsets = np.asarray(centers, dtype=np.float64)
-    offsets = offsets - share @ offsets
+    points = np.asarray(centers, dtype=np.float64)
+    total = share.sum()
+    if not (np.isfinite(total) and total > 0 and np.isfinite(points).all()):
+        raise MeshError("shell harmonics need cells with a positive, finite mass")
+    share = share / total
+    offsets = points - share @ points
     radii = np.linalg.norm(offsets, axis=1)
     rms = float(np.sqrt(share @ radii**2))
-    scaled = radii / rms if rms > 0 else np.zeros_like(radii)
-    at_centre = radii <= 1e-9 * rms  # rounding leaves the centroid's own cell a tiny offset
+    extent = float(np.abs(points).max())
+    point_like = rms <= 1e-9 * extent  # what is left is rounding: one point, no directions
+    scaled = np.zeros_like(radii) if point_like else radii / rms
+    # near the centre a cell's direction is decided by rounding and by one cell's shift:
+    # it fades in linearly up to the first shell's middle, so the result moves continuously
+    directional = np.minimum(1.0, scaled / CENTRE_RADIUS)
     polar = np.arccos(np.clip(offsets[:, 2] / np.maximum(radii, 1e-300), -1.0, 1.0))
     azimuth = np.arctan2(offsets[:, 1], offsets[:, 0])
     position = np.clip(scaled / SHELL_REACH * SHELLS - 0.5, 0.0, SHELLS - 1)
@@ -65,9 +86,8 @@ def shell_harmonics(centers: np.ndarray, mass: np.ndarray) -> np.ndarray:
     energies = np.zeros((SHELLS, DEGREES))
     for degree in range(DEGREES):
         for order in range(degree + 1):
-            harmonic = share * sph_harm_y(degree, order, polar, azimuth)
-            if degree > 0:  # a cell at the centre has no direction: it only adds to l = 0
-                harmonic[at_centre] = 0.0
+            weight = share if degree == 0 else share * directional
+            harmonic = weight * sph_harm_y(degree, order, polar, azimuth)
             coefficients = _per_shell(harmonic * (1 - to_outer), inner) + _per_shell(
                 harmonic * to_outer, outer
             )

@@ -14,7 +14,7 @@ a flat L1 index. Parts:
 - ``surface_bag``: the bag of the surface HKS of the solid's boundary
   ([`vhks.solid_surface`][vhks.solid_surface]) over the shipped surface words
   ([`Vocabulary.surface`][vhks.bof.Vocabulary.surface]), the same for every collection;
-- ``harmonics``: the spherical-harmonic energies of the solid's mass in radial
+- ``harmonics``: the spherical-harmonic amplitudes of the solid's mass in radial
   shells ([`vhks.harmonics`][vhks.harmonics]): its extrinsic form, which changes
   when a shape bends.
 
@@ -156,7 +156,7 @@ _COMBINED = Recipe(
 
 _COMBINED_SURFACE = replace(_COMBINED, name="combined_surface", surface_bag=0.605)
 
-RIGID_HARMONICS = 4.87
+RIGID_HARMONICS = 4.84
 """Weight of the shell harmonics in ``combined_rigid``."""
 
 RECIPES: dict[str, Recipe] = {
@@ -208,8 +208,8 @@ def global_parts(
     -------
     dict of str to np.ndarray
         ``shapedna``: log λ V^(2/3), shape (40,), dimensionless, padded with its last
-        value when the spectrum holds fewer; ``d2`` (64,), ``d1`` (32,) and
-        ``surface_bag`` (64,) and ``harmonics`` (64,): fractions summing to 1.
+        value when the spectrum holds fewer; ``d2`` (64,), ``d1`` (32,), ``surface_bag``
+        (64,) and ``harmonics`` (64,): fractions summing to 1.
     """
     parts: dict[str, np.ndarray] = {}
     if "shapedna" in names:

@@ -1,13 +1,13 @@
 """What re-indexing with a collection's own words, and a recipe change, buy through the service.
 
-Run ``python benchmarks/bench_reindex.py [--data DIR] [--report FILE]``.
+Run ``python benchmarks/bench_reindex.py [--data DIR] [--recipe NAME] [--report FILE]``.
 
 Uploads every SHREC'07 watertight mesh (20 classes × 6) into a fresh server
 (two workers, the shipped words, recipe ``bag``), measures leave-one-out class
 retrieval through ``POST .../search`` by shape id (mAP and nearest-neighbour
 accuracy), re-indexes the collection with ``POST .../vocabulary`` and measures
-again, then re-indexes it to the default recipe (composed from the stored
-samples, nothing described again) and measures once more. Uses
+again, then re-indexes it to the default recipe, or to ``--recipe`` (composed from
+the stored samples and parts, nothing described again) and measures once more. Uses
 :mod:`vhks.client`; asserts nothing. Without the meshes (``--data`` or
 ``VHKS_DATA``) it says so and stops.
 """
@@ -27,7 +27,7 @@ from service.testing import LiveServer
 from vhks.client import Client
 from vhks.evaluation.metrics import average_precision
 from vhks.evaluation.report import Report, add_report_option, script_argv
-from vhks.recipe import DEFAULT_RECIPE
+from vhks.recipe import DEFAULT_RECIPE, RECIPES
 
 
 def class_retrieval(client: Client, labels: dict[int, str]) -> tuple[float, float]:
@@ -44,6 +44,9 @@ def class_retrieval(client: Client, labels: dict[int, str]) -> tuple[float, floa
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--data", default=os.environ.get("VHKS_DATA", "../shared/data/meshes"))
+    parser.add_argument(
+        "--recipe", default=DEFAULT_RECIPE, choices=list(RECIPES), help="the last re-index's recipe"
+    )
     add_report_option(parser, "reindex")
     args = parser.parse_args(argv)
     meshes = sorted(Path(args.data, "shrec07_watertight").glob("*/*.ply"))
@@ -73,7 +76,7 @@ def main(argv: list[str] | None = None) -> int:
                 seconds = time.perf_counter() - started
                 own = class_retrieval(client, labels)
                 started = time.perf_counter()
-                switch = client.reindex("classes", recipe=DEFAULT_RECIPE)
+                switch = client.reindex("classes", recipe=args.recipe)
                 switched = client.wait_job(switch["id"], timeout=3600)
                 switch_seconds = time.perf_counter() - started
                 switched_maps = class_retrieval(client, labels)
@@ -89,12 +92,12 @@ def main(argv: list[str] | None = None) -> int:
                 "|---|---|---|---|",
                 f"| bag | shipped (default) | {shipped[0]:.1f} | {shipped[1]:.1f} |",
                 f"| bag | fitted to the collection (re-index) | {own[0]:.1f} | {own[1]:.1f} |",
-                f"| {DEFAULT_RECIPE} (re-index naming it) | fitted to the collection "
+                f"| {args.recipe} (re-index naming it) | fitted to the collection "
                 f"| {switched_maps[0]:.1f} | {switched_maps[1]:.1f} |",
                 "",
                 f"The re-index job {finished['state']} in {seconds:.1f} s "
                 f"({finished['seconds']:.1f} s in its worker); the one switching to "
-                f"`{DEFAULT_RECIPE}` "
+                f"`{args.recipe}` "
                 f"{switched['state']} in {switch_seconds:.1f} s ({switched['seconds']:.1f} s "
                 "in its worker), from the stored samples.",
             ]

@@ -26,7 +26,7 @@ import numpy as np
 from service.testing import LiveServer
 from vhks.client import Client
 from vhks.evaluation.metrics import average_precision
-from vhks.evaluation.report import Report, add_report_option, script_argv
+from vhks.evaluation.report import Report, add_report_option, default_report_path, script_argv
 from vhks.recipe import DEFAULT_RECIPE, RECIPES
 
 
@@ -53,7 +53,10 @@ def main(argv: list[str] | None = None) -> int:
     if not meshes:
         print(f"no SHREC'07 meshes under {args.data}; nothing measured", file=sys.stderr)
         return 0
-    report = Report("Re-indexing with the collection's own words", args.report, script_argv(argv))
+    path = args.report
+    if args.recipe != DEFAULT_RECIPE and path == str(default_report_path("reindex")):
+        path = str(default_report_path(f"reindex-{args.recipe}"))  # keep the default's report
+    report = Report("Re-indexing with the collection's own words", path, script_argv(argv))
     with tempfile.TemporaryDirectory() as folder:
         server = LiveServer(Path(folder)).start()
         try:

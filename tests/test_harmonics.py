@@ -72,7 +72,9 @@ def test_the_harmonics_of_a_described_solid_tell_a_plate_from_a_rod() -> None:
     turned = plate.copy().apply_transform(trimesh.transformations.rotation_matrix(0.7, [1, 1, 0]))
     reference = part(plate)
     noise = np.abs(part(turned) - reference).sum()
-    assert noise < 0.5 * np.abs(part(rod) - reference).sum()
+    assert noise < 0.1 * np.abs(part(rod) - reference).sum()
+    directional = np.arange(HARMONICS_LENGTH) % DEGREES > 0
+    assert np.abs(part(rod) - reference)[directional].sum() > 10 * noise
 
 
 def test_a_cell_next_to_the_centroid_moves_the_harmonics_continuously() -> None:
@@ -82,12 +84,16 @@ def test_a_cell_next_to_the_centroid_moves_the_harmonics_continuously() -> None:
     cells = np.stack(np.meshgrid(axis, axis, axis, indexing="ij"), -1).reshape(-1, 3)
     cells = cells[np.linalg.norm(cells, axis=1) <= 6].astype(float)
     mass = np.ones(len(cells))
-    nudged = mass.copy()
-    nudged[np.argmin(np.linalg.norm(cells - [1, 0, 0], axis=1))] += 1e-4
-    change = np.abs(np.sqrt(shell_harmonics(cells, nudged)) - np.sqrt(shell_harmonics(cells, mass)))
-    # a full-weight direction for the centre cell would move it by about 0.34 (as recipes
-    # compare it, square roots); the symmetry-forbidden degrees waking up leave < 0.005
-    assert change.sum() < 0.02
+    reference = np.sqrt(shell_harmonics(cells, mass))
+
+    def change(nudge: float) -> float:  # as recipes compare the part: square roots
+        nudged = mass.copy()
+        nudged[np.argmin(np.linalg.norm(cells - [1, 0, 0], axis=1))] += nudge
+        return float(np.abs(np.sqrt(shell_harmonics(cells, nudged)) - reference).sum())
+
+    # without the fade, the centre cell's direction alone moves the part by about 0.015
+    # at any nudge; a switch at a fixed radius, by 0.34 once the nudge passes it
+    assert change(1e-8) < 1e-3 and change(1e-4) < 0.02
 
 
 def test_one_point_gives_the_centre_shell_and_no_mass_is_refused() -> None:
@@ -99,3 +105,12 @@ def test_one_point_gives_the_centre_shell_and_no_mass_is_refused() -> None:
         shell_harmonics(np.zeros((2, 3)), np.zeros(2))
     with pytest.raises(MeshError):
         shell_harmonics(np.array([[0, 0, np.nan]]), np.ones(1))
+    with pytest.raises(MeshError):
+        shell_harmonics(np.eye(3), np.array([1.0, 1.0, -0.5]))
+
+
+def test_a_cloud_far_from_the_origin_or_tiny_keeps_its_harmonics() -> None:
+    centers, mass = _cloud()
+    reference = shell_harmonics(centers, mass)
+    for moved in (centers + 1e9, centers * 1e-200, centers * 1e150):
+        np.testing.assert_allclose(shell_harmonics(moved, mass), reference, atol=1e-6)

@@ -49,7 +49,7 @@ def shell_harmonics(centers: np.ndarray, mass: np.ndarray) -> np.ndarray:
     centers : np.ndarray, shape (N, 3)
         Cell centres (any length unit: the radii are normalized).
     mass : np.ndarray, shape (N,)
-        Volume of the solid in each cell (any unit, positive total).
+        Volume of the solid in each cell (any unit; non-negative, with a positive sum).
 
     Returns
     -------
@@ -60,22 +60,29 @@ def shell_harmonics(centers: np.ndarray, mass: np.ndarray) -> np.ndarray:
     Raises
     ------
     MeshError
-        If the mass is not positive and finite, or a centre is not finite.
+        If a mass is negative, their sum is not positive and finite, or a centre is not
+        finite.
     """
     share = np.asarray(mass, dtype=np.float64)
     points = np.asarray(centers, dtype=np.float64)
     total = share.sum()
-    if not (np.isfinite(total) and total > 0 and np.isfinite(points).all()):
-        raise MeshError("shell harmonics need cells with a positive, finite mass")
+    usable = np.isfinite(total) and total > 0 and share.min(initial=0.0) >= 0
+    if not (usable and np.isfinite(points).all()):
+        raise MeshError(
+            "shell harmonics need cells with non-negative masses of finite, positive sum"
+        )
     share = share / total
-    offsets = points - share @ points
+    # in units of the cloud's own size, so that neither its place nor its scale rounds away
+    points = points - points.mean(axis=0)
+    extent = float(np.abs(points).max())
+    offsets = points / extent if extent > 0 else points
+    offsets = offsets - share @ offsets
     radii = np.linalg.norm(offsets, axis=1)
     rms = float(np.sqrt(share @ radii**2))
-    extent = float(np.abs(points).max())
-    point_like = rms <= 1e-9 * extent  # what is left is rounding: one point, no directions
+    point_like = rms <= 1e-9  # what is left is rounding: one point, no directions
     scaled = np.zeros_like(radii) if point_like else radii / rms
-    # near the centre a cell's direction is decided by rounding and by one cell's shift:
-    # it fades in linearly up to the first shell's middle, so the result moves continuously
+    # a cell's direction fades in linearly up to the first shell's middle: next to the
+    # centroid a tiny shift turns it anywhere, and the result must move continuously
     directional = np.minimum(1.0, scaled / CENTRE_RADIUS)
     polar = np.arccos(np.clip(offsets[:, 2] / np.maximum(radii, 1e-300), -1.0, 1.0))
     azimuth = np.arctan2(offsets[:, 1], offsets[:, 0])

@@ -42,8 +42,8 @@ logger = logging.getLogger(__name__)
 METHODS: tuple[str, ...] = ("vhks", "si-vhks", "hks", "shapedna", "d2", "combined")
 """Descriptors the benchmark evaluates: volumetric (``vhks``, ``si-vhks``, ``shapedna``),
 the surface HKS baseline (``hks``), the D2 shape distribution (``d2``) and the
-default recipe (``combined``, [`vhks.recipe`][vhks.recipe]: bags, ShapeDNA, D2 and D1
-side by side)."""
+default recipe (``combined``, [`vhks.recipe`][vhks.recipe]: bags, ShapeDNA, D2, D1 and
+the surface bag side by side)."""
 WEIGHTINGS: tuple[str, ...] = (*BAG_WEIGHTINGS, "both")
 ISOMETRY_COLLECTIONS: tuple[str, ...] = ("tosca_5k", "sumner")
 

@@ -66,7 +66,7 @@ def shell_harmonics(centers: np.ndarray, mass: np.ndarray) -> np.ndarray:
     share = np.asarray(mass, dtype=np.float64)
     points = np.asarray(centers, dtype=np.float64)
     total = share.sum()
-    usable = np.isfinite(total) and total > 0 and share.min(initial=0.0) >= 0
+    usable = np.isfinite(total) and total > 0 and bool(np.all(share >= 0))
     if not (usable and np.isfinite(points).all()):
         raise MeshError(
             "shell harmonics need cells with non-negative masses of finite, positive sum"

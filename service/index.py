@@ -7,6 +7,11 @@ merges them: a single query's flat scan is bound by one core's memory bandwidth,
 and faiss splits work over queries, not over the stored vectors. A batch of
 queries scans the slices in turn, faiss spreading the queries over cores.
 
+A large index also keeps 8-bit codes of its vectors
+([`QuantizedScan`][service.quantized.QuantizedScan]): a single query without a
+filter scans them first, and faiss computes exact distances only for the
+candidates their bounds leave, so the answers stay those of the flat scan.
+
 Rebuilt from the ``features`` table at start, updated when a job succeeds or a
 shape is deleted. Searches take a shared lock and updates an exclusive one, so
 concurrent searches run together and never see a half-applied update.
@@ -30,6 +35,7 @@ from sqlalchemy.orm import Session
 
 from service.db.models import Feature, Shape
 from service.filters import Filter, PayloadIndex, payload_index
+from service.quantized import QuantizedScan, in_pool, in_turn
 
 logger = logging.getLogger(__name__)
 
@@ -91,11 +97,17 @@ class BagIndex:
         Bag length V.
     threads : int
         Threads of one search, each scanning one slice of the vectors; 0: one per core.
+    quantized_from : int
+        Stored values (vectors × length) from which a single unfiltered query first
+        scans 8-bit codes of the vectors ([`QuantizedScan`][service.quantized.QuantizedScan])
+        and computes exact distances only for the candidates their bounds leave.
     """
 
-    def __init__(self, dim: int, threads: int = 0) -> None:
+    def __init__(self, dim: int, threads: int = 0, quantized_from: int | None = None) -> None:
         self.dim = dim
         self.threads = threads
+        self.quantized_from = QUANTIZED_VALUES if quantized_from is None else quantized_from
+        self._quantized: QuantizedScan | None = None
         count = threads or os.cpu_count() or 1
         self._slices = [
             faiss.IndexIDMap2(faiss.IndexFlat(dim, faiss.METRIC_L1)) for _ in range(count)
@@ -128,6 +140,7 @@ class BagIndex:
                 part.remove_ids(ids[mask])
                 part.add_with_ids(np.ascontiguousarray(bags[mask]), ids[mask])
             self._cards.update(zip(ids.tolist(), cards, strict=True))
+            self._code(ids, bags)
             if self._payload is not None:
                 for shape_id, card in zip(ids.tolist(), cards, strict=True):
                     self._payload.put(shape_id, card.metadata)
@@ -138,10 +151,36 @@ class BagIndex:
         with self._lock.writing():
             for part, mask in self._dealt(ids):
                 part.remove_ids(ids[mask])
+            if self._quantized is not None:
+                self._quantized.remove(ids)
             for shape_id in ids.tolist():
                 self._cards.pop(shape_id, None)
                 if self._payload is not None:
                     self._payload.remove(shape_id)
+
+    def _code(self, ids: np.ndarray, bags: np.ndarray) -> None:
+        """Keep the codes up to date with added bags (under the write lock).
+
+        The codes are made once the index holds ``quantized_from`` values and fitted
+        again each time it has doubled since the last fit.
+        """
+        if self._quantized is None:
+            if len(self) * self.dim >= self.quantized_from:
+                self._quantized = QuantizedScan(self.dim, *self._everything())
+        elif len(self) >= 2 * self._quantized.fitted_size:
+            self._quantized.refit(*self._everything())
+        else:
+            self._quantized.put(ids, bags)
+
+    def _everything(self) -> tuple[np.ndarray, np.ndarray]:
+        """Every stored bag, shape (n, V), and its id, shape (n,)."""
+        bags, ids = [], []
+        for part in self._slices:
+            flat = faiss.downcast_index(part.index)
+            count = int(flat.ntotal)
+            bags.append(faiss.rev_swig_ptr(flat.get_xb(), count * self.dim).reshape(count, -1))
+            ids.append(faiss.vector_to_array(part.id_map))
+        return np.concatenate(bags), np.concatenate(ids)
 
     def set_card(self, shape_id: int, card: ShapeCard) -> None:
         """Replace the card of a shape in the index (unknown ids are ignored)."""
@@ -212,6 +251,10 @@ class BagIndex:
         self, queries: np.ndarray, wanted: int, allowed: np.ndarray | None
     ) -> tuple[np.ndarray, np.ndarray]:
         """The ``wanted`` nearest (allowed) vectors of each query, shape (n, wanted) each."""
+        if len(queries) == 1 and allowed is None and self._quantized is not None:
+            count = self.threads or os.cpu_count() or 1
+            run = in_turn if count == 1 else in_pool(_slice_pool())
+            allowed = self._quantized.candidates(queries[0], wanted, run, count)
         # the selector and its bitmap must outlive the search (SWIG keeps no reference)
         selector, bits = None, None
         if allowed is not None:
@@ -260,6 +303,10 @@ class BagIndex:
 PARALLEL_SCAN_VALUES = 2**23
 """Stored values (vectors × length) from which one query scans the slices in parallel:
 below, handing them to threads costs more than it saves."""
+
+QUANTIZED_VALUES = 2**23
+"""Stored values from which a single query scans the 8-bit codes first (see
+[`BagIndex`][service.index.BagIndex])."""
 
 
 @functools.cache

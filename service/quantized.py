@@ -1,0 +1,297 @@
+"""8-bit codes of a collection's vectors, whose scan bounds every exact L1 distance.
+
+A flat L1 scan of float32 vectors is bound by memory: a 328-value vector is
+1,312 bytes a shape. The codes hold each value in one byte, on a grid with one
+offset and step per group of [`GROUP`][service.quantized.GROUP] consecutive
+values, and each vector's quantization residual r = Σ_d |x_d − x̂_d|. A query
+is coded on the same grid (residual r_q), and the scan gives, for every stored
+vector,
+
+    S = Σ_groups step · Σ_(d in group) |c_qd − c_xd|  =  L1(q̂, x̂),
+
+so by the triangle inequality the exact distance lies in [S − r − r_q, S + r + r_q].
+Whichever vectors' lower bound does not exceed the k-th smallest upper bound
+hold the k nearest: only those need their exact distance (a few hundred of
+100,000 on the service benchmark's vectors).
+
+The grid clips each group at the 0.1 and 99.9 percentiles of the vectors it was
+fitted on: a clipped value only widens its own vector's residual, so the bounds
+stay exact for any vector, fitted on or added later. The grid is fitted again
+when the number of vectors has doubled since the last fit.
+
+The scan holds the codes of each block of [`BLOCK`][service.quantized.BLOCK]
+vectors dimension by dimension, so the compiled kernel (numba) runs over
+contiguous bytes, and splits the blocks over threads.
+"""
+
+from __future__ import annotations
+
+import itertools
+import logging
+from collections.abc import Callable, Sequence
+from concurrent.futures import Executor
+
+import numba
+import numpy as np
+
+logger = logging.getLogger(__name__)
+
+GROUP = 8
+"""Consecutive values that share one offset and step (8 sums of a byte fit 16 bits)."""
+
+BLOCK = 1024
+"""Vectors per block of codes, stored dimension by dimension."""
+
+CLIP_PERCENT = 0.1
+"""Percent of each group's values, at either end, the grid clips when fitted."""
+
+RELATIVE_SLACK = 1e-4
+"""Relative widening of the bounds that covers float32 rounding of the scan and of the
+exact distances."""
+
+
+class QuantizedScan:
+    """The codes of a set of vectors by id, and the candidates a query's bounds leave.
+
+    Parameters
+    ----------
+    dim : int
+        Vector length d.
+    vectors : np.ndarray of float32, shape (n, d)
+        The vectors the grid is fitted on, stored under ``ids``.
+    ids : np.ndarray of int64, shape (n,)
+        Their ids (unique).
+    """
+
+    def __init__(self, dim: int, vectors: np.ndarray, ids: np.ndarray) -> None:
+        self.dim = dim
+        self._groups = -(-dim // GROUP)
+        warm_up()
+        self._fit(np.asarray(vectors, dtype=np.float32), np.asarray(ids, dtype=np.int64))
+
+    def __len__(self) -> int:
+        return len(self._slot_of)
+
+    @property
+    def fitted_size(self) -> int:
+        """Vectors the grid was fitted on."""
+        return self._fitted
+
+    def _fit(self, vectors: np.ndarray, ids: np.ndarray) -> None:
+        padded = self._pad(vectors)
+        grouped = padded.reshape(len(padded), self._groups, GROUP).transpose(1, 0, 2)
+        grouped = grouped.reshape(self._groups, -1)
+        if grouped.shape[1]:
+            low = np.percentile(grouped, CLIP_PERCENT, axis=1)
+            high = np.percentile(grouped, 100 - CLIP_PERCENT, axis=1)
+        else:
+            low = high = np.zeros(self._groups)
+        step = (high - low) / 255
+        # a constant group still needs a positive step; its values are all at `low`
+        step = np.where(step > 0, step, np.maximum(np.abs(low), 1.0) * 1e-6)
+        self._low = np.repeat(low, GROUP).astype(np.float64)
+        self._step = np.repeat(step, GROUP).astype(np.float64)
+        self._group_step = step.astype(np.float32)
+        self._fitted = len(ids)
+        capacity = max(BLOCK, -(-len(ids) // BLOCK) * BLOCK)
+        self._codes = np.zeros((capacity // BLOCK, self._groups * GROUP, BLOCK), dtype=np.uint8)
+        self._residual = np.full(capacity, np.inf, dtype=np.float32)
+        self._ids = np.full(capacity, -1, dtype=np.int64)
+        self._slot_of: dict[int, int] = {}
+        self._free: list[int] = []
+        self._end = 0
+        self.put(ids, vectors)
+
+    def _pad(self, vectors: np.ndarray) -> np.ndarray:
+        vectors = np.asarray(vectors, dtype=np.float64).reshape(-1, self.dim)
+        return np.pad(vectors, ((0, 0), (0, self._groups * GROUP - self.dim)))
+
+    def _code(self, vectors: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Codes, shape (n, groups·GROUP) uint8, and residuals, shape (n,) float64."""
+        padded = self._pad(vectors)
+        codes = np.clip(np.rint((padded - self._low) / self._step), 0, 255)
+        residual = np.abs(padded - (self._low + self._step * codes)).sum(axis=1)
+        return codes.astype(np.uint8), residual
+
+    def put(self, ids: Sequence[int] | np.ndarray, vectors: np.ndarray) -> None:
+        """Insert or replace vectors, shape (n, d), under their ids."""
+        ids = np.asarray(ids, dtype=np.int64)
+        if not len(ids):
+            return
+        codes, residual = self._code(vectors)
+        slots = np.array([self._slot(int(i)) for i in ids], dtype=np.int64)
+        self._codes[slots // BLOCK, :, slots % BLOCK] = codes
+        # rounded up, so that the float32 residual never understates the float64 one
+        self._residual[slots] = np.nextafter(residual.astype(np.float32), np.float32(np.inf))
+        self._ids[slots] = ids
+
+    def _slot(self, shape_id: int) -> int:
+        slot = self._slot_of.get(shape_id)
+        if slot is not None:
+            return slot
+        if self._free:
+            slot = self._free.pop()
+        else:
+            if self._end == len(self._ids):
+                self._grow()
+            slot = self._end
+            self._end += 1
+        self._slot_of[shape_id] = slot
+        return slot
+
+    def _grow(self) -> None:
+        blocks = len(self._codes)
+        self._codes = np.concatenate([self._codes, np.zeros_like(self._codes)])
+        self._residual = np.concatenate(
+            [self._residual, np.full(blocks * BLOCK, np.inf, np.float32)]
+        )
+        self._ids = np.concatenate([self._ids, np.full(blocks * BLOCK, -1, np.int64)])
+
+    def remove(self, ids: Sequence[int] | np.ndarray) -> None:
+        """Drop vectors by id (unknown ids are ignored)."""
+        for shape_id in np.asarray(ids, dtype=np.int64).tolist():
+            slot = self._slot_of.pop(shape_id, None)
+            if slot is not None:
+                self._residual[slot] = np.inf
+                self._ids[slot] = -1
+                self._free.append(slot)
+
+    def refit(self, vectors: np.ndarray, ids: np.ndarray) -> None:
+        """Fit the grid again on these vectors (all of them) and code them on it."""
+        self._fit(np.asarray(vectors, dtype=np.float32), np.asarray(ids, dtype=np.int64))
+
+    def bounds(
+        self, query: np.ndarray, run: Callable[..., None] | None = None, parts: int = 1
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Bounds on the exact L1 distance of a query to every stored vector.
+
+        Parameters
+        ----------
+        query : np.ndarray, shape (d,)
+            The query vector.
+        run : callable, optional
+            ``run(tasks)`` calls each task (a no-argument callable) and returns when all
+            have ended, in threads or in turn ([`in_pool`][service.quantized.in_pool],
+            [`in_turn`][service.quantized.in_turn], the default).
+        parts : int
+            Tasks the scan is split into.
+
+        Returns
+        -------
+        ids : np.ndarray of int64, shape (n,)
+        lower, upper : np.ndarray of float32, shape (n,)
+            lower ≤ L1(query, vector) ≤ upper, before the float32 rounding that
+            [`RELATIVE_SLACK`][service.quantized.RELATIVE_SLACK] covers.
+        """
+        lower, upper = self._slot_bounds(query, run or in_turn, parts)
+        held = self._ids >= 0
+        return self._ids[held], lower[held], upper[held]
+
+    def _slot_bounds(
+        self, query: np.ndarray, run: Callable[..., None], parts: int
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """(lower, upper) per slot; an empty slot's are −inf and +inf."""
+        codes, residual = self._code(query[None])
+        scanned = np.zeros(len(self._residual), dtype=np.float32)
+        used = -(-self._end // BLOCK)  # past the last used slot, the slack is inf
+        cuts = np.linspace(0, used, min(parts, used) + 1).astype(int)
+        tasks = [
+            _task(self._codes, codes[0], self._group_step, int(first), int(last), scanned)
+            for first, last in itertools.pairwise(cuts)
+        ]
+        run(tasks)
+        slack = self._residual + np.float32(residual[0])
+        return scanned - slack, scanned + slack
+
+    def candidates(
+        self, query: np.ndarray, wanted: int, run: Callable[..., None] | None = None, parts: int = 1
+    ) -> np.ndarray:
+        """Ids of the stored vectors that may be among the ``wanted`` nearest of a query.
+
+        Parameters
+        ----------
+        query : np.ndarray, shape (d,)
+            The query vector.
+        wanted : int
+            How many nearest vectors the candidates must hold: every one of them, and
+            every vector tied with the last.
+        run, parts
+            As for [`bounds`][service.quantized.QuantizedScan.bounds].
+
+        Returns
+        -------
+        np.ndarray of int64, shape (m,)
+            m ≥ min(wanted, len(self)), ids in no particular order.
+        """
+        wanted = min(wanted, len(self))
+        if wanted == 0:
+            return np.empty(0, dtype=np.int64)
+        lower, upper = self._slot_bounds(query, run or in_turn, parts)
+        bound = float(np.partition(upper, wanted - 1)[wanted - 1])
+        # the wanted-th distance is at most `bound`: so is the lower bound of each of the
+        # wanted nearest, widened for the rounding of the scan and of the exact distances
+        chosen = self._ids[lower <= bound * (1 + RELATIVE_SLACK)]
+        return chosen[chosen >= 0]
+
+
+def _task(
+    codes: np.ndarray, query: np.ndarray, step: np.ndarray, first: int, last: int, out: np.ndarray
+) -> Callable[[], None]:
+    return lambda: _scan_blocks(codes, query, step, first, last, out)
+
+
+def in_turn(tasks: Sequence[Callable[[], None]]) -> None:
+    """Run scan tasks one after the other in this thread."""
+    for task in tasks:
+        task()
+
+
+def in_pool(pool: Executor) -> Callable[[Sequence[Callable[[], None]]], None]:
+    """Run scan tasks in a thread pool and wait for all of them (the kernel frees the GIL)."""
+
+    def run(tasks: Sequence[Callable[[], None]]) -> None:
+        futures = [pool.submit(task) for task in tasks]
+        for future in futures:  # every task ends before the codes may change
+            future.exception()
+        for future in futures:
+            future.result()
+
+    return run
+
+
+@numba.njit(nogil=True, cache=True)
+def _scan_blocks(codes, query, step, first, last, out):  # pragma: no cover - compiled
+    """S = L1(q̂, x̂) of every vector of blocks [first, last), written to ``out``.
+
+    Parameters
+    ----------
+    codes : np.ndarray of uint8, shape (blocks, groups·GROUP, BLOCK)
+    query : np.ndarray of uint8, shape (groups·GROUP,)
+    step : np.ndarray of float32, shape (groups,)
+    first, last : int
+    out : np.ndarray of float32, shape (blocks·BLOCK,)
+    """
+    _, length, block = codes.shape
+    sums = np.zeros(block, np.uint16)
+    total = np.zeros(block, np.float32)
+    for b in range(first, last):
+        total[:] = 0
+        for j in range(length):
+            q = query[j]
+            column = codes[b, j]
+            for i in range(block):
+                a = column[i]
+                sums[i] += (a - q) if a > q else (q - a)
+            if j % 8 == 7:  # GROUP: 8 · 255 fits the 16-bit sums
+                s = step[j // 8]
+                for i in range(block):
+                    total[i] += s * np.float32(sums[i])
+                    sums[i] = 0
+        out[b * block : (b + 1) * block] = total
+
+
+def warm_up() -> None:
+    """Compile the scan (or load it from numba's cache) before a search needs it."""
+    codes = np.zeros((1, GROUP, BLOCK), dtype=np.uint8)
+    query = np.zeros(GROUP, dtype=np.uint8)
+    _scan_blocks(codes, query, np.ones(1, np.float32), 0, 1, np.empty(BLOCK, np.float32))

@@ -1,0 +1,131 @@
+"""The 8-bit codes' bounds hold for every vector, and the index's answers stay exact."""
+
+from __future__ import annotations
+
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+import pytest
+
+from service.index import BagIndex, ShapeCard
+from service.quantized import RELATIVE_SLACK, QuantizedScan, in_pool
+
+
+def _l1(vectors: np.ndarray, query: np.ndarray) -> np.ndarray:
+    return np.abs(vectors.astype(np.float64) - query.astype(np.float64)).sum(axis=1)
+
+
+def _vectors(rng: np.random.Generator, n: int, dim: int) -> np.ndarray:
+    """Heavy-tailed histograms, a constant column and a few far outliers."""
+    vectors = rng.dirichlet(np.full(dim, 0.3), size=n).astype(np.float32)
+    vectors[:, 3] = 0.25
+    far = min(5, n)
+    vectors[rng.choice(n, far, replace=False), rng.choice(dim, far)] = 40.0
+    return vectors
+
+
+@pytest.mark.parametrize("dim", [5, 64, 91])
+def test_bounds_hold_for_every_vector_and_query(dim: int) -> None:
+    rng = np.random.default_rng(dim)
+    vectors = _vectors(rng, 3000, dim)
+    scan = QuantizedScan(dim, vectors[:2000], np.arange(2000))
+    scan.put(np.arange(2000, 3000), vectors[2000:])  # added after the fit, some off the grid
+    queries = [*_vectors(rng, 4, dim), vectors[7], -vectors[8], np.full(dim, 1e3, np.float32)]
+    for query in queries:
+        ids, lower, upper = scan.bounds(query)
+        exact = _l1(vectors[ids], query)
+        tolerance = RELATIVE_SLACK * exact.max()
+        assert np.all(lower <= exact + tolerance)
+        assert np.all(exact <= upper + tolerance)
+
+
+def test_bounds_are_tight_enough_to_leave_few_candidates() -> None:
+    rng = np.random.default_rng(0)
+    vectors = rng.dirichlet(np.full(328, 0.3), size=20_000).astype(np.float32)
+    scan = QuantizedScan(328, vectors, np.arange(20_000))
+    query = rng.dirichlet(np.full(328, 0.3)).astype(np.float32)
+    found = scan.candidates(query, 26)
+    nearest = np.argsort(_l1(vectors, query))[:26]
+    assert set(nearest) <= set(found.tolist())
+    assert len(found) < 0.1 * len(vectors)
+
+
+def test_candidates_follow_replacements_and_removals() -> None:
+    rng = np.random.default_rng(1)
+    vectors = _vectors(rng, 2000, 40)
+    scan = QuantizedScan(40, vectors, np.arange(2000))
+    query = vectors[10].copy()
+    scan.remove([10, 11, 999_999])  # an unknown id is ignored
+    scan.put([12], query[None] + 1e-3)  # replaced: now the nearest
+    scan.put([5000], query[None])  # new id, in a freed slot
+    found = scan.candidates(query, 1)
+    assert 10 not in found and 11 not in found
+    assert 5000 in found and len(scan) == 1999
+    assert scan.candidates(query, 0).size == 0
+
+
+def test_threads_give_the_same_bounds() -> None:
+    rng = np.random.default_rng(2)
+    vectors = _vectors(rng, 5000, 64)
+    scan = QuantizedScan(64, vectors, np.arange(5000))
+    query = vectors[0]
+    with ThreadPoolExecutor(3) as pool:
+        threaded = scan.bounds(query, in_pool(pool), parts=3)
+    for alone, split in zip(scan.bounds(query), threaded, strict=True):
+        np.testing.assert_array_equal(alone, split)
+
+
+def _card() -> ShapeCard:
+    return ShapeCard("s", None, {})
+
+
+def _pair(dim: int, threads: int) -> tuple[BagIndex, BagIndex]:
+    """An index that scans codes from its first vectors, and one that never does."""
+    return BagIndex(dim, threads, quantized_from=1), BagIndex(dim, threads, quantized_from=2**62)
+
+
+@pytest.mark.parametrize("threads", [1, 0])
+def test_index_with_codes_answers_as_the_flat_scan(threads: int) -> None:
+    rng = np.random.default_rng(3)
+    dim = 70
+    coded, flat = _pair(dim, threads)
+    vectors = _vectors(rng, 6000, dim)
+    vectors[100:110] = vectors[99]  # ties at one distance, broken by id
+    for start in range(0, 6000, 700):  # grows past doubling: the grid is fitted again
+        chunk = slice(start, min(start + 700, 6000))
+        ids = np.arange(6000)[chunk]
+        for index in (coded, flat):
+            index.add(ids, vectors[chunk], [_card()] * len(ids))
+    assert coded._quantized is not None and coded._quantized.fitted_size >= 3000
+    for index in (coded, flat):
+        index.remove(np.arange(200, 400))
+        index.add([42], vectors[99][None] * 1.5, [_card()])
+    queries = [vectors[99], vectors[300], *_vectors(rng, 5, dim)]
+    for query in queries:
+        for k in (1, 10, 30):
+            got, want = coded.search(query, k), flat.search(query, k)
+            np.testing.assert_array_equal(got[0], want[0])
+            np.testing.assert_array_equal(got[1], want[1])
+    assert not set(coded.search(vectors[300], 50)[0].tolist()) & set(range(200, 400))
+
+
+def test_index_with_codes_keeps_filters_and_batches_on_the_flat_scan() -> None:
+    rng = np.random.default_rng(4)
+    coded, flat = _pair(16, 1)
+    vectors = _vectors(rng, 500, 16)
+    for index in (coded, flat):
+        index.add(np.arange(500), vectors, [_card()] * 500)
+    allowed = np.arange(0, 500, 7)
+    got = coded.search(vectors[3], 5, allowed)
+    np.testing.assert_array_equal(got[0], flat.search(vectors[3], 5, allowed)[0])
+    many = coded.search_many(vectors[:4], 3)
+    for (ids, _), query in zip(many, vectors[:4], strict=True):
+        np.testing.assert_array_equal(ids, flat.search(query, 3)[0])
+
+
+def test_index_with_codes_emptied_returns_nothing() -> None:
+    coded, _ = _pair(8, 1)
+    coded.add([1, 2], np.ones((2, 8), np.float32), [_card()] * 2)
+    coded.remove([1, 2])
+    ids, distances = coded.search(np.ones(8, np.float32), 5)
+    assert ids.size == 0 and distances.size == 0

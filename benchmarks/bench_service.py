@@ -10,7 +10,8 @@ Run ``make bench`` or ``python benchmarks/bench_service.py [--data DIR] [--repor
   then ``POST .../search`` by vector and by shape id from one client (latency
   p50/p99) and from 16 concurrent clients, each its own process (latency and
   requests per second). Client-side wall-clock times on localhost: the clients
-  share the machine's cores with the server.
+  share the machine's cores with the server. ``--codes on,off`` measures each
+  setting with and without the 8-bit codes of large indexes.
 
 Prints markdown tables and writes them as a report (date, machine, commit and
 command in its header) to ``--report``, by default ``docs/results/service.md``;
@@ -35,6 +36,7 @@ from sqlalchemy import insert
 from service.db.migrate import upgrade
 from service.db.models import Feature, Shape
 from service.db.session import make_engine
+from service.index import QUANTIZED_VALUES
 from service.testing import LiveServer
 from vhks.client import Client
 from vhks.evaluation.report import Report, add_report_option, script_argv
@@ -142,14 +144,19 @@ def _timed(client: httpx.Client, bodies: list[dict], out: list[float]) -> None:
 
 
 def search_latency(
-    size: int, requests: int, clients: int, dim: int = DIM, threads: int = 0
+    size: int, requests: int, clients: int, dim: int = DIM, threads: int = 0, codes: bool = True
 ) -> list[str]:
-    """Rows of the latency table for one database size, vector length and search threads."""
+    """Rows of the latency table for one database size, vector length, search threads and
+    whether the index may scan 8-bit codes first (the default) or only the vectors."""
     rows = []
     rng = np.random.default_rng(size)
+    scan = "codes first" if codes and size * dim >= QUANTIZED_VALUES else "vectors"
+    environment = {"VHKS_SEARCH_THREADS": str(threads)}
+    if not codes:
+        environment["VHKS_SEARCH_CODES_FROM"] = "0"
     with tempfile.TemporaryDirectory() as folder:
         fill_database(Path(folder), size, dim=dim)
-        server = LiveServer(Path(folder), {"VHKS_SEARCH_THREADS": str(threads)}).start()
+        server = LiveServer(Path(folder), environment).start()
         try:
             for kind in ("vector", "id"):
                 with server.client() as client:
@@ -158,8 +165,8 @@ def search_latency(
                     _timed(client, _queries(kind, requests, size, rng, dim), single)
                 p50, p99 = percentiles(single)
                 rows.append(
-                    f"| {size:,} | {dim} | {threads or 'per core'} | {kind} | 1 | {p50:.2f} | "
-                    f"{p99:.2f} | {1 / np.mean(single):.0f} |"
+                    f"| {size:,} | {dim} | {threads or 'per core'} | {scan} | {kind} | 1 | "
+                    f"{p50:.2f} | {p99:.2f} | {1 / np.mean(single):.0f} |"
                 )
                 per_client = [
                     _queries(kind, requests // clients, size, rng, dim) for _ in range(clients)
@@ -173,8 +180,8 @@ def search_latency(
                 many = [seconds for _, part in parts for seconds in part]
                 p50, p99 = percentiles(many)
                 rows.append(
-                    f"| {size:,} | {dim} | {threads or 'per core'} | {kind} | {clients} | "
-                    f"{p50:.2f} | {p99:.2f} | {len(many) / elapsed:.0f} |"
+                    f"| {size:,} | {dim} | {threads or 'per core'} | {scan} | {kind} | {clients} "
+                    f"| {p50:.2f} | {p99:.2f} | {len(many) / elapsed:.0f} |"
                 )
         finally:
             server.stop()
@@ -215,6 +222,12 @@ def main(argv: list[str] | None = None) -> int:
         help="comma-separated VHKS_SEARCH_THREADS of the server to measure search with "
         "(0: one per core, the default; 1: one scan, as before the index had slices)",
     )
+    parser.add_argument(
+        "--codes",
+        default="on",
+        help="comma-separated: 'on' (the default: a large index scans 8-bit codes first), "
+        "'off' (VHKS_SEARCH_CODES_FROM=0: the vectors only), or both",
+    )
     args = parser.parse_args(argv)
     report = Report("Service benchmark", args.report, script_argv(argv))
     lines = []
@@ -223,14 +236,15 @@ def main(argv: list[str] | None = None) -> int:
     lines += [
         "Search latency (client-side, localhost, k = 10, ms):",
         "",
-        "| stored vectors | dim | search threads | query | clients | p50 ms | p99 ms "
+        "| stored vectors | dim | search threads | scan | query | clients | p50 ms | p99 ms "
         "| requests/s |",
-        "|---:|---:|---:|---|---:|---:|---:|---:|",
+        "|---:|---:|---:|---|---|---:|---:|---:|---:|",
     ]
-    for threads in (int(t) for t in args.search_threads.split(",") if t):
-        for dim in (int(d) for d in args.dims.split(",") if d):
-            for size in (int(s) for s in args.sizes.split(",") if s):
-                lines += search_latency(size, args.requests, args.clients, dim, threads)
+    for codes in (c.strip() == "on" for c in args.codes.split(",") if c.strip()):
+        for threads in (int(t) for t in args.search_threads.split(",") if t):
+            for dim in (int(d) for d in args.dims.split(",") if d):
+                for size in (int(s) for s in args.sizes.split(",") if s):
+                    lines += search_latency(size, args.requests, args.clients, dim, threads, codes)
     report.add("\n".join(lines))
     sys.stdout.write(report.markdown())
     sys.stdout.write(f"report written to {report.write()}\n")

@@ -50,7 +50,7 @@ def _start(settings: Settings, metrics: Metrics) -> Services:
     engine = make_engine(settings.sqlalchemy_url)
     sessions = make_session_factory(engine)
     blobs = BlobStore(settings.blob_dir)
-    indexes = IndexRegistry(settings.search_threads)
+    indexes = IndexRegistry(settings.search_threads, settings.search_codes_from)
     catalog = Catalog(sessions)
     me = ReplicaIdentity()
     lifecycle = Lifecycle(sessions, blobs, indexes, catalog, me, engine)

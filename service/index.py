@@ -97,10 +97,11 @@ class BagIndex:
         Bag length V.
     threads : int
         Threads of one search, each scanning one slice of the vectors; 0: one per core.
-    quantized_from : int
+    quantized_from : int, optional
         Stored values (vectors × length) from which a single unfiltered query first
         scans 8-bit codes of the vectors ([`QuantizedScan`][service.quantized.QuantizedScan])
-        and computes exact distances only for the candidates their bounds leave.
+        and computes exact distances only for the candidates their bounds leave
+        (default [`QUANTIZED_VALUES`][service.index.QUANTIZED_VALUES]; 0: never).
     """
 
     def __init__(self, dim: int, threads: int = 0, quantized_from: int | None = None) -> None:
@@ -165,22 +166,26 @@ class BagIndex:
         again each time it has doubled since the last fit.
         """
         if self._quantized is None:
-            if len(self) * self.dim >= self.quantized_from:
-                self._quantized = QuantizedScan(self.dim, *self._everything())
+            if 0 < self.quantized_from <= len(self) * self.dim:
+                self._quantized = QuantizedScan(self.dim, self._everything())
         elif len(self) >= 2 * self._quantized.fitted_size:
-            self._quantized.refit(*self._everything())
+            self._quantized.refit(self._everything())
         else:
             self._quantized.put(ids, bags)
 
-    def _everything(self) -> tuple[np.ndarray, np.ndarray]:
-        """Every stored bag, shape (n, V), and its id, shape (n,)."""
-        bags, ids = [], []
+    def _everything(self) -> list[tuple[np.ndarray, np.ndarray]]:
+        """Every stored bag by slice: (ids, shape (n,); bags, shape (n, V)).
+
+        The bags are views of faiss's storage, valid while the index does not change
+        (under the write lock).
+        """
+        parts = []
         for part in self._slices:
             flat = faiss.downcast_index(part.index)
             count = int(flat.ntotal)
-            bags.append(faiss.rev_swig_ptr(flat.get_xb(), count * self.dim).reshape(count, -1))
-            ids.append(faiss.vector_to_array(part.id_map))
-        return np.concatenate(bags), np.concatenate(ids)
+            bags = faiss.rev_swig_ptr(flat.get_xb(), count * self.dim).reshape(count, self.dim)
+            parts.append((faiss.vector_to_array(part.id_map), bags))
+        return parts
 
     def set_card(self, shape_id: int, card: ShapeCard) -> None:
         """Replace the card of a shape in the index (unknown ids are ignored)."""
@@ -254,7 +259,9 @@ class BagIndex:
         if len(queries) == 1 and allowed is None and self._quantized is not None:
             count = self.threads or os.cpu_count() or 1
             run = in_turn if count == 1 else in_pool(_slice_pool())
-            allowed = self._quantized.candidates(queries[0], wanted, run, count)
+            return self._exact(
+                queries[0], self._quantized.candidates(queries[0], wanted, run, count)
+            )
         # the selector and its bitmap must outlive the search (SWIG keeps no reference)
         selector, bits = None, None
         if allowed is not None:
@@ -276,6 +283,19 @@ class BagIndex:
             found = _nearest(map(scan, self._slices), wanted)
         del bits
         return found
+
+    def _exact(self, query: np.ndarray, ids: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Exact distances of a query to the stored bags of ``ids``, shape (1, m) each.
+
+        faiss computes them as its flat scan does (the same L1 kernel), from the bags
+        looked up by id.
+        """
+        distances, found = [np.empty(0, np.float32)], [np.empty(0, np.int64)]
+        for part, mask in self._dealt(ids):
+            bags = part.reconstruct_batch(ids[mask])
+            distances.append(faiss.pairwise_distances(query[None], bags, faiss.METRIC_L1)[0])
+            found.append(ids[mask])
+        return np.concatenate(distances)[None], np.concatenate(found)[None]
 
     def search(
         self, bag: np.ndarray, k: int, allowed: np.ndarray | None = None
@@ -365,10 +385,14 @@ class IndexRegistry:
     ----------
     threads : int
         Threads of one search (see :class:`BagIndex`).
+    codes_from : int, optional
+        Stored values from which an index keeps 8-bit codes (``quantized_from`` of
+        :class:`BagIndex`).
     """
 
-    def __init__(self, threads: int = 0) -> None:
+    def __init__(self, threads: int = 0, codes_from: int | None = None) -> None:
         self.threads = threads
+        self.codes_from = codes_from
         self.changes = threading.RLock()
         """Held across "commit a change of indexed shapes + apply it to the index", so a
         delete and a finishing job cannot interleave (a deleted shape left in the index)."""
@@ -441,7 +465,7 @@ class IndexRegistry:
             self.drop(collection_id)
             return
         dim = rows[0][1]
-        fresh = BagIndex(dim, self.threads)
+        fresh = BagIndex(dim, self.threads, self.codes_from)
         bags = np.frombuffer(b"".join(row[2] for row in rows), dtype=np.float32).reshape(-1, dim)
         cards = [
             ShapeCard(name, external_id, metadata or {}) for *_, name, external_id, metadata in rows
@@ -455,7 +479,7 @@ class IndexRegistry:
         with self._lock:
             index = self._indexes.get(collection_id)
             if index is None and dim is not None:
-                index = self._indexes[collection_id] = BagIndex(dim, self.threads)
+                index = self._indexes[collection_id] = BagIndex(dim, self.threads, self.codes_from)
             return index
 
     def fits(self, collection_id: int, dim: int) -> bool:

@@ -45,6 +45,12 @@ BLOCK = 1024
 CLIP_PERCENT = 0.1
 """Percent of each group's values, at either end, the grid clips when fitted."""
 
+FIT_SAMPLE = 65_536
+"""Most vectors the grid is fitted on (evenly spaced among all)."""
+
+PUT_CHUNK = 16_384
+"""Vectors coded at a time."""
+
 RELATIVE_SLACK = 1e-4
 """Relative widening of the bounds that covers float32 rounding of the scan and of the
 exact distances."""
@@ -57,17 +63,16 @@ class QuantizedScan:
     ----------
     dim : int
         Vector length d.
-    vectors : np.ndarray of float32, shape (n, d)
-        The vectors the grid is fitted on, stored under ``ids``.
-    ids : np.ndarray of int64, shape (n,)
-        Their ids (unique).
+    parts : sequence of (ids, vectors)
+        The vectors the grid is fitted on, stored under their ids: int64 ids, shape
+        (n_i,), unique over all parts, and float32 vectors, shape (n_i, d).
     """
 
-    def __init__(self, dim: int, vectors: np.ndarray, ids: np.ndarray) -> None:
+    def __init__(self, dim: int, parts: Sequence[tuple[np.ndarray, np.ndarray]]) -> None:
         self.dim = dim
         self._groups = -(-dim // GROUP)
         warm_up()
-        self._fit(np.asarray(vectors, dtype=np.float32), np.asarray(ids, dtype=np.int64))
+        self.refit(parts)
 
     def __len__(self) -> int:
         return len(self._slot_of)
@@ -77,30 +82,36 @@ class QuantizedScan:
         """Vectors the grid was fitted on."""
         return self._fitted
 
-    def _fit(self, vectors: np.ndarray, ids: np.ndarray) -> None:
-        padded = self._pad(vectors)
-        grouped = padded.reshape(len(padded), self._groups, GROUP).transpose(1, 0, 2)
-        grouped = grouped.reshape(self._groups, -1)
-        if grouped.shape[1]:
-            low = np.percentile(grouped, CLIP_PERCENT, axis=1)
-            high = np.percentile(grouped, 100 - CLIP_PERCENT, axis=1)
-        else:
-            low = high = np.zeros(self._groups)
+    def refit(self, parts: Sequence[tuple[np.ndarray, np.ndarray]]) -> None:
+        """Fit the grid again on these vectors (all of them, as at construction) and code them."""
+        total = sum(len(ids) for ids, _ in parts)
+        every = max(1, -(-total // FIT_SAMPLE))
+        # the grid from at most FIT_SAMPLE vectors, one group at a time: a bounded memory
+        sample = np.concatenate(
+            [np.asarray(vectors[::every], np.float32) for _, vectors in parts]
+            or [np.zeros((0, self.dim), np.float32)]
+        )
+        low, high = np.zeros(self._groups), np.zeros(self._groups)
+        for group in range(self._groups):
+            values = sample[:, group * GROUP : (group + 1) * GROUP].ravel()
+            if values.size:
+                low[group], high[group] = np.percentile(values, [CLIP_PERCENT, 100 - CLIP_PERCENT])
         step = (high - low) / 255
         # a constant group still needs a positive step; its values are all at `low`
         step = np.where(step > 0, step, np.maximum(np.abs(low), 1.0) * 1e-6)
         self._low = np.repeat(low, GROUP).astype(np.float64)
         self._step = np.repeat(step, GROUP).astype(np.float64)
         self._group_step = step.astype(np.float32)
-        self._fitted = len(ids)
-        capacity = max(BLOCK, -(-len(ids) // BLOCK) * BLOCK)
+        self._fitted = total
+        capacity = max(BLOCK, -(-total // BLOCK) * BLOCK)
         self._codes = np.zeros((capacity // BLOCK, self._groups * GROUP, BLOCK), dtype=np.uint8)
         self._residual = np.full(capacity, np.inf, dtype=np.float32)
         self._ids = np.full(capacity, -1, dtype=np.int64)
         self._slot_of: dict[int, int] = {}
         self._free: list[int] = []
         self._end = 0
-        self.put(ids, vectors)
+        for ids, vectors in parts:
+            self.put(ids, vectors)
 
     def _pad(self, vectors: np.ndarray) -> np.ndarray:
         vectors = np.asarray(vectors, dtype=np.float64).reshape(-1, self.dim)
@@ -118,11 +129,14 @@ class QuantizedScan:
         ids = np.asarray(ids, dtype=np.int64)
         if not len(ids):
             return
-        codes, residual = self._code(vectors)
         slots = np.array([self._slot(int(i)) for i in ids], dtype=np.int64)
-        self._codes[slots // BLOCK, :, slots % BLOCK] = codes
-        # rounded up, so that the float32 residual never understates the float64 one
-        self._residual[slots] = np.nextafter(residual.astype(np.float32), np.float32(np.inf))
+        for start in range(0, len(ids), PUT_CHUNK):  # float64 copies of a chunk at a time
+            part = slice(start, start + PUT_CHUNK)
+            codes, residual = self._code(vectors[part])
+            self._codes[slots[part] // BLOCK, :, slots[part] % BLOCK] = codes
+            # rounded up, so that the float32 residual never understates the float64 one
+            rounded = np.nextafter(residual.astype(np.float32), np.float32(np.inf))
+            self._residual[slots[part]] = rounded
         self._ids[slots] = ids
 
     def _slot(self, shape_id: int) -> int:
@@ -155,10 +169,6 @@ class QuantizedScan:
                 self._residual[slot] = np.inf
                 self._ids[slot] = -1
                 self._free.append(slot)
-
-    def refit(self, vectors: np.ndarray, ids: np.ndarray) -> None:
-        """Fit the grid again on these vectors (all of them) and code them on it."""
-        self._fit(np.asarray(vectors, dtype=np.float32), np.asarray(ids, dtype=np.int64))
 
     def bounds(
         self, query: np.ndarray, run: Callable[..., None] | None = None, parts: int = 1

@@ -75,6 +75,12 @@ class Settings(BaseSettings):
         description="threads of one index search, each scanning a slice of the "
         "collection (0: one per core)",
     )
+    search_codes_from: int = Field(
+        2**23,  # service.index.QUANTIZED_VALUES
+        ge=0,
+        description="stored values (shapes × vector length) from which a collection's index "
+        "keeps 8-bit codes of its vectors and a single search scans them first (0: never)",
+    )
     max_waiting: int = Field(
         16,
         ge=1,

@@ -28,7 +28,8 @@ def _vectors(rng: np.random.Generator, n: int, dim: int) -> np.ndarray:
 def test_bounds_hold_for_every_vector_and_query(dim: int) -> None:
     rng = np.random.default_rng(dim)
     vectors = _vectors(rng, 3000, dim)
-    scan = QuantizedScan(dim, vectors[:2000], np.arange(2000))
+    halves = [(np.arange(1000), vectors[:1000]), (np.arange(1000, 2000), vectors[1000:2000])]
+    scan = QuantizedScan(dim, halves)
     scan.put(np.arange(2000, 3000), vectors[2000:])  # added after the fit, some off the grid
     queries = [*_vectors(rng, 4, dim), vectors[7], -vectors[8], np.full(dim, 1e3, np.float32)]
     for query in queries:
@@ -42,7 +43,7 @@ def test_bounds_hold_for_every_vector_and_query(dim: int) -> None:
 def test_bounds_are_tight_enough_to_leave_few_candidates() -> None:
     rng = np.random.default_rng(0)
     vectors = rng.dirichlet(np.full(328, 0.3), size=20_000).astype(np.float32)
-    scan = QuantizedScan(328, vectors, np.arange(20_000))
+    scan = QuantizedScan(328, [(np.arange(20_000), vectors)])
     query = rng.dirichlet(np.full(328, 0.3)).astype(np.float32)
     found = scan.candidates(query, 26)
     nearest = np.argsort(_l1(vectors, query))[:26]
@@ -53,7 +54,7 @@ def test_bounds_are_tight_enough_to_leave_few_candidates() -> None:
 def test_candidates_follow_replacements_and_removals() -> None:
     rng = np.random.default_rng(1)
     vectors = _vectors(rng, 2000, 40)
-    scan = QuantizedScan(40, vectors, np.arange(2000))
+    scan = QuantizedScan(40, [(np.arange(2000), vectors)])
     query = vectors[10].copy()
     scan.remove([10, 11, 999_999])  # an unknown id is ignored
     scan.put([12], query[None] + 1e-3)  # replaced: now the nearest
@@ -67,7 +68,7 @@ def test_candidates_follow_replacements_and_removals() -> None:
 def test_threads_give_the_same_bounds() -> None:
     rng = np.random.default_rng(2)
     vectors = _vectors(rng, 5000, 64)
-    scan = QuantizedScan(64, vectors, np.arange(5000))
+    scan = QuantizedScan(64, [(np.arange(5000), vectors)])
     query = vectors[0]
     with ThreadPoolExecutor(3) as pool:
         threaded = scan.bounds(query, in_pool(pool), parts=3)

@@ -36,7 +36,7 @@ from sqlalchemy import insert
 from service.db.migrate import upgrade
 from service.db.models import Feature, Shape
 from service.db.session import make_engine
-from service.index import QUANTIZED_VALUES
+from service.index import CODES_FROM
 from service.testing import LiveServer
 from vhks.client import Client
 from vhks.evaluation.report import Report, add_report_option, script_argv
@@ -150,7 +150,7 @@ def search_latency(
     whether the index may scan 8-bit codes first (the default) or only the vectors."""
     rows = []
     rng = np.random.default_rng(size)
-    scan = "codes first" if codes and size * dim >= QUANTIZED_VALUES else "vectors"
+    scan = "codes first" if codes and size * dim >= CODES_FROM else "vectors"
     environment = {"VHKS_SEARCH_THREADS": str(threads)}
     if not codes:
         environment["VHKS_SEARCH_CODES_FROM"] = "0"

@@ -35,7 +35,7 @@ from sqlalchemy.orm import Session
 
 from service.db.models import Feature, Shape
 from service.filters import Filter, PayloadIndex, payload_index
-from service.quantized import QuantizedScan, in_pool, in_turn
+from service.quantized import QuantizedScan, in_pool, in_turn, warm_up
 
 logger = logging.getLogger(__name__)
 
@@ -97,18 +97,18 @@ class BagIndex:
         Bag length V.
     threads : int
         Threads of one search, each scanning one slice of the vectors; 0: one per core.
-    quantized_from : int, optional
+    codes_from : int, optional
         Stored values (vectors × length) from which a single unfiltered query first
         scans 8-bit codes of the vectors ([`QuantizedScan`][service.quantized.QuantizedScan])
         and computes exact distances only for the candidates their bounds leave
-        (default [`QUANTIZED_VALUES`][service.index.QUANTIZED_VALUES]; 0: never).
+        (default [`CODES_FROM`][service.index.CODES_FROM]; 0: never).
     """
 
-    def __init__(self, dim: int, threads: int = 0, quantized_from: int | None = None) -> None:
+    def __init__(self, dim: int, threads: int = 0, codes_from: int | None = None) -> None:
         self.dim = dim
         self.threads = threads
-        self.quantized_from = QUANTIZED_VALUES if quantized_from is None else quantized_from
-        self._quantized: QuantizedScan | None = None
+        self.codes_from = CODES_FROM if codes_from is None else codes_from
+        self._codes: QuantizedScan | None = None
         count = threads or os.cpu_count() or 1
         self._slices = [
             faiss.IndexIDMap2(faiss.IndexFlat(dim, faiss.METRIC_L1)) for _ in range(count)
@@ -131,17 +131,31 @@ class BagIndex:
                 yield part, mask
 
     def add(
-        self, ids: Sequence[int] | np.ndarray, bags: np.ndarray, cards: Sequence[ShapeCard]
+        self,
+        ids: Sequence[int] | np.ndarray,
+        bags: np.ndarray,
+        cards: Sequence[ShapeCard],
+        code: bool = True,
     ) -> None:
-        """Insert or replace bags, shape (n, V), and their cards under their shape ids."""
+        """Insert or replace bags, shape (n, V), and their cards under their shape ids.
+
+        ``code=False`` leaves the codes to a later [`code`][service.index.BagIndex.code]
+        (a bulk load codes once at its end, not at each doubling); codes held meanwhile
+        are dropped.
+        """
         ids = np.asarray(ids, dtype=np.int64)
         bags = np.ascontiguousarray(bags, dtype=np.float32).reshape(len(ids), self.dim)
+        if code and 0 < self.codes_from <= (len(self) + len(ids)) * self.dim:
+            warm_up()  # compiled (once per process) before searches have to wait for it
         with self._lock.writing():
             for part, mask in self._dealt(ids):
                 part.remove_ids(ids[mask])
                 part.add_with_ids(np.ascontiguousarray(bags[mask]), ids[mask])
             self._cards.update(zip(ids.tolist(), cards, strict=True))
-            self._code(ids, bags)
+            if code:
+                self._code(ids, bags)
+            else:
+                self._codes = None
             if self._payload is not None:
                 for shape_id, card in zip(ids.tolist(), cards, strict=True):
                     self._payload.put(shape_id, card.metadata)
@@ -152,26 +166,39 @@ class BagIndex:
         with self._lock.writing():
             for part, mask in self._dealt(ids):
                 part.remove_ids(ids[mask])
-            if self._quantized is not None:
-                self._quantized.remove(ids)
+            if self._codes is not None:
+                self._codes.remove(ids)
             for shape_id in ids.tolist():
                 self._cards.pop(shape_id, None)
                 if self._payload is not None:
                     self._payload.remove(shape_id)
 
+    def code(self) -> None:
+        """Make the codes if the index is large enough and holds none (after bulk adds)."""
+        if 0 < self.codes_from <= len(self) * self.dim:
+            warm_up()
+        with self._lock.writing():
+            if self._codes is None:
+                self._code(np.empty(0, np.int64), np.empty((0, self.dim), np.float32))
+
     def _code(self, ids: np.ndarray, bags: np.ndarray) -> None:
         """Keep the codes up to date with added bags (under the write lock).
 
-        The codes are made once the index holds ``quantized_from`` values and fitted
-        again each time it has doubled since the last fit.
+        The codes are made once the index holds ``codes_from`` values and fitted again
+        each time it has doubled since the last fit. Should coding fail (memory), the
+        index drops its codes and searches scan the vectors: slower, never wrong.
         """
-        if self._quantized is None:
-            if 0 < self.quantized_from <= len(self) * self.dim:
-                self._quantized = QuantizedScan(self.dim, self._everything())
-        elif len(self) >= 2 * self._quantized.fitted_size:
-            self._quantized.refit(self._everything())
-        else:
-            self._quantized.put(ids, bags)
+        try:
+            if self._codes is None:
+                if 0 < self.codes_from <= len(self) * self.dim:
+                    self._codes = QuantizedScan(self.dim, self._everything())
+            elif len(self) >= 2 * self._codes.fitted_size:
+                self._codes.refit(self._everything())
+            else:
+                self._codes.put(ids, bags)
+        except Exception:
+            logger.exception("8-bit codes of a %d-vector index dropped", len(self))
+            self._codes = None
 
     def _everything(self) -> list[tuple[np.ndarray, np.ndarray]]:
         """Every stored bag by slice: (ids, shape (n,); bags, shape (n, V)).
@@ -256,12 +283,13 @@ class BagIndex:
         self, queries: np.ndarray, wanted: int, allowed: np.ndarray | None
     ) -> tuple[np.ndarray, np.ndarray]:
         """The ``wanted`` nearest (allowed) vectors of each query, shape (n, wanted) each."""
-        if len(queries) == 1 and allowed is None and self._quantized is not None:
-            count = self.threads or os.cpu_count() or 1
+        if len(queries) == 1 and allowed is None and self._codes is not None:
+            count = len(self._slices)
             run = in_turn if count == 1 else in_pool(_slice_pool())
-            return self._exact(
-                queries[0], self._quantized.candidates(queries[0], wanted, run, count)
-            )
+            candidates = self._codes.candidates(queries[0], wanted, run, count)
+            # a query the codes bound poorly (far off their grid) is scanned as before
+            if len(candidates) <= max(wanted, len(self) // CANDIDATE_SHARE):
+                return self._exact(queries[0], candidates)
         # the selector and its bitmap must outlive the search (SWIG keeps no reference)
         selector, bits = None, None
         if allowed is not None:
@@ -295,7 +323,9 @@ class BagIndex:
             bags = part.reconstruct_batch(ids[mask])
             distances.append(faiss.pairwise_distances(query[None], bags, faiss.METRIC_L1)[0])
             found.append(ids[mask])
-        return np.concatenate(distances)[None], np.concatenate(found)[None]
+        distances, found = np.concatenate(distances), np.concatenate(found)
+        finite = np.isfinite(distances)  # the flat scan never returns an inf or NaN distance
+        return distances[finite][None], found[finite][None]
 
     def search(
         self, bag: np.ndarray, k: int, allowed: np.ndarray | None = None
@@ -324,9 +354,13 @@ PARALLEL_SCAN_VALUES = 2**23
 """Stored values (vectors × length) from which one query scans the slices in parallel:
 below, handing them to threads costs more than it saves."""
 
-QUANTIZED_VALUES = 2**23
+CODES_FROM = 2**23
 """Stored values from which a single query scans the 8-bit codes first (see
 [`BagIndex`][service.index.BagIndex])."""
+
+CANDIDATE_SHARE = 8
+"""A query whose codes leave more than one vector in this many as candidates scans the
+vectors instead."""
 
 
 @functools.cache
@@ -386,8 +420,7 @@ class IndexRegistry:
     threads : int
         Threads of one search (see :class:`BagIndex`).
     codes_from : int, optional
-        Stored values from which an index keeps 8-bit codes (``quantized_from`` of
-        :class:`BagIndex`).
+        Stored values from which an index keeps 8-bit codes (see :class:`BagIndex`).
     """
 
     def __init__(self, threads: int = 0, codes_from: int | None = None) -> None:
@@ -440,6 +473,10 @@ class IndexRegistry:
                 total += self._flush(collection_id, pending.pop(collection_id))
         for collection_id, chunk in pending.items():
             total += self._flush(collection_id, chunk)
+        with self._lock:
+            loaded = list(self._indexes.values())
+        for index in loaded:
+            index.code()
         self.loaded = True
         logger.info("loaded %d bags into %d indexes", total, len(self._indexes))
         return total
@@ -447,7 +484,7 @@ class IndexRegistry:
     def _flush(self, collection_id: int, chunk: tuple) -> int:
         ids, bags, cards, dim = chunk
         matrix = np.frombuffer(b"".join(bags), dtype=np.float32).reshape(len(ids), dim)
-        self.get(collection_id, dim).add(ids, matrix, cards)
+        self.get(collection_id, dim).add(ids, matrix, cards, code=False)
         return len(ids)
 
     def reload(self, session: Session, collection_id: int) -> None:
@@ -470,7 +507,8 @@ class IndexRegistry:
         cards = [
             ShapeCard(name, external_id, metadata or {}) for *_, name, external_id, metadata in rows
         ]
-        fresh.add([row[0] for row in rows], bags, cards)
+        fresh.add([row[0] for row in rows], bags, cards, code=False)
+        fresh.code()
         with self._lock:
             self._indexes[collection_id] = fresh
 

@@ -48,7 +48,7 @@ CLIP_PERCENT = 0.1
 FIT_SAMPLE = 65_536
 """Most vectors the grid is fitted on (evenly spaced among all)."""
 
-PUT_CHUNK = 16_384
+PUT_CHUNK = BLOCK
 """Vectors coded at a time."""
 
 RELATIVE_SLACK = 1e-4
@@ -79,65 +79,76 @@ class QuantizedScan:
 
     @property
     def fitted_size(self) -> int:
-        """Vectors the grid was fitted on."""
+        """Vectors held when the grid was last fitted."""
         return self._fitted
 
     def refit(self, parts: Sequence[tuple[np.ndarray, np.ndarray]]) -> None:
-        """Fit the grid again on these vectors (all of them, as at construction) and code them."""
+        """Fit the grid on these vectors and code them; they replace every vector held.
+
+        Parameters
+        ----------
+        parts : sequence of (ids, vectors)
+            As at construction. The new codes are swapped in only once complete, so an
+            error part-way leaves the previous ones as they were.
+        """
         total = sum(len(ids) for ids, _ in parts)
+        low, step = self._grid(parts, total)
+        capacity = -(-(total + total // 4) // BLOCK) * BLOCK or BLOCK  # room to grow
+        codes = np.zeros((capacity // BLOCK, self._groups * GROUP, BLOCK), dtype=np.uint8)
+        residual = np.full(capacity, np.inf, dtype=np.float32)
+        slot_ids = np.full(capacity, -1, dtype=np.int64)
+        end = 0
+        for ids, vectors in parts:
+            for start in range(0, len(ids), PUT_CHUNK):
+                chunk = slice(start, start + PUT_CHUNK)
+                coded, rounded = _quantize(vectors[chunk], low, step, self._groups * GROUP)
+                _write_run(codes, end, coded)
+                residual[end : end + len(coded)] = rounded
+                slot_ids[end : end + len(coded)] = ids[chunk]
+                end += len(coded)
+        self._low, self._step, self._group_step = low, step, step[::GROUP].astype(np.float32)
+        self._codes, self._residual, self._ids = codes, residual, slot_ids
+        self._slot_of = dict(zip(slot_ids[:end].tolist(), range(end), strict=True))
+        self._free: list[int] = []
+        self._end = end
+        self._fitted = total
+
+    def _grid(
+        self, parts: Sequence[tuple[np.ndarray, np.ndarray]], total: int
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Offset and step per value, shape (groups·GROUP,) each, from a sample of the finite
+        values of each group (at most FIT_SAMPLE vectors: a bounded memory)."""
         every = max(1, -(-total // FIT_SAMPLE))
-        # the grid from at most FIT_SAMPLE vectors, one group at a time: a bounded memory
-        sample = np.concatenate(
-            [np.asarray(vectors[::every], np.float32) for _, vectors in parts]
-            or [np.zeros((0, self.dim), np.float32)]
-        )
+        sample = [np.asarray(vectors[::every], np.float32) for _, vectors in parts]
+        sample = np.concatenate(sample or [np.zeros((0, self.dim), np.float32)])
         low, high = np.zeros(self._groups), np.zeros(self._groups)
         for group in range(self._groups):
             values = sample[:, group * GROUP : (group + 1) * GROUP].ravel()
+            values = values[np.isfinite(values)]
             if values.size:
                 low[group], high[group] = np.percentile(values, [CLIP_PERCENT, 100 - CLIP_PERCENT])
         step = (high - low) / 255
         # a constant group still needs a positive step; its values are all at `low`
         step = np.where(step > 0, step, np.maximum(np.abs(low), 1.0) * 1e-6)
-        self._low = np.repeat(low, GROUP).astype(np.float64)
-        self._step = np.repeat(step, GROUP).astype(np.float64)
-        self._group_step = step.astype(np.float32)
-        self._fitted = total
-        capacity = max(BLOCK, -(-total // BLOCK) * BLOCK)
-        self._codes = np.zeros((capacity // BLOCK, self._groups * GROUP, BLOCK), dtype=np.uint8)
-        self._residual = np.full(capacity, np.inf, dtype=np.float32)
-        self._ids = np.full(capacity, -1, dtype=np.int64)
-        self._slot_of: dict[int, int] = {}
-        self._free: list[int] = []
-        self._end = 0
-        for ids, vectors in parts:
-            self.put(ids, vectors)
-
-    def _pad(self, vectors: np.ndarray) -> np.ndarray:
-        vectors = np.asarray(vectors, dtype=np.float64).reshape(-1, self.dim)
-        return np.pad(vectors, ((0, 0), (0, self._groups * GROUP - self.dim)))
-
-    def _code(self, vectors: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Codes, shape (n, groups·GROUP) uint8, and residuals, shape (n,) float64."""
-        padded = self._pad(vectors)
-        codes = np.clip(np.rint((padded - self._low) / self._step), 0, 255)
-        residual = np.abs(padded - (self._low + self._step * codes)).sum(axis=1)
-        return codes.astype(np.uint8), residual
+        return np.repeat(low, GROUP), np.repeat(step, GROUP)
 
     def put(self, ids: Sequence[int] | np.ndarray, vectors: np.ndarray) -> None:
-        """Insert or replace vectors, shape (n, d), under their ids."""
+        """Insert or replace vectors under their ids.
+
+        Parameters
+        ----------
+        ids : sequence of int, shape (n,)
+            Unique ids.
+        vectors : np.ndarray, shape (n, d)
+        """
         ids = np.asarray(ids, dtype=np.int64)
         if not len(ids):
             return
+        coded, rounded = _quantize(vectors, self._low, self._step, self._groups * GROUP)
         slots = np.array([self._slot(int(i)) for i in ids], dtype=np.int64)
-        for start in range(0, len(ids), PUT_CHUNK):  # float64 copies of a chunk at a time
-            part = slice(start, start + PUT_CHUNK)
-            codes, residual = self._code(vectors[part])
-            self._codes[slots[part] // BLOCK, :, slots[part] % BLOCK] = codes
-            # rounded up, so that the float32 residual never understates the float64 one
-            rounded = np.nextafter(residual.astype(np.float32), np.float32(np.inf))
-            self._residual[slots[part]] = rounded
-        self._ids[slots] = ids
+        self._codes[slots // BLOCK, :, slots % BLOCK] = coded
+        self._residual[slots] = rounded
+        self._ids[slots] = ids  # last: a slot without its id is never a candidate
 
     def _slot(self, shape_id: int) -> int:
         slot = self._slot_of.get(shape_id)
@@ -154,20 +165,23 @@ class QuantizedScan:
         return slot
 
     def _grow(self) -> None:
-        blocks = len(self._codes)
-        self._codes = np.concatenate([self._codes, np.zeros_like(self._codes)])
-        self._residual = np.concatenate(
-            [self._residual, np.full(blocks * BLOCK, np.inf, np.float32)]
-        )
-        self._ids = np.concatenate([self._ids, np.full(blocks * BLOCK, -1, np.int64)])
+        """Half as many blocks again (the copy briefly holds both)."""
+        blocks = len(self._codes) + max(1, len(self._codes) // 2)
+        codes = np.zeros((blocks, *self._codes.shape[1:]), dtype=np.uint8)
+        codes[: len(self._codes)] = self._codes
+        residual = np.full(blocks * BLOCK, np.inf, dtype=np.float32)
+        residual[: len(self._residual)] = self._residual
+        slot_ids = np.full(blocks * BLOCK, -1, dtype=np.int64)
+        slot_ids[: len(self._ids)] = self._ids
+        self._codes, self._residual, self._ids = codes, residual, slot_ids
 
     def remove(self, ids: Sequence[int] | np.ndarray) -> None:
         """Drop vectors by id (unknown ids are ignored)."""
         for shape_id in np.asarray(ids, dtype=np.int64).tolist():
             slot = self._slot_of.pop(shape_id, None)
             if slot is not None:
-                self._residual[slot] = np.inf
                 self._ids[slot] = -1
+                self._residual[slot] = np.inf
                 self._free.append(slot)
 
     def bounds(
@@ -201,7 +215,7 @@ class QuantizedScan:
         self, query: np.ndarray, run: Callable[..., None], parts: int
     ) -> tuple[np.ndarray, np.ndarray]:
         """(lower, upper) per slot; an empty slot's are −inf and +inf."""
-        codes, residual = self._code(query[None])
+        codes, residual = _quantize(query[None], self._low, self._step, self._groups * GROUP)
         scanned = np.zeros(len(self._residual), dtype=np.float32)
         used = -(-self._end // BLOCK)  # past the last used slot, the slack is inf
         cuts = np.linspace(0, used, min(parts, used) + 1).astype(int)
@@ -210,7 +224,7 @@ class QuantizedScan:
             for first, last in itertools.pairwise(cuts)
         ]
         run(tasks)
-        slack = self._residual + np.float32(residual[0])
+        slack = self._residual + residual[0]  # inf for empty slots and non-finite vectors
         return scanned - slack, scanned + slack
 
     def candidates(
@@ -242,6 +256,50 @@ class QuantizedScan:
         # wanted nearest, widened for the rounding of the scan and of the exact distances
         chosen = self._ids[lower <= bound * (1 + RELATIVE_SLACK)]
         return chosen[chosen >= 0]
+
+
+def _quantize(
+    vectors: np.ndarray, low: np.ndarray, step: np.ndarray, length: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """Codes and residuals of vectors on a grid.
+
+    Parameters
+    ----------
+    vectors : np.ndarray, shape (n, d)
+    low, step : np.ndarray, shape (length,)
+        The grid; values past ``d`` (the padding to whole groups) are 0 in every vector
+        and query alike, so they add to no distance and to no residual.
+    length : int
+        Padded length, groups·GROUP.
+
+    Returns
+    -------
+    codes : np.ndarray of uint8, shape (n, length)
+    residual : np.ndarray of float32, shape (n,)
+        Σ_d |x_d − x̂_d|, rounded up to float32; inf for a vector with a non-finite value
+        (its bounds then leave it to the exact distance, as the flat scan would).
+    """
+    vectors = np.asarray(vectors, dtype=np.float64).reshape(len(vectors), -1)
+    dim = vectors.shape[1]
+    padded = np.zeros((len(vectors), length))
+    padded[:, :dim] = np.nan_to_num(vectors, nan=0.0, posinf=0.0, neginf=0.0)
+    codes = np.clip(np.rint((padded - low) / step), 0, 255)
+    residual = np.abs(padded - (low + step * codes))[:, :dim].sum(axis=1)
+    residual[~np.isfinite(vectors).all(axis=1)] = np.inf
+    # rounded up, so that the float32 residual never understates the float64 one
+    with np.errstate(over="ignore"):  # past float32's range it is inf, as it should be
+        rounded = np.nextafter(residual.astype(np.float32), np.float32(np.inf))
+    return codes.astype(np.uint8), rounded
+
+
+def _write_run(codes: np.ndarray, start: int, rows: np.ndarray) -> None:
+    """Write the codes of consecutive slots start, start + 1, … (rows: shape (m, length))."""
+    slot, done = start, 0
+    while done < len(rows):
+        block, offset = divmod(slot, BLOCK)
+        count = min(BLOCK - offset, len(rows) - done)
+        codes[block, :, offset : offset + count] = rows[done : done + count].T
+        slot, done = slot + count, done + count
 
 
 def _task(
@@ -292,8 +350,8 @@ def _scan_blocks(codes, query, step, first, last, out):  # pragma: no cover - co
             for i in range(block):
                 a = column[i]
                 sums[i] += (a - q) if a > q else (q - a)
-            if j % 8 == 7:  # GROUP: 8 · 255 fits the 16-bit sums
-                s = step[j // 8]
+            if j % GROUP == GROUP - 1:  # GROUP · 255 fits the 16-bit sums
+                s = step[j // GROUP]
                 for i in range(block):
                     total[i] += s * np.float32(sums[i])
                     sums[i] = 0

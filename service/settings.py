@@ -76,7 +76,7 @@ class Settings(BaseSettings):
         "collection (0: one per core)",
     )
     search_codes_from: int = Field(
-        2**23,  # service.index.QUANTIZED_VALUES
+        2**23,  # service.index.CODES_FROM
         ge=0,
         description="stored values (shapes × vector length) from which a collection's index "
         "keeps 8-bit codes of its vectors and a single search scans them first (0: never)",

@@ -82,7 +82,7 @@ def _card() -> ShapeCard:
 
 def _pair(dim: int, threads: int) -> tuple[BagIndex, BagIndex]:
     """An index that scans codes from its first vectors, and one that never does."""
-    return BagIndex(dim, threads, quantized_from=1), BagIndex(dim, threads, quantized_from=2**62)
+    return BagIndex(dim, threads, codes_from=1), BagIndex(dim, threads, codes_from=2**62)
 
 
 @pytest.mark.parametrize("threads", [1, 0])
@@ -97,7 +97,7 @@ def test_index_with_codes_answers_as_the_flat_scan(threads: int) -> None:
         ids = np.arange(6000)[chunk]
         for index in (coded, flat):
             index.add(ids, vectors[chunk], [_card()] * len(ids))
-    assert coded._quantized is not None and coded._quantized.fitted_size >= 3000
+    assert coded._codes is not None and coded._codes.fitted_size >= 3000
     for index in (coded, flat):
         index.remove(np.arange(200, 400))
         index.add([42], vectors[99][None] * 1.5, [_card()])
@@ -130,3 +130,81 @@ def test_index_with_codes_emptied_returns_nothing() -> None:
     coded.remove([1, 2])
     ids, distances = coded.search(np.ones(8, np.float32), 5)
     assert ids.size == 0 and distances.size == 0
+
+
+def test_padding_to_whole_groups_adds_to_no_residual() -> None:
+    rng = np.random.default_rng(5)
+    vectors = (100 + rng.random((3000, 70))).astype(np.float32)  # 70: two padded values
+    scan = QuantizedScan(70, [(np.arange(3000), vectors)])
+    found = scan.candidates(vectors[0], 10)
+    assert len(found) < 300
+
+
+def test_non_finite_values_are_left_to_the_exact_scan() -> None:
+    rng = np.random.default_rng(6)
+    coded, flat = _pair(24, 1)
+    vectors = _vectors(rng, 400, 24)
+    vectors[5, 2], vectors[6, 7] = np.nan, np.inf
+    for index in (coded, flat):
+        index.add(np.arange(400), vectors, [_card()] * 400)
+    for query in (vectors[5], vectors[9], np.full(24, 3e38, np.float32)):
+        for k in (5, 400):
+            got, want = coded.search(query, k), flat.search(query, k)
+            np.testing.assert_array_equal(got[0], want[0])
+            np.testing.assert_array_equal(got[1], want[1])
+    assert 5 not in coded.search(vectors[9], 400)[0]
+
+
+def test_a_query_far_off_the_grid_scans_the_vectors(monkeypatch) -> None:
+    rng = np.random.default_rng(7)
+    coded, flat = _pair(32, 1)
+    vectors = _vectors(rng, 2000, 32)
+    for index in (coded, flat):
+        index.add(np.arange(2000), vectors, [_card()] * 2000)
+    exact_calls = []
+    original = BagIndex._exact
+    monkeypatch.setattr(
+        BagIndex, "_exact", lambda self, *a: exact_calls.append(1) or original(self, *a)
+    )
+    far = np.zeros(32, np.float32)
+    far[0] = 1e6
+    got, want = coded.search(far, 10), flat.search(far, 10)
+    np.testing.assert_array_equal(got[0], want[0])
+    assert not exact_calls  # every vector was a candidate: the flat scan answered
+    coded.search(vectors[3], 10)
+    assert exact_calls
+
+
+def test_codes_that_fail_to_build_leave_the_flat_scan(monkeypatch) -> None:
+    rng = np.random.default_rng(8)
+    coded, flat = _pair(16, 1)
+    vectors = _vectors(rng, 3000, 16)
+    for index in (coded, flat):
+        index.add(np.arange(1000), vectors[:1000], [_card()] * 1000)
+
+    def refit(self, parts):
+        raise MemoryError
+
+    monkeypatch.setattr("service.quantized.QuantizedScan.refit", refit)
+    for index in (coded, flat):
+        index.add(np.arange(1000, 3000), vectors[1000:], [_card()] * 2000)
+    assert coded._codes is None
+    np.testing.assert_array_equal(
+        coded.search(vectors[2500], 7)[0], flat.search(vectors[2500], 7)[0]
+    )
+
+
+def test_bulk_adds_code_once_at_the_end() -> None:
+    rng = np.random.default_rng(9)
+    coded, flat = _pair(16, 1)
+    vectors = _vectors(rng, 2000, 16)
+    for start in range(0, 2000, 500):
+        for index in (coded, flat):
+            part = slice(start, start + 500)
+            index.add(np.arange(2000)[part], vectors[part], [_card()] * 500, code=False)
+    assert coded._codes is None
+    coded.code()
+    assert coded._codes is not None and coded._codes.fitted_size == 2000
+    np.testing.assert_array_equal(coded.search(vectors[7], 9)[0], flat.search(vectors[7], 9)[0])
+    coded.add([7], vectors[8][None], [_card()], code=False)  # codes would go stale: dropped
+    assert coded._codes is None

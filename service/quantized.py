@@ -11,13 +11,13 @@ vector,
 
 so by the triangle inequality the exact distance lies in [S − r − r_q, S + r + r_q].
 Whichever vectors' lower bound does not exceed the k-th smallest upper bound
-hold the k nearest: only those need their exact distance (a few hundred of
-100,000 on the service benchmark's vectors).
+hold the k nearest: only those need their exact distance.
 
-The grid clips each group at the 0.1 and 99.9 percentiles of the vectors it was
-fitted on: a clipped value only widens its own vector's residual, so the bounds
-stay exact for any vector, fitted on or added later. The grid is fitted again
-when the number of vectors has doubled since the last fit.
+The grid clips each group at the 0.1 and 99.9 percentiles of (a sample of) the
+finite values it was fitted on: a clipped value only widens its own vector's
+residual, so the bounds hold for any vector, fitted on or added later, and a
+vector with a non-finite value gets an infinite residual. The index fits the
+grid again when it has doubled since the last fit.
 
 The scan holds the codes of each block of [`BLOCK`][service.quantized.BLOCK]
 vectors dimension by dimension, so the compiled kernel (numba) runs over
@@ -52,8 +52,9 @@ PUT_CHUNK = BLOCK
 """Vectors coded at a time."""
 
 RELATIVE_SLACK = 1e-4
-"""Relative widening of the bounds that covers float32 rounding of the scan and of the
-exact distances."""
+"""Relative widening of the k-th upper bound that covers float32 rounding: of the scan's
+sums (about 41 terms) and of faiss's exact distances (at most d · 2⁻²⁴ relative, 2e-5 at
+d = 328), so it holds for vectors up to a few thousand values."""
 
 
 class QuantizedScan:

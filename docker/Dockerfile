@@ -15,6 +15,8 @@ COPY vhks ./vhks
 COPY service ./service
 COPY alembic ./alembic
 RUN pip install -e '.[service,cluster,postgres]'
+# compile the 8-bit code scan into numba's cache now, not at the first large index
+RUN python -c "from service.quantized import warm_up; warm_up()"
 
 VOLUME ["/app/var"]
 EXPOSE 8000

@@ -54,18 +54,24 @@ TIE_MARGIN = 16
 
 
 class ReadWriteLock:
-    """Many readers or one writer."""
+    """Many readers or one writer; a waiting writer goes before readers that come after it.
+
+    Without that preference, searches that overlap without pause would keep a finishing
+    job from ever applying its shape to the index. Not reentrant: a reader that asked for
+    the lock again while a writer waits would wait for itself.
+    """
 
     def __init__(self) -> None:
         self._condition = threading.Condition()
         self._readers = 0
         self._writing = False
+        self._writers_waiting = 0
 
     @contextmanager
     def reading(self) -> Iterator[None]:
         """Hold the lock shared."""
         with self._condition:
-            self._condition.wait_for(lambda: not self._writing)
+            self._condition.wait_for(lambda: not self._writing and not self._writers_waiting)
             self._readers += 1
         try:
             yield
@@ -78,7 +84,11 @@ class ReadWriteLock:
     def writing(self) -> Iterator[None]:
         """Hold the lock exclusively."""
         with self._condition:
-            self._condition.wait_for(lambda: not self._writing and self._readers == 0)
+            self._writers_waiting += 1
+            try:
+                self._condition.wait_for(lambda: not self._writing and self._readers == 0)
+            finally:
+                self._writers_waiting -= 1
             self._writing = True
         try:
             yield

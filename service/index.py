@@ -313,10 +313,13 @@ class BagIndex:
             return part.search(queries, wanted, params=params)
 
         parallel = len(queries) == 1 and len(self) * self.dim >= PARALLEL_SCAN_VALUES
-        if parallel and len(self._slices) > 1:
-            futures = [_slice_pool().submit(scan, part) for part in self._slices]
-            wait(futures)  # every scan ends before the read lock is released, even on an error
-            found = _nearest((future.result() for future in futures), wanted)
+        if parallel and len(self._slices) > 1:  # the first slice is scanned in this thread
+            futures = [_slice_pool().submit(scan, part) for part in self._slices[1:]]
+            try:
+                first = scan(self._slices[0])
+            finally:
+                wait(futures)  # every scan ends before the read lock is released, even on an error
+            found = _nearest(iter([first, *(future.result() for future in futures)]), wanted)
         else:
             found = _nearest(map(scan, self._slices), wanted)
         del bits

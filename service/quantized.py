@@ -316,12 +316,20 @@ def in_turn(tasks: Sequence[Callable[[], None]]) -> None:
 
 
 def in_pool(pool: Executor) -> Callable[[Sequence[Callable[[], None]]], None]:
-    """Run scan tasks in a thread pool and wait for all of them (the kernel frees the GIL)."""
+    """Run scan tasks in a thread pool and in this thread, and wait for all of them.
+
+    The first task runs here (the kernel frees the GIL): one hand-off fewer, and a busy
+    pool still leaves the search a thread of its own.
+    """
 
     def run(tasks: Sequence[Callable[[], None]]) -> None:
-        futures = [pool.submit(task) for task in tasks]
-        for future in futures:  # every task ends before the codes may change
-            future.exception()
+        futures = [pool.submit(task) for task in tasks[1:]]
+        try:
+            if tasks:
+                tasks[0]()
+        finally:
+            for future in futures:  # every task ends before the codes may change
+                future.exception()
         for future in futures:
             future.result()
 

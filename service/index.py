@@ -24,7 +24,7 @@ import logging
 import os
 import threading
 from collections.abc import Iterator, Sequence
-from concurrent.futures import ThreadPoolExecutor, wait
+from concurrent.futures import ThreadPoolExecutor
 from contextlib import contextmanager
 from dataclasses import dataclass
 
@@ -155,7 +155,7 @@ class BagIndex:
         """
         ids = np.asarray(ids, dtype=np.int64)
         bags = np.ascontiguousarray(bags, dtype=np.float32).reshape(len(ids), self.dim)
-        if code and 0 < self.codes_from <= (len(self) + len(ids)) * self.dim:
+        if code and self._wants_codes(len(self) + len(ids)):
             warm_up()  # compiled (once per process) before searches have to wait for it
         with self._lock.writing():
             for part, mask in self._dealt(ids):
@@ -185,11 +185,15 @@ class BagIndex:
 
     def code(self) -> None:
         """Make the codes if the index is large enough and holds none (after bulk adds)."""
-        if 0 < self.codes_from <= len(self) * self.dim:
+        if self._wants_codes(len(self)):
             warm_up()
         with self._lock.writing():
             if self._codes is None:
                 self._code(np.empty(0, np.int64), np.empty((0, self.dim), np.float32))
+
+    def _wants_codes(self, count: int) -> bool:
+        """Whether an index of ``count`` vectors keeps codes."""
+        return 0 < self.codes_from <= count * self.dim
 
     def _code(self, ids: np.ndarray, bags: np.ndarray) -> None:
         """Keep the codes up to date with added bags (under the write lock).
@@ -200,7 +204,7 @@ class BagIndex:
         """
         try:
             if self._codes is None:
-                if 0 < self.codes_from <= len(self) * self.dim:
+                if self._wants_codes(len(self)):
                     self._codes = QuantizedScan(self.dim, self._everything())
             elif len(self) >= 2 * self._codes.fitted_size:
                 self._codes.refit(self._everything())
@@ -313,15 +317,10 @@ class BagIndex:
             return part.search(queries, wanted, params=params)
 
         parallel = len(queries) == 1 and len(self) * self.dim >= PARALLEL_SCAN_VALUES
-        if parallel and len(self._slices) > 1:  # the first slice is scanned in this thread
-            futures = [_slice_pool().submit(scan, part) for part in self._slices[1:]]
-            try:
-                first = scan(self._slices[0])
-            finally:
-                wait(futures)  # every scan ends before the read lock is released, even on an error
-            found = _nearest(iter([first, *(future.result() for future in futures)]), wanted)
-        else:
-            found = _nearest(map(scan, self._slices), wanted)
+        run = in_pool(_slice_pool()) if parallel and len(self._slices) > 1 else in_turn
+        found = _nearest(
+            iter(run([functools.partial(scan, part) for part in self._slices])), wanted
+        )
         del bits
         return found
 

@@ -26,15 +26,19 @@ contiguous bytes, and splits the blocks over threads.
 
 from __future__ import annotations
 
+import functools
 import itertools
 import logging
 from collections.abc import Callable, Sequence
-from concurrent.futures import Executor
+from concurrent.futures import Executor, wait
+from typing import TypeVar
 
 import numba
 import numpy as np
 
 logger = logging.getLogger(__name__)
+
+T = TypeVar("T")
 
 GROUP = 8
 """Consecutive values that share one offset and step (8 sums of a byte fit 16 bits)."""
@@ -186,7 +190,7 @@ class QuantizedScan:
                 self._free.append(slot)
 
     def bounds(
-        self, query: np.ndarray, run: Callable[..., None] | None = None, parts: int = 1
+        self, query: np.ndarray, run: Callable[..., list] | None = None, parts: int = 1
     ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Bounds on the exact L1 distance of a query to every stored vector.
 
@@ -213,7 +217,7 @@ class QuantizedScan:
         return self._ids[held], lower[held], upper[held]
 
     def _slot_bounds(
-        self, query: np.ndarray, run: Callable[..., None], parts: int
+        self, query: np.ndarray, run: Callable[..., list], parts: int
     ) -> tuple[np.ndarray, np.ndarray]:
         """(lower, upper) per slot; an empty slot's are −inf and +inf."""
         codes, residual = _quantize(query[None], self._low, self._step, self._groups * GROUP)
@@ -221,15 +225,17 @@ class QuantizedScan:
         used = -(-self._end // BLOCK)  # past the last used slot, the slack is inf
         cuts = np.linspace(0, used, min(parts, used) + 1).astype(int)
         tasks = [
-            _task(self._codes, codes[0], self._group_step, int(first), int(last), scanned)
-            for first, last in itertools.pairwise(cuts)
+            functools.partial(
+                _scan_blocks, self._codes, codes[0], self._group_step, first, last, scanned
+            )
+            for first, last in itertools.pairwise(cuts.tolist())
         ]
         run(tasks)
         slack = self._residual + residual[0]  # inf for empty slots and non-finite vectors
         return scanned - slack, scanned + slack
 
     def candidates(
-        self, query: np.ndarray, wanted: int, run: Callable[..., None] | None = None, parts: int = 1
+        self, query: np.ndarray, wanted: int, run: Callable[..., list] | None = None, parts: int = 1
     ) -> np.ndarray:
         """Ids of the stored vectors that may be among the ``wanted`` nearest of a query.
 
@@ -303,35 +309,26 @@ def _write_run(codes: np.ndarray, start: int, rows: np.ndarray) -> None:
         slot, done = slot + count, done + count
 
 
-def _task(
-    codes: np.ndarray, query: np.ndarray, step: np.ndarray, first: int, last: int, out: np.ndarray
-) -> Callable[[], None]:
-    return lambda: _scan_blocks(codes, query, step, first, last, out)
+def in_turn(tasks: Sequence[Callable[[], T]]) -> list[T]:
+    """Run tasks one after the other in this thread; their results in order."""
+    return [task() for task in tasks]
 
 
-def in_turn(tasks: Sequence[Callable[[], None]]) -> None:
-    """Run scan tasks one after the other in this thread."""
-    for task in tasks:
-        task()
+def in_pool(pool: Executor) -> Callable[[Sequence[Callable[[], T]]], list[T]]:
+    """Run tasks in a thread pool and in this thread; their results in order.
 
-
-def in_pool(pool: Executor) -> Callable[[Sequence[Callable[[], None]]], None]:
-    """Run scan tasks in a thread pool and in this thread, and wait for all of them.
-
-    The first task runs here (the kernel frees the GIL): one hand-off fewer, and a busy
-    pool still leaves the search a thread of its own.
+    The first task runs here (the scan kernel frees the GIL, as faiss does): one
+    hand-off fewer, and a busy pool still leaves the caller a thread of its own. Every
+    task has ended when it returns or raises, so the caller's lock covers them all.
     """
 
-    def run(tasks: Sequence[Callable[[], None]]) -> None:
+    def run(tasks: Sequence[Callable[[], T]]) -> list[T]:
         futures = [pool.submit(task) for task in tasks[1:]]
         try:
-            if tasks:
-                tasks[0]()
+            first = [tasks[0]()] if tasks else []
         finally:
-            for future in futures:  # every task ends before the codes may change
-                future.exception()
-        for future in futures:
-            future.result()
+            wait(futures)
+        return first + [future.result() for future in futures]
 
     return run
 

@@ -14,13 +14,15 @@ features (bags, ShapeDNA) and D2/D1 of every shape of
 The weights are chosen on the selection data only, by a grid over each part's
 weight in units of that part's median L1 on the TOSCA + Sumner classes: the
 score is the mean of three mAPs — TOSCA + Sumner classes, SHREC'07 selection
-half, and the robust suite (mean over its rows at strength ≤ 5). The weight of
-the shell harmonics in ``combined_rigid`` is chosen after, on top of the
-default's weights, by a score for rigid objects: the mean of the SHREC'07
-selection half's mAP and of the robust rows other than isometry (a bent shape
-is another rigid object). Then every variant and the chosen weights are
-reported on all sets in the same run, with the shipped words (what a new
-collection uses). Asserts nothing.
+half, and the robust suite (mean over its rows at strength ≤ 5). The default
+recipe is the best-scoring grid point among those that meet every robust
+target (isometry ≥ 99, local scale ≥ 95, every other row ≥ 98); the best score
+without the targets is reported beside it. The weight of the shell harmonics in
+``combined_rigid`` is chosen on top of ``combined_surface``'s weights, by a
+score for rigid objects: the mean of the SHREC'07 selection half's mAP and of
+the robust rows other than isometry (a bent shape is another rigid object).
+Then every variant and the chosen weights are reported on all sets in the same
+run, with the shipped words (what a new collection uses). Asserts nothing.
 """
 
 from __future__ import annotations
@@ -53,13 +55,20 @@ from vhks.recipe import DEFAULT_RECIPE, Recipe, get_recipe, log_shapedna
 from vhks.threads import limit_threads
 
 GRID = {
-    "boundary_bag": (0.0, 0.5, 1.0),
-    "shapedna": (0.0, 0.125, 0.25, 0.5),
+    "boundary_bag": (0.0, 0.25, 0.5, 1.0),
+    "shapedna": (0.0, 0.06, 0.125, 0.25),
     "d2": (0.0, 0.06, 0.125),
     "d1": (0.0, 0.06, 0.125, 0.25),
-    "surface_bag": (0.0, 0.5, 0.75, 1.0, 1.5),
+    "surface_bag": (0.0, 0.5, 1.0, 1.5, 2.0),
+    "harmonics": (0.0, 0.5, 1.0, 1.5),
 }
 """Weights tried per part, in units of the part's median L1 (the volume bag's is 1)."""
+
+ROBUST_TARGETS = {"isometry": 99.0, "local scale": 95.0}
+"""The robust suite's targets at strength ≤ 5 (mAP %) for these rows; every other row's is
+[`OTHER_ROW_TARGET`][bench_recipes.OTHER_ROW_TARGET]."""
+
+OTHER_ROW_TARGET = 98.0
 
 RIGID_GRID = (0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0)
 """Weights of the shell harmonics tried for ``combined_rigid``, in the same units."""
@@ -125,7 +134,11 @@ def class_map(parts: Parts, recipe: Recipe) -> tuple[float, float]:
 
 def leave_one_out(vectors: np.ndarray, labels: np.ndarray) -> tuple[float, float]:
     """Leave-one-out class retrieval by L1, (mAP %, nearest-neighbour %)."""
-    distances = _l1(vectors)
+    return _leave_one_out(_l1(vectors), labels)
+
+
+def _leave_one_out(distances: np.ndarray, labels: np.ndarray) -> tuple[float, float]:
+    """Leave-one-out class retrieval of a set's distances, shape (n, n): (mAP %, NN %)."""
     precision, accuracy = [], []
     for i, label in enumerate(labels):
         order = np.argsort(distances[i], kind="stable")
@@ -137,10 +150,22 @@ def leave_one_out(vectors: np.ndarray, labels: np.ndarray) -> tuple[float, float
 
 def robust_rows(parts: Parts, queries: list[Query], recipe: Recipe) -> dict[str, float]:
     """mAP % at strength ≤ 5 per row of the robust suite."""
-    nulls = [i for i, q in enumerate(queries) if q.transformation == "null"]
-    distances = _l1(parts.vectors(recipe), np.array(nulls))
-    table = strength_table(distances, queries, nulls, ["isometry", *TRANSFORMATIONS])
+    return _robust_rows(_l1(parts.vectors(recipe), np.array(_nulls(queries))), queries)
+
+
+def _robust_rows(distances: np.ndarray, queries: list[Query]) -> dict[str, float]:
+    """mAP % at strength ≤ 5 per row, from query-to-null distances, shape (n, n_nulls)."""
+    table = strength_table(distances, queries, _nulls(queries), ["isometry", *TRANSFORMATIONS])
     return {name: 100 * row[-1] for name, row in table.items()}
+
+
+def _nulls(queries: list[Query]) -> list[int]:
+    return [i for i, q in enumerate(queries) if q.transformation == "null"]
+
+
+def meets_robust_targets(rows: dict[str, float]) -> bool:
+    """Whether every robust row reaches its target (mAP % at strength ≤ 5)."""
+    return all(value >= ROBUST_TARGETS.get(name, OTHER_ROW_TARGET) for name, value in rows.items())
 
 
 def _class_queries(data: Path) -> list[Query]:
@@ -158,10 +183,9 @@ def _halves(labels: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return np.flatnonzero(rank % 2 == 0), np.flatnonzero(rank % 2 == 1)
 
 
-def _median_l1(parts: Parts) -> dict[str, float]:
-    """Median L1 between shapes of each part as the recipe enters it (square roots)."""
-    upper = np.triu_indices(len(parts.labels), 1)
-    values = {
+def _entered(parts: Parts) -> dict[str, np.ndarray]:
+    """Each part of a set as a recipe of power ½ enters it (square roots of histograms)."""
+    return {
         "volume_bag": np.sqrt(parts.volume),
         "boundary_bag": np.sqrt(parts.boundary),
         "shapedna": parts.shapedna,
@@ -170,36 +194,80 @@ def _median_l1(parts: Parts) -> dict[str, float]:
         "surface_bag": np.sqrt(parts.surface),
         "harmonics": np.sqrt(parts.harmonics),
     }
-    return {name: float(np.median(_l1(v)[upper])) for name, v in values.items()}
 
 
-def choose(selection: dict, robust: tuple[Parts, list[Query]]) -> tuple[Recipe, list[str]]:
-    """The grid's best recipe on the selection data, and the grid's top rows as text."""
+def _median_l1(parts: Parts) -> dict[str, float]:
+    """Median L1 between shapes of each part as the recipe enters it (square roots)."""
+    upper = np.triu_indices(len(parts.labels), 1)
+    return {name: float(np.median(_l1(v)[upper])) for name, v in _entered(parts).items()}
+
+
+@dataclass
+class GridPoint:
+    """One grid point's recipe and what it scores on the selection data."""
+
+    values: tuple[float, ...]
+    recipe: Recipe
+    maps: list[float]
+    robust: dict[str, float]
+
+    @property
+    def score(self) -> float:
+        """Mean of the selection sets' mAPs and the robust rows' mean."""
+        return float(np.mean([*self.maps, np.mean(list(self.robust.values()))]))
+
+
+def grid(selection: dict, robust: tuple[Parts, list[Query]]) -> list[GridPoint]:
+    """Every point of [`GRID`][bench_recipes.GRID], best score first (grid order among ties).
+
+    A point's distances are the weighted sums of the parts' L1 distances (float64),
+    which is what L1 between the recipe's vectors is, up to their float32 rounding.
+    """
     scale = _median_l1(selection["tosca + sumner classes"])
-    rows = []
+    robust_parts, queries = robust
+    nulls = np.array(_nulls(queries))
+    part_distances = [
+        {name: _l1(v) for name, v in _entered(parts).items()} for parts in selection.values()
+    ]
+    robust_distances = {name: _l1(v, nulls) for name, v in _entered(robust_parts).items()}
+    points = []
     for values in itertools.product(*GRID.values()):
         weights = {
             name: value * scale["volume_bag"] / scale[name]
             for name, value in zip(GRID, values, strict=True)
         }
         recipe = Recipe("grid", volume_bag=1.0, power=0.5, **weights)
-        maps = [class_map(parts, recipe)[0] for parts in selection.values()]
-        rows_robust = robust_rows(*robust, recipe)
-        score = float(np.mean([*maps, np.mean(list(rows_robust.values()))]))
-        rows.append((score, values, recipe, maps, rows_robust))
-    rows.sort(key=lambda row: -row[0])
-    lines = [
-        "| score | " + " | ".join(GRID) + " | T+S classes | SHREC'07 half A | robust mean |",
-        "|---:|" + "---:|" * (len(GRID) + 3),
-    ]
-    for score, values, _, maps, rows_robust in rows[:10]:
-        robust_mean = np.mean(list(rows_robust.values()))
-        cells = " | ".join(f"{v:g}" for v in values)
-        lines.append(
-            f"| {score:.2f} | {cells} | {maps[0]:.1f} | {maps[1]:.1f} | {robust_mean:.2f} |"
+        full = {"volume_bag": 1.0, **weights}
+
+        def summed(distances: dict[str, np.ndarray], w: dict = full) -> np.ndarray:
+            return sum(w[name] * distances[name] for name in w if w[name] > 0)
+
+        maps = [
+            _leave_one_out(summed(d), parts.labels)[0]
+            for d, parts in zip(part_distances, selection.values(), strict=True)
+        ]
+        points.append(
+            GridPoint(values, recipe, maps, _robust_rows(summed(robust_distances), queries))
         )
-    best = rows[0][2]
-    return best, lines
+    return sorted(points, key=lambda point: -point.score)
+
+
+def grid_table(points: list[GridPoint]) -> list[str]:
+    """Markdown rows of grid points: score, weights, the selection's mAPs, robust rows."""
+    lines = [
+        "| score | " + " | ".join(GRID) + " | T+S classes | SHREC'07 half A | isometry "
+        "| local scale | noise | mixed | robust mean |",
+        "|---:|" + "---:|" * (len(GRID) + 7),
+    ]
+    for point in points:
+        cells = " | ".join(f"{v:g}" for v in point.values)
+        rows = point.robust
+        lines.append(
+            f"| {point.score:.2f} | {cells} | {point.maps[0]:.1f} | {point.maps[1]:.1f} "
+            f"| {rows['isometry']:.2f} | {rows['local scale']:.2f} | {rows['noise']:.2f} "
+            f"| {rows['mixed']:.2f} | {np.mean(list(rows.values())):.2f} |"
+        )
+    return lines
 
 
 def choose_rigid(
@@ -234,21 +302,25 @@ def choose_rigid(
     return replace(best, name="grid's rigid"), lines
 
 
-def variants(chosen: Recipe, rigid: Recipe) -> dict[str, Recipe]:
-    """The recipes compared: the paper's bag, each step towards the default, the choice."""
-    default = get_recipe(DEFAULT_RECIPE)
-    return {
+def variants(chosen: Recipe, targeted: Recipe | None, rigid: Recipe) -> dict[str, Recipe]:
+    """The recipes compared: the paper's bag, each step of the recipes, this run's choices."""
+    surface = get_recipe("combined_surface")
+    steps = {
         "bag (the paper's, power 1)": get_recipe("bag"),
         "√bag": Recipe("v", power=0.5),
-        "√bag + √boundary": Recipe("v", boundary_bag=default.boundary_bag, power=0.5),
-        "+ ShapeDNA": replace(default, d2=0.0, d1=0.0, surface_bag=0.0),
-        "+ ShapeDNA + D2": replace(default, d1=0.0, surface_bag=0.0),
+        "√bag + √boundary": Recipe("v", boundary_bag=surface.boundary_bag, power=0.5),
+        "+ ShapeDNA": replace(surface, d2=0.0, d1=0.0, surface_bag=0.0),
+        "+ ShapeDNA + D2": replace(surface, d1=0.0, surface_bag=0.0),
         "+ ShapeDNA + D2 + D1 (combined)": get_recipe("combined"),
-        f"default ({DEFAULT_RECIPE}: + surface bag)": default,
-        "grid's best (this run)": chosen,
-        "combined_rigid (+ shell harmonics)": get_recipe("combined_rigid"),
-        "grid's rigid best (this run)": rigid,
+        "+ surface bag (combined_surface)": surface,
+        "+ shell harmonics (combined_rigid)": get_recipe("combined_rigid"),
+        f"default ({DEFAULT_RECIPE})": get_recipe(DEFAULT_RECIPE),
+        "grid's best score (this run)": chosen,
     }
+    if targeted is not None:
+        steps["grid's best meeting the robust targets (this run)"] = targeted
+    steps["grid's rigid best (this run)"] = rigid
+    return steps
 
 
 COSTED = ("combined", "combined_surface", "combined_rigid")
@@ -387,20 +459,36 @@ def main(argv: list[str] | None = None) -> int:
         "tosca + sumner classes": classes,
         "shrec07 half A": shrec_parts.subset(half_a),
     }
-    chosen, grid_lines = choose(selection, robust)
+    points = grid(selection, robust)
+    chosen = replace(points[0].recipe, name="grid's best")
+    meeting = [point for point in points if meets_robust_targets(point.robust)]
+    targeted = replace(meeting[0].recipe, name="grid's targeted") if meeting else None
     report.add(
         f"Selection: {len(classes.labels)} TOSCA + Sumner shapes in "
         f"{len(set(classes.labels))} classes, {len(robust_queries)} robust-suite queries, "
         f"{len(half_a)} SHREC'07 shapes (half A). Held out: {len(half_b)} SHREC'07 shapes "
         f"(half B) and {len(soups_parts.labels)} psb_soups models. Shipped words; "
-        f"descriptor cache `{cache}`; {time.perf_counter() - start:.0f} s."
+        f"descriptor cache `{cache}`; {len(points)} grid points; "
+        f"{time.perf_counter() - start:.0f} s."
     )
-    report.add("## Grid on the selection data (top 10 of the score)\n\n" + "\n".join(grid_lines))
-    weights = {n: round(getattr(chosen, n), 4) for n in GRID}
-    report.add(f"Grid's best recipe, weights against the volume bag's 1: {weights}.")
-    rigid, rigid_lines = choose_rigid(chosen, selection, robust)
     report.add(
-        "## Shell harmonics on top of the grid's best (`combined_rigid`)\n\n"
+        "## Grid on the selection data (top 10 of the score)\n\n"
+        + "\n".join(grid_table(points[:10]))
+    )
+    targets = ", ".join(f"{name} ≥ {value:g}" for name, value in ROBUST_TARGETS.items())
+    report.add(
+        f"## Grid points meeting every robust target ({targets}, every other row ≥ "
+        f"{OTHER_ROW_TARGET:g}; top 10 of the score)\n\n"
+        f"{len(meeting)} of {len(points)} points meet them.\n\n"
+        + "\n".join(grid_table(meeting[:10]))
+    )
+    for label, recipe in (("best score", chosen), ("best meeting the targets", targeted)):
+        if recipe is not None:
+            weights = {n: round(getattr(recipe, n), 4) for n in GRID}
+            report.add(f"Grid's {label}, weights against the volume bag's 1: {weights}.")
+    rigid, rigid_lines = choose_rigid(get_recipe("combined_surface"), selection, robust)
+    report.add(
+        "## Shell harmonics on top of `combined_surface` (`combined_rigid`)\n\n"
         + "\n".join(rigid_lines)
         + f"\n\nBest rigid score: harmonics weight {rigid.harmonics:.4f} against the volume "
         "bag's 1."
@@ -417,7 +505,7 @@ def main(argv: list[str] | None = None) -> int:
         "|---|---:|" + "---:|" * len(sets),
     ]
     robust_lines = []
-    for name, recipe in variants(chosen, rigid).items():
+    for name, recipe in variants(chosen, targeted, rigid).items():
         cells = " | ".join(
             "{:.1f} / {:.1f}".format(*class_map(parts, recipe)) for parts in sets.values()
         )

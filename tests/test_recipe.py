@@ -36,12 +36,14 @@ def test_the_bag_recipe_is_the_volume_bag_itself() -> None:
     assert RECIPES["bag"].dim(64) == 64 and RECIPES["bag"].global_parts == ()
 
 
-def test_the_l1_of_two_vectors_is_the_weighted_sum_of_their_parts_l1() -> None:
+@pytest.mark.parametrize("name", ["combined_surface", "combined_rigid", "combined_robust"])
+def test_the_l1_of_two_vectors_is_the_weighted_sum_of_their_parts_l1(name: str) -> None:
     rng = np.random.default_rng(1)
-    recipe = get_recipe(DEFAULT_RECIPE)
+    recipe = get_recipe(name)
     (va, ba, pa), (vb, bb, pb) = _shape(rng), _shape(rng)
     a, b = recipe.vector(va, ba, pa), recipe.vector(vb, bb, pb)
-    assert len(a) == recipe.dim(64) == DEFAULT_DIM == 64 + 64 + 40 + 64 + 32 + 64
+    lengths = {"volume_bag": 64, "boundary_bag": 64, **GLOBAL_PARTS}
+    assert len(a) == recipe.dim(64) == sum(lengths[n] for n in lengths if getattr(recipe, n) > 0)
 
     def l1(x, y) -> float:
         return float(np.abs(np.asarray(x) - np.asarray(y)).sum())
@@ -53,8 +55,20 @@ def test_the_l1_of_two_vectors_is_the_weighted_sum_of_their_parts_l1() -> None:
         + recipe.d2 * l1(np.sqrt(pa["d2"]), np.sqrt(pb["d2"]))
         + recipe.d1 * l1(np.sqrt(pa["d1"]), np.sqrt(pb["d1"]))
         + recipe.surface_bag * l1(np.sqrt(pa["surface_bag"]), np.sqrt(pb["surface_bag"]))
+        + recipe.harmonics * l1(np.sqrt(pa["harmonics"]), np.sqrt(pb["harmonics"]))
     )
     assert l1(a, b) == pytest.approx(expected, rel=1e-5)
+
+
+def test_the_default_recipe_holds_every_part_but_d1() -> None:
+    default = get_recipe(DEFAULT_RECIPE)
+    assert default.needs_boundary and default.global_parts == (
+        "shapedna",
+        "d2",
+        "surface_bag",
+        "harmonics",
+    )
+    assert DEFAULT_DIM == default.dim(64) == 64 + 64 + 40 + 64 + 64 + 64
 
 
 def test_a_recipe_refuses_missing_parts_and_bad_weights() -> None:
@@ -62,8 +76,8 @@ def test_a_recipe_refuses_missing_parts_and_bad_weights() -> None:
     volume, boundary, parts = _shape(np.random.default_rng(2))
     with pytest.raises(ConfigError, match="boundary"):
         recipe.vector(volume, None, parts)
-    with pytest.raises(ConfigError, match="d1"):
-        recipe.vector(volume, boundary, {k: v for k, v in parts.items() if k != "d1"})
+    with pytest.raises(ConfigError, match="d2"):
+        recipe.vector(volume, boundary, {k: v for k, v in parts.items() if k != "d2"})
     with pytest.raises(ConfigError, match="unknown recipe"):
         get_recipe("nope")
     with pytest.raises(ConfigError):
@@ -85,16 +99,18 @@ def test_the_combined_recipe_keeps_its_vector_when_the_default_moves_on() -> Non
     )
 
 
-def test_the_rigid_recipe_is_the_default_with_the_shell_harmonics_appended() -> None:
+def test_the_rigid_recipe_is_combined_surface_with_the_shell_harmonics_appended() -> None:
     volume, boundary, parts = _shape(np.random.default_rng(4))
-    default, rigid = get_recipe(DEFAULT_RECIPE), get_recipe("combined_rigid")
+    default, rigid = get_recipe("combined_surface"), get_recipe("combined_rigid")
     assert rigid.harmonics > 0 and default.harmonics == 0
     assert rigid.global_parts == (*default.global_parts, "harmonics")
     vector = rigid.vector(volume, boundary, parts)
-    assert len(vector) == rigid.dim(64) == DEFAULT_DIM + 64
-    np.testing.assert_array_equal(vector[:DEFAULT_DIM], default.vector(volume, boundary, parts))
+    assert len(vector) == rigid.dim(64) == default.dim(64) + 64
+    np.testing.assert_array_equal(
+        vector[: default.dim(64)], default.vector(volume, boundary, parts)
+    )
     expected = rigid.harmonics * np.sqrt(parts["harmonics"])
-    np.testing.assert_allclose(vector[DEFAULT_DIM:], expected, rtol=1e-6)
+    np.testing.assert_allclose(vector[default.dim(64) :], expected, rtol=1e-6)
     without = {k: v for k, v in parts.items() if k != "harmonics"}
     np.testing.assert_array_equal(  # the default never reads the part
         default.vector(volume, boundary, parts), default.vector(volume, boundary, without)

@@ -159,20 +159,36 @@ _COMBINED_SURFACE = replace(_COMBINED, name="combined_surface", surface_bag=0.60
 RIGID_HARMONICS = 4.84
 """Weight of the shell harmonics in ``combined_rigid``."""
 
+_COMBINED_ROBUST = Recipe(
+    "combined_robust",
+    volume_bag=1.0,
+    boundary_bag=0.235,
+    shapedna=0.0164,
+    d2=0.335,
+    surface_bag=2.42,
+    harmonics=1.82,
+    power=0.5,
+)
+
 RECIPES: dict[str, Recipe] = {
     "bag": Recipe("bag"),
     "combined": _COMBINED,
     "combined_surface": _COMBINED_SURFACE,
     "combined_rigid": replace(_COMBINED_SURFACE, name="combined_rigid", harmonics=RIGID_HARMONICS),
+    "combined_robust": _COMBINED_ROBUST,
 }
 """The recipes a collection can name. ``bag`` is the paper's volume bag alone (the
 vectors of collections made before recipes); ``combined`` adds the boundary bag,
 ShapeDNA, D2 and D1 (the default of collections made before the surface bag);
-``combined_surface`` adds the surface bag to it and is the default;
-``combined_rigid`` adds the shell harmonics to that, for collections of rigid
-objects (parts, products, assets), where a bent shape is another shape."""
+``combined_surface`` adds the surface bag to it (the default of collections made
+before ``combined_robust``); ``combined_rigid`` adds the shell harmonics to that, for
+collections of rigid objects (parts, products, assets), where a bent shape is another
+shape. ``combined_robust`` is the default: the volume bag with the surface bag and the
+shell harmonics weighted most, a lighter boundary bag, ShapeDNA and D2, and no D1;
+of the weights tried, the best-scoring ones that meet every target of the robust
+suite."""
 
-DEFAULT_RECIPE = "combined_surface"
+DEFAULT_RECIPE = "combined_robust"
 """The recipe of new collections and of the library's default vectors."""
 
 

@@ -14,11 +14,13 @@ features (bags, ShapeDNA) and D2/D1 of every shape of
 The weights are chosen on the selection data only, by a grid over each part's
 weight in units of that part's median L1 on the TOSCA + Sumner classes: the
 score is the mean of three mAPs — TOSCA + Sumner classes, SHREC'07 selection
-half, and the robust suite (mean over its rows at strength ≤ 5). The default
-recipe is the best-scoring grid point among those that meet every robust
-target (isometry ≥ 99, local scale ≥ 95, every other row ≥ 98); the best score
-without the targets is reported beside it. The weight of the shell harmonics in
-``combined_rigid`` is chosen on top of ``combined_surface``'s weights, by a
+half, and the robust suite (mean over its rows at strength ≤ 5). Among the grid
+points that meet every robust target (isometry ≥ 99, local scale ≥ 95, every
+other row ≥ 98), the default recipe is the shortest vector whose score is level
+with the best of them: a gap no larger than its bootstrap standard error over the
+selection's queries, which the selection data cannot tell from chance. The best
+score without the targets is reported beside it. The weight of the shell harmonics
+in ``combined_rigid`` is chosen on top of ``combined_surface``'s weights, by a
 score for rigid objects: the mean of the SHREC'07 selection half's mAP and of
 the robust rows other than isometry (a bent shape is another rigid object).
 Then every variant and the chosen weights are reported on all sets in the same
@@ -28,6 +30,7 @@ run, with the shipped words (what a new collection uses). Asserts nothing.
 from __future__ import annotations
 
 import argparse
+import functools
 import itertools
 import os
 import sys
@@ -49,9 +52,10 @@ from vhks.evaluation.benchmark import (
     strength_table,
     volume_and_boundary_bags,
 )
-from vhks.evaluation.metrics import average_precision
+from vhks.evaluation.metrics import average_precision, average_precisions
 from vhks.evaluation.report import Report, add_report_option, default_report_path, script_argv
-from vhks.recipe import DEFAULT_RECIPE, Recipe, get_recipe, log_shapedna
+from vhks.evaluation.transformations import STRENGTHS
+from vhks.recipe import DEFAULT_RECIPE, DEFAULT_WORDS, Recipe, get_recipe, log_shapedna
 from vhks.threads import limit_threads
 
 GRID = {
@@ -69,6 +73,9 @@ ROBUST_TARGETS = {"isometry": 99.0, "local scale": 95.0}
 [`OTHER_ROW_TARGET`][bench_recipes.OTHER_ROW_TARGET]."""
 
 OTHER_ROW_TARGET = 98.0
+
+BOOTSTRAP_ROUNDS = 1000
+"""Resamplings of the selection data behind a score gap's standard error."""
 
 RIGID_GRID = (0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0)
 """Weights of the shell harmonics tried for ``combined_rigid``, in the same units."""
@@ -139,13 +146,19 @@ def leave_one_out(vectors: np.ndarray, labels: np.ndarray) -> tuple[float, float
 
 def _leave_one_out(distances: np.ndarray, labels: np.ndarray) -> tuple[float, float]:
     """Leave-one-out class retrieval of a set's distances, shape (n, n): (mAP %, NN %)."""
+    precision, accuracy = _class_precisions(distances, labels)
+    return 100 * float(np.mean(precision)), 100 * float(np.mean(accuracy))
+
+
+def _class_precisions(distances: np.ndarray, labels: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Each shape's average precision and nearest-neighbour hit (1 or 0), shapes (n,), left out."""
     precision, accuracy = [], []
     for i, label in enumerate(labels):
         order = np.argsort(distances[i], kind="stable")
         relevant = labels[order[order != i]] == label
         precision.append(average_precision(relevant))
         accuracy.append(float(relevant[0]))
-    return 100 * float(np.mean(precision)), 100 * float(np.mean(accuracy))
+    return np.array(precision), np.array(accuracy)
 
 
 def robust_rows(parts: Parts, queries: list[Query], recipe: Recipe) -> dict[str, float]:
@@ -161,6 +174,31 @@ def _robust_rows(distances: np.ndarray, queries: list[Query]) -> dict[str, float
 
 def _nulls(queries: list[Query]) -> list[int]:
     return [i for i, q in enumerate(queries) if q.transformation == "null"]
+
+
+def _row_queries(queries: list[Query]) -> dict[str, np.ndarray]:
+    """Rows of the queries of each robust row at strength ≤ 5, by row name."""
+    rows = {}
+    for name in ("isometry", *TRANSFORMATIONS):
+        chosen = [
+            i
+            for i, q in enumerate(queries)
+            if q.transformation == name and q.strength <= max(STRENGTHS)
+        ]
+        rows[name] = np.array(chosen, dtype=int)
+    return rows
+
+
+def _robust_precisions(
+    distances: np.ndarray, queries: list[Query], rows: dict[str, np.ndarray]
+) -> dict[str, np.ndarray]:
+    """Each robust row's per-query average precision, from query-to-null distances."""
+    null_labels = np.array([queries[i].label for i in _nulls(queries)])
+    labels = np.array([q.label for q in queries])
+    return {
+        name: average_precisions(distances[chosen], labels[chosen], null_labels)
+        for name, chosen in rows.items()
+    }
 
 
 def meets_robust_targets(rows: dict[str, float]) -> bool:
@@ -204,14 +242,28 @@ def _median_l1(parts: Parts) -> dict[str, float]:
 
 @dataclass
 class GridPoint:
-    """One grid point's recipe and what it scores on the selection data."""
+    """One grid point's recipe and what it scores on the selection data.
+
+    ``precisions`` holds each selection set's per-shape average precisions (leave-one-out),
+    ``robust_precisions`` each robust row's per-query ones at strength ≤ 5.
+    """
 
     values: tuple[float, ...]
     recipe: Recipe
-    maps: list[float]
-    robust: dict[str, float]
+    precisions: list[np.ndarray]
+    robust_precisions: dict[str, np.ndarray]
 
-    @property
+    @functools.cached_property
+    def maps(self) -> list[float]:
+        """mAP % of each selection set."""
+        return [100 * float(np.mean(p)) for p in self.precisions]
+
+    @functools.cached_property
+    def robust(self) -> dict[str, float]:
+        """mAP % of each robust row at strength ≤ 5."""
+        return {name: 100 * float(np.mean(p)) for name, p in self.robust_precisions.items()}
+
+    @functools.cached_property
     def score(self) -> float:
         """Mean of the selection sets' mAPs and the robust rows' mean."""
         return float(np.mean([*self.maps, np.mean(list(self.robust.values()))]))
@@ -225,7 +277,7 @@ def grid(selection: dict, robust: tuple[Parts, list[Query]]) -> list[GridPoint]:
     """
     scale = _median_l1(selection["tosca + sumner classes"])
     robust_parts, queries = robust
-    nulls = np.array(_nulls(queries))
+    nulls, rows = np.array(_nulls(queries)), _row_queries(queries)
     part_distances = [
         {name: _l1(v) for name, v in _entered(parts).items()} for parts in selection.values()
     ]
@@ -242,14 +294,68 @@ def grid(selection: dict, robust: tuple[Parts, list[Query]]) -> list[GridPoint]:
         def summed(distances: dict[str, np.ndarray], w: dict = full) -> np.ndarray:
             return sum(w[name] * distances[name] for name in w if w[name] > 0)
 
-        maps = [
-            _leave_one_out(summed(d), parts.labels)[0]
+        precisions = [
+            _class_precisions(summed(d), parts.labels)[0]
             for d, parts in zip(part_distances, selection.values(), strict=True)
         ]
-        points.append(
-            GridPoint(values, recipe, maps, _robust_rows(summed(robust_distances), queries))
-        )
+        robust_precisions = _robust_precisions(summed(robust_distances), queries, rows)
+        points.append(GridPoint(values, recipe, precisions, robust_precisions))
     return sorted(points, key=lambda point: -point.score)
+
+
+def score_gap_error(first: GridPoint, second: GridPoint, seed: int = 0) -> float:
+    """Bootstrap standard error of ``first.score − second.score``.
+
+    Each selection set's shapes and each robust row's queries are resampled with
+    replacement, [`BOOTSTRAP_ROUNDS`][bench_recipes.BOOTSTRAP_ROUNDS] times, the same
+    draws for both points (the gap of paired measurements).
+    """
+    rng = np.random.default_rng(seed)
+    pairs = list(zip(first.precisions, second.precisions, strict=True))
+    rows = list(
+        zip(first.robust_precisions.values(), second.robust_precisions.values(), strict=True)
+    )
+
+    def resampled(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        draws = rng.integers(0, len(a), size=(BOOTSTRAP_ROUNDS, len(a)))
+        return (a - b)[draws].mean(axis=1)
+
+    sets = [resampled(a, b) for a, b in pairs]
+    row_mean = np.mean([resampled(a, b) for a, b in rows], axis=0)
+    gaps = 100 * np.mean([*sets, row_mean], axis=0)
+    return float(np.std(gaps))
+
+
+def choose_default(meeting: list[GridPoint]) -> tuple[GridPoint, list[tuple[GridPoint, float]]]:
+    """The shortest vector among the points that meet the robust targets and score level.
+
+    ``meeting`` holds the points that meet every robust target, best score first. A point
+    scores level with the best when its gap to it is at most the gap's bootstrap
+    standard error: the selection data cannot tell them apart, and a shorter vector is
+    less memory and a faster search for every stored shape. Returns the chosen point
+    and the level points with their gap's standard error.
+    """
+    best = meeting[0]
+    level = [(point, score_gap_error(best, point)) for point in meeting]
+    level = [(point, error) for point, error in level if best.score - point.score <= error]
+    chosen = min(level, key=lambda pair: (pair[0].recipe.dim(DEFAULT_WORDS), -pair[0].score))[0]
+    return chosen, level
+
+
+def level_table(level: list[tuple[GridPoint, float]]) -> list[str]:
+    """Markdown rows of the points level with the best: dim, score, gap and its error."""
+    best = level[0][0].score
+    lines = [
+        "| " + " | ".join(GRID) + " | dim | score | gap to the best | standard error |",
+        "|" + "---:|" * (len(GRID) + 4),
+    ]
+    for point, error in level:
+        cells = " | ".join(f"{v:g}" for v in point.values)
+        lines.append(
+            f"| {cells} | {point.recipe.dim(DEFAULT_WORDS)} | {point.score:.2f} "
+            f"| {best - point.score:.2f} | {error:.2f} |"
+        )
+    return lines
 
 
 def grid_table(points: list[GridPoint]) -> list[str]:
@@ -302,8 +408,12 @@ def choose_rigid(
     return replace(best, name="grid's rigid"), lines
 
 
-def variants(chosen: Recipe, targeted: Recipe | None, rigid: Recipe) -> dict[str, Recipe]:
-    """The recipes compared: the paper's bag, each step of the recipes, this run's choices."""
+def variants(chosen: Recipe, meeting: list[Recipe], rigid: Recipe) -> dict[str, Recipe]:
+    """The recipes compared: the paper's bag, each step of the recipes, this run's choices.
+
+    ``meeting`` holds the best score meeting the robust targets and the choice among
+    those level with it (empty when no grid point meets them).
+    """
     surface = get_recipe("combined_surface")
     steps = {
         "bag (the paper's, power 1)": get_recipe("bag"),
@@ -317,8 +427,9 @@ def variants(chosen: Recipe, targeted: Recipe | None, rigid: Recipe) -> dict[str
         f"default ({DEFAULT_RECIPE})": get_recipe(DEFAULT_RECIPE),
         "grid's best score (this run)": chosen,
     }
-    if targeted is not None:
-        steps["grid's best meeting the robust targets (this run)"] = targeted
+    if meeting:
+        steps["grid's best score meeting the robust targets (this run)"] = meeting[0]
+        steps["grid's choice: the shortest level with it (this run)"] = meeting[1]
     steps["grid's rigid best (this run)"] = rigid
     return steps
 
@@ -462,7 +573,10 @@ def main(argv: list[str] | None = None) -> int:
     points = grid(selection, robust)
     chosen = replace(points[0].recipe, name="grid's best")
     meeting = [point for point in points if meets_robust_targets(point.robust)]
-    targeted = replace(meeting[0].recipe, name="grid's targeted") if meeting else None
+    targeted, level = [], []
+    if meeting:
+        point, level = choose_default(meeting)
+        targeted = [meeting[0].recipe, replace(point.recipe, name="grid's targeted")]
     report.add(
         f"Selection: {len(classes.labels)} TOSCA + Sumner shapes in "
         f"{len(set(classes.labels))} classes, {len(robust_queries)} robust-suite queries, "
@@ -482,10 +596,20 @@ def main(argv: list[str] | None = None) -> int:
         f"{len(meeting)} of {len(points)} points meet them.\n\n"
         + "\n".join(grid_table(meeting[:10]))
     )
-    for label, recipe in (("best score", chosen), ("best meeting the targets", targeted)):
-        if recipe is not None:
-            weights = {n: round(getattr(recipe, n), 4) for n in GRID}
-            report.add(f"Grid's {label}, weights against the volume bag's 1: {weights}.")
+    if level:
+        report.add(
+            "## Level with the best of them (score gap ≤ its bootstrap standard error)\n\n"
+            + "\n".join(level_table(level))
+            + "\n\nThe default is the shortest vector of these (the highest score among "
+            "equal lengths)."
+        )
+    picks = {
+        "best score": chosen,
+        **({"choice meeting the targets": targeted[1]} if targeted else {}),
+    }
+    for label, recipe in picks.items():
+        weights = {n: round(getattr(recipe, n), 5) for n in GRID}
+        report.add(f"Grid's {label}, weights against the volume bag's 1: {weights}.")
     rigid, rigid_lines = choose_rigid(get_recipe("combined_surface"), selection, robust)
     report.add(
         "## Shell harmonics on top of `combined_surface` (`combined_rigid`)\n\n"

@@ -1,7 +1,7 @@
 """8-bit codes of a collection's vectors, whose scan bounds every exact L1 distance.
 
-A flat L1 scan of float32 vectors is bound by memory: a 360-value vector is
-1,440 bytes a shape. The codes hold each value in one byte, on a grid with one
+A flat L1 scan of float32 vectors is bound by memory: a 328-value vector is
+1,312 bytes a shape. The codes hold each value in one byte, on a grid with one
 offset and step per group of [`GROUP`][service.quantized.GROUP] consecutive
 values, and each vector's quantization residual r = Σ_d |x_d − x̂_d|. A query
 is coded on the same grid (residual r_q), and the scan gives, for every stored
@@ -58,7 +58,7 @@ PUT_CHUNK = BLOCK
 RELATIVE_SLACK = 1e-4
 """Relative widening of the k-th upper bound that covers float32 rounding: of the scan's
 sums (about 41 terms) and of faiss's exact distances (at most d · 2⁻²⁴ relative, 2e-5 at
-d = 360), so it holds for vectors up to a few thousand values."""
+d = 328), so it holds for vectors up to a few thousand values."""
 
 
 class QuantizedScan:

@@ -11,6 +11,7 @@ from vhks.errors import ConfigError
 from vhks.evaluation import (
     TRANSFORMATIONS,
     average_precision,
+    average_precisions,
     mean_average_precision,
     nearest_neighbour_accuracy,
     transform,
@@ -41,6 +42,7 @@ def test_mean_average_precision_by_hand():
     assert mean_average_precision(distances, queries, database) == pytest.approx(
         (1 + 1 / 3 + 1 / 3) / 3
     )
+    np.testing.assert_allclose(average_precisions(distances, queries, database), [1, 1 / 3, 1 / 3])
     assert nearest_neighbour_accuracy(distances, queries, database) == pytest.approx(1 / 3)
     with pytest.raises(ConfigError):
         mean_average_precision(distances[:, :2], queries, database)

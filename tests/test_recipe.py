@@ -60,24 +60,23 @@ def test_the_l1_of_two_vectors_is_the_weighted_sum_of_their_parts_l1(name: str) 
     assert l1(a, b) == pytest.approx(expected, rel=1e-5)
 
 
-def test_the_default_recipe_holds_every_part_but_d1() -> None:
+def test_the_default_recipe_is_the_volume_bag_shapedna_surface_bag_and_harmonics() -> None:
     default = get_recipe(DEFAULT_RECIPE)
-    assert default.needs_boundary and default.global_parts == (
-        "shapedna",
-        "d2",
-        "surface_bag",
-        "harmonics",
-    )
-    assert DEFAULT_DIM == default.dim(64) == 64 + 64 + 40 + 64 + 64 + 64
+    assert not default.needs_boundary
+    assert default.global_parts == ("shapedna", "surface_bag", "harmonics")
+    assert DEFAULT_DIM == default.dim(64) == 64 + 40 + 64 + 64
+    volume, _, parts = _shape(np.random.default_rng(5))
+    vector = default.vector(volume, None, parts)  # no boundary sample needed
+    np.testing.assert_allclose(vector[:64], np.sqrt(volume), rtol=1e-6)
 
 
 def test_a_recipe_refuses_missing_parts_and_bad_weights() -> None:
     recipe = get_recipe(DEFAULT_RECIPE)
     volume, boundary, parts = _shape(np.random.default_rng(2))
     with pytest.raises(ConfigError, match="boundary"):
-        recipe.vector(volume, None, parts)
-    with pytest.raises(ConfigError, match="d2"):
-        recipe.vector(volume, boundary, {k: v for k, v in parts.items() if k != "d2"})
+        get_recipe("combined_surface").vector(volume, None, parts)
+    with pytest.raises(ConfigError, match="harmonics"):
+        recipe.vector(volume, boundary, {k: v for k, v in parts.items() if k != "harmonics"})
     with pytest.raises(ConfigError, match="unknown recipe"):
         get_recipe("nope")
     with pytest.raises(ConfigError):

@@ -162,11 +162,9 @@ RIGID_HARMONICS = 4.84
 _COMBINED_ROBUST = Recipe(
     "combined_robust",
     volume_bag=1.0,
-    boundary_bag=0.235,
-    shapedna=0.0164,
-    d2=0.335,
-    surface_bag=2.42,
-    harmonics=1.82,
+    shapedna=0.01642,
+    surface_bag=1.815,
+    harmonics=1.211,
     power=0.5,
 )
 
@@ -183,10 +181,9 @@ ShapeDNA, D2 and D1 (the default of collections made before the surface bag);
 ``combined_surface`` adds the surface bag to it (the default of collections made
 before ``combined_robust``); ``combined_rigid`` adds the shell harmonics to that, for
 collections of rigid objects (parts, products, assets), where a bent shape is another
-shape. ``combined_robust`` is the default: the volume bag with the surface bag and the
-shell harmonics weighted most, a lighter boundary bag, ShapeDNA and D2, and no D1;
-of the weights tried, the best-scoring ones that meet every target of the robust
-suite."""
+shape. ``combined_robust`` is the default: the volume bag, ShapeDNA, the surface bag
+and the shell harmonics, the two last weighted most; of the weights that meet every
+target of the robust suite and score level with the best of them, the shortest vector."""
 
 DEFAULT_RECIPE = "combined_robust"
 """The recipe of new collections and of the library's default vectors."""

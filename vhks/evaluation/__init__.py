@@ -2,6 +2,7 @@
 
 from vhks.evaluation.metrics import (
     average_precision,
+    average_precisions,
     mean_average_precision,
     nearest_neighbour_accuracy,
 )
@@ -10,6 +11,7 @@ from vhks.evaluation.transformations import TRANSFORMATIONS, transform
 __all__ = [
     "TRANSFORMATIONS",
     "average_precision",
+    "average_precisions",
     "mean_average_precision",
     "nearest_neighbour_accuracy",
     "transform",

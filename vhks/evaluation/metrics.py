@@ -69,8 +69,26 @@ def mean_average_precision(
     float
         Mean over the queries of their average precision, in [0, 1].
     """
+    return float(np.mean(average_precisions(distances, query_labels, database_labels)))
+
+
+def average_precisions(
+    distances: np.ndarray, query_labels: np.ndarray, database_labels: np.ndarray
+) -> np.ndarray:
+    """Average precision of each query ranked against a database.
+
+    Parameters
+    ----------
+    distances, query_labels, database_labels
+        As for [`mean_average_precision`][vhks.evaluation.metrics.mean_average_precision].
+
+    Returns
+    -------
+    np.ndarray, shape (Q,)
+        Each query's average precision, in [0, 1].
+    """
     relevance = _ranked_relevance(distances, query_labels, database_labels)
-    return float(np.mean([average_precision(row) for row in relevance]))
+    return np.array([average_precision(row) for row in relevance])
 
 
 def nearest_neighbour_accuracy(

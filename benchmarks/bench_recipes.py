@@ -17,8 +17,8 @@ score is the mean of three mAPs — TOSCA + Sumner classes, SHREC'07 selection
 half, and the robust suite (mean over its rows at strength ≤ 5). Among the grid
 points that meet every robust target (isometry ≥ 99, local scale ≥ 95, every
 other row ≥ 98), the default recipe is the shortest vector whose score is level
-with the best of them: a gap no larger than its bootstrap standard error over the
-selection's queries, which the selection data cannot tell from chance. The best
+with the best of them: a gap no larger than its bootstrap standard error (classes
+and null shapes resampled), which the selection data cannot tell from chance. The best
 score without the targets is reported beside it. The weight of the shell harmonics
 in ``combined_rigid`` is chosen on top of ``combined_surface``'s weights, by a
 score for rigid objects: the mean of the SHREC'07 selection half's mAP and of
@@ -73,6 +73,7 @@ ROBUST_TARGETS = {"isometry": 99.0, "local scale": 95.0}
 [`OTHER_ROW_TARGET`][bench_recipes.OTHER_ROW_TARGET]."""
 
 OTHER_ROW_TARGET = 98.0
+"""The target of every robust row not in [`ROBUST_TARGETS`][bench_recipes.ROBUST_TARGETS]."""
 
 BOOTSTRAP_ROUNDS = 1000
 """Resamplings of the selection data behind a score gap's standard error."""
@@ -206,6 +207,35 @@ def meets_robust_targets(rows: dict[str, float]) -> bool:
     return all(value >= ROBUST_TARGETS.get(name, OTHER_ROW_TARGET) for name, value in rows.items())
 
 
+def top_misses(parts: Parts, queries: list[Query], recipe: Recipe) -> list[tuple[str, str, str]]:
+    """The robust queries at strength ≤ 5 whose own null shape is not the nearest.
+
+    Returns
+    -------
+    list of (row, query's label, label of the null ranked first)
+    """
+    nulls = _nulls(queries)
+    distances = _l1(parts.vectors(recipe), np.array(nulls))
+    misses = []
+    for name, chosen in _row_queries(queries).items():
+        for i in chosen:
+            first = queries[nulls[int(np.argmin(distances[i]))]].label
+            if first != queries[i].label:
+                misses.append((name, queries[i].label, first))
+    return misses
+
+
+def misses_line(name: str, misses: list[tuple[str, str, str]]) -> str:
+    """One report line: how many queries a recipe ranks wrong, and behind which shapes."""
+    counts: dict[tuple[str, str, str], int] = {}
+    for miss in misses:
+        counts[miss] = counts.get(miss, 0) + 1
+    pairs = ", ".join(
+        f"{query} → {first} ({row}) ×{count}" for (row, query, first), count in counts.items()
+    )
+    return f"- `{name}`: {len(misses)}" + (f": {pairs}" if pairs else "")
+
+
 def _class_queries(data: Path) -> list[Query]:
     """TOSCA-5k and Sumner poses as classes (a class per collection and folder)."""
     queries = []
@@ -244,14 +274,27 @@ def _median_l1(parts: Parts) -> dict[str, float]:
 class GridPoint:
     """One grid point's recipe and what it scores on the selection data.
 
-    ``precisions`` holds each selection set's per-shape average precisions (leave-one-out),
-    ``robust_precisions`` each robust row's per-query ones at strength ≤ 5.
+    Attributes
+    ----------
+    values : tuple of float
+        The point's weights, one per [`GRID`][bench_recipes.GRID] part, in median-L1 units.
+    recipe : Recipe
+        The recipe of those weights.
+    precisions : list of np.ndarray, shape (n_i,)
+        Each selection set's per-shape average precisions, leave-one-out.
+    robust_precisions : dict of str to np.ndarray, shape (q_r,)
+        Each robust row's per-query average precisions at strength ≤ 5.
+    clusters : list of np.ndarray, shape (n_i,) or (q_r,)
+        The label of each of those shapes and queries, sets first, then the rows in
+        order: the class, or the null shape a query is a transformed copy of. The same
+        for every point; the bootstrap resamples these groups.
     """
 
     values: tuple[float, ...]
     recipe: Recipe
     precisions: list[np.ndarray]
     robust_precisions: dict[str, np.ndarray]
+    clusters: list[np.ndarray]
 
     @functools.cached_property
     def maps(self) -> list[float]:
@@ -269,11 +312,23 @@ class GridPoint:
         return float(np.mean([*self.maps, np.mean(list(self.robust.values()))]))
 
 
-def grid(selection: dict, robust: tuple[Parts, list[Query]]) -> list[GridPoint]:
+def grid(selection: dict[str, Parts], robust: tuple[Parts, list[Query]]) -> list[GridPoint]:
     """Every point of [`GRID`][bench_recipes.GRID], best score first (grid order among ties).
 
     A point's distances are the weighted sums of the parts' L1 distances (float64),
     which is what L1 between the recipe's vectors is, up to their float32 rounding.
+
+    Parameters
+    ----------
+    selection : dict of str to Parts
+        The class sets scored leave-one-out, TOSCA + Sumner classes first (whose median
+        L1 per part sets the units).
+    robust : (Parts, list of Query)
+        The robust suite's shapes and their queries.
+
+    Returns
+    -------
+    list of GridPoint
     """
     scale = _median_l1(selection["tosca + sumner classes"])
     robust_parts, queries = robust
@@ -282,6 +337,9 @@ def grid(selection: dict, robust: tuple[Parts, list[Query]]) -> list[GridPoint]:
         {name: _l1(v) for name, v in _entered(parts).items()} for parts in selection.values()
     ]
     robust_distances = {name: _l1(v, nulls) for name, v in _entered(robust_parts).items()}
+    query_labels = np.array([q.label for q in queries])
+    clusters = [parts.labels for parts in selection.values()]
+    clusters += [query_labels[chosen] for chosen in rows.values()]
     points = []
     for values in itertools.product(*GRID.values()):
         weights = {
@@ -289,51 +347,71 @@ def grid(selection: dict, robust: tuple[Parts, list[Query]]) -> list[GridPoint]:
             for name, value in zip(GRID, values, strict=True)
         }
         recipe = Recipe("grid", volume_bag=1.0, power=0.5, **weights)
-        full = {"volume_bag": 1.0, **weights}
-
-        def summed(distances: dict[str, np.ndarray], w: dict = full) -> np.ndarray:
-            return sum(w[name] * distances[name] for name in w if w[name] > 0)
-
+        weights["volume_bag"] = 1.0
         precisions = [
-            _class_precisions(summed(d), parts.labels)[0]
+            _class_precisions(_summed(d, weights), parts.labels)[0]
             for d, parts in zip(part_distances, selection.values(), strict=True)
         ]
-        robust_precisions = _robust_precisions(summed(robust_distances), queries, rows)
-        points.append(GridPoint(values, recipe, precisions, robust_precisions))
+        robust_precisions = _robust_precisions(_summed(robust_distances, weights), queries, rows)
+        points.append(GridPoint(values, recipe, precisions, robust_precisions, clusters))
     return sorted(points, key=lambda point: -point.score)
 
 
-def score_gap_error(first: GridPoint, second: GridPoint, seed: int = 0) -> float:
-    """Bootstrap standard error of ``first.score − second.score``.
+def _summed(distances: dict[str, np.ndarray], weights: dict[str, float]) -> np.ndarray:
+    """The weighted sum of the parts' distance matrices (the parts of weight 0 left out)."""
+    return sum(weight * distances[name] for name, weight in weights.items() if weight > 0)
 
-    Each selection set's shapes and each robust row's queries are resampled with
-    replacement, [`BOOTSTRAP_ROUNDS`][bench_recipes.BOOTSTRAP_ROUNDS] times, the same
-    draws for both points (the gap of paired measurements).
+
+def score_gap_error(first: GridPoint, second: GridPoint, seed: int = 0) -> float:
+    """Bootstrap standard error of ``first.score − second.score``, in score points.
+
+    The shapes of each selection set are resampled by class, and the queries of each
+    robust row by the null shape they were made from (a class's shapes, or one shape's
+    transformed copies, rank alike, so they are drawn together);
+    [`BOOTSTRAP_ROUNDS`][bench_recipes.BOOTSTRAP_ROUNDS] draws, the same for both
+    points (the gap of paired measurements).
     """
     rng = np.random.default_rng(seed)
-    pairs = list(zip(first.precisions, second.precisions, strict=True))
-    rows = list(
-        zip(first.robust_precisions.values(), second.robust_precisions.values(), strict=True)
-    )
+    gaps = [
+        _cluster_means(a - b, labels, rng)
+        for a, b, labels in zip(
+            [*first.precisions, *first.robust_precisions.values()],
+            [*second.precisions, *second.robust_precisions.values()],
+            first.clusters,
+            strict=True,
+        )
+    ]
+    sets = len(first.precisions)
+    score_gaps = 100 * np.mean([*gaps[:sets], np.mean(gaps[sets:], axis=0)], axis=0)
+    return float(np.std(score_gaps))
 
-    def resampled(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-        draws = rng.integers(0, len(a), size=(BOOTSTRAP_ROUNDS, len(a)))
-        return (a - b)[draws].mean(axis=1)
 
-    sets = [resampled(a, b) for a, b in pairs]
-    row_mean = np.mean([resampled(a, b) for a, b in rows], axis=0)
-    gaps = 100 * np.mean([*sets, row_mean], axis=0)
-    return float(np.std(gaps))
+def _cluster_means(values: np.ndarray, labels: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+    """Means of ``values``, shape (n,), over resampled label groups: shape (rounds,)."""
+    _, group, counts = np.unique(labels, return_inverse=True, return_counts=True)
+    sums = np.bincount(group, weights=values)
+    draws = rng.integers(0, len(counts), size=(BOOTSTRAP_ROUNDS, len(counts)))
+    return sums[draws].sum(axis=1) / counts[draws].sum(axis=1)
 
 
 def choose_default(meeting: list[GridPoint]) -> tuple[GridPoint, list[tuple[GridPoint, float]]]:
     """The shortest vector among the points that meet the robust targets and score level.
 
-    ``meeting`` holds the points that meet every robust target, best score first. A point
-    scores level with the best when its gap to it is at most the gap's bootstrap
-    standard error: the selection data cannot tell them apart, and a shorter vector is
-    less memory and a faster search for every stored shape. Returns the chosen point
-    and the level points with their gap's standard error.
+    A point scores level with the best when its gap to it is at most the gap's
+    bootstrap standard error: the selection data cannot tell them apart, and a shorter
+    vector is less memory and a faster search for every stored shape.
+
+    Parameters
+    ----------
+    meeting : list of GridPoint
+        The points that meet every robust target, best score first (not empty).
+
+    Returns
+    -------
+    chosen : GridPoint
+        The shortest level point (the best score among equal lengths).
+    level : list of (GridPoint, float)
+        The level points, best score first, with their gap's standard error.
     """
     best = meeting[0]
     level = [(point, score_gap_error(best, point)) for point in meeting]
@@ -408,11 +486,13 @@ def choose_rigid(
     return replace(best, name="grid's rigid"), lines
 
 
-def variants(chosen: Recipe, meeting: list[Recipe], rigid: Recipe) -> dict[str, Recipe]:
+def variants(
+    chosen: Recipe, targeted: tuple[Recipe, Recipe] | None, rigid: Recipe
+) -> dict[str, Recipe]:
     """The recipes compared: the paper's bag, each step of the recipes, this run's choices.
 
-    ``meeting`` holds the best score meeting the robust targets and the choice among
-    those level with it (empty when no grid point meets them).
+    ``targeted`` holds the best score meeting the robust targets and the choice among
+    those level with it (None when no grid point meets them).
     """
     surface = get_recipe("combined_surface")
     steps = {
@@ -427,14 +507,14 @@ def variants(chosen: Recipe, meeting: list[Recipe], rigid: Recipe) -> dict[str, 
         f"default ({DEFAULT_RECIPE})": get_recipe(DEFAULT_RECIPE),
         "grid's best score (this run)": chosen,
     }
-    if meeting:
-        steps["grid's best score meeting the robust targets (this run)"] = meeting[0]
-        steps["grid's choice: the shortest level with it (this run)"] = meeting[1]
+    if targeted is not None:
+        steps["grid's best score meeting the robust targets (this run)"] = targeted[0]
+        steps["grid's choice: the shortest level with it (this run)"] = targeted[1]
     steps["grid's rigid best (this run)"] = rigid
     return steps
 
 
-COSTED = ("combined", "combined_surface", "combined_rigid")
+COSTED = ("combined", "combined_surface", "combined_robust", "combined_rigid")
 """Recipes the cost table times; the last holds every part, as every ingest computes."""
 
 
@@ -573,10 +653,13 @@ def main(argv: list[str] | None = None) -> int:
     points = grid(selection, robust)
     chosen = replace(points[0].recipe, name="grid's best")
     meeting = [point for point in points if meets_robust_targets(point.robust)]
-    targeted, level = [], []
+    targeted, level = None, []
     if meeting:
         point, level = choose_default(meeting)
-        targeted = [meeting[0].recipe, replace(point.recipe, name="grid's targeted")]
+        targeted = (
+            replace(meeting[0].recipe, name="grid's best meeting the targets"),
+            replace(point.recipe, name="grid's choice meeting the targets"),
+        )
     report.add(
         f"Selection: {len(classes.labels)} TOSCA + Sumner shapes in "
         f"{len(set(classes.labels))} classes, {len(robust_queries)} robust-suite queries, "
@@ -605,7 +688,7 @@ def main(argv: list[str] | None = None) -> int:
         )
     picks = {
         "best score": chosen,
-        **({"choice meeting the targets": targeted[1]} if targeted else {}),
+        **({"choice meeting the targets": targeted[1]} if targeted is not None else {}),
     }
     for label, recipe in picks.items():
         weights = {n: round(getattr(recipe, n), 5) for n in GRID}
@@ -633,7 +716,7 @@ def main(argv: list[str] | None = None) -> int:
         cells = " | ".join(
             "{:.1f} / {:.1f}".format(*class_map(parts, recipe)) for parts in sets.values()
         )
-        lines.append(f"| {name} | {recipe.dim(64)} | {cells} |")
+        lines.append(f"| {name} | {recipe.dim(DEFAULT_WORDS)} | {cells} |")
         row = robust_rows(*robust, recipe)
         if not robust_lines:
             robust_lines = ["| recipe | " + " | ".join(row) + " |", "|---|" + "---:|" * len(row)]
@@ -652,6 +735,13 @@ def main(argv: list[str] | None = None) -> int:
         lines.append(f"| {name}, alone | {getattr(classes, field).shape[1]} | {cells} |")
     report.add("## Class retrieval, leave-one-out\n\n" + "\n".join(lines))
     report.add("## Robust suite, mAP % at strength ≤ 5\n\n" + "\n".join(robust_lines))
+    report.add(
+        "## Robust queries at strength ≤ 5 that rank another shape first\n\n"
+        + "\n".join(
+            misses_line(name, top_misses(*robust, get_recipe(name)))
+            for name in ("combined_surface", DEFAULT_RECIPE)
+        )
+    )
     timed = _timed_shapes(data, args.cost_shapes)
     if timed:
         report.add(

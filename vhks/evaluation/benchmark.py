@@ -42,8 +42,9 @@ logger = logging.getLogger(__name__)
 METHODS: tuple[str, ...] = ("vhks", "si-vhks", "hks", "shapedna", "d2", "combined")
 """Descriptors the benchmark evaluates: volumetric (``vhks``, ``si-vhks``, ``shapedna``),
 the surface HKS baseline (``hks``), the D2 shape distribution (``d2``) and the
-default recipe (``combined``, [`vhks.recipe`][vhks.recipe]: bags, ShapeDNA, D2, D1 and
-the surface bag side by side)."""
+default recipe (``combined``, [`vhks.recipe`][vhks.recipe]: whichever parts
+[`DEFAULT_RECIPE`][vhks.recipe.DEFAULT_RECIPE] puts side by side; results recorded before
+a change of the default were measured with the recipe of their day)."""
 WEIGHTINGS: tuple[str, ...] = (*BAG_WEIGHTINGS, "both")
 ISOMETRY_COLLECTIONS: tuple[str, ...] = ("tosca_5k", "sumner")
 
@@ -157,7 +158,7 @@ def compute_features(method: str, query: Query, seed: int, config: DescribeConfi
     if method == "hks":
         surface = surface_hks(mesh)
         out = {"descriptor": surface.descriptor, "weights": surface.weights}
-    elif method == "d2":  # D1 rides along: the default recipe uses both
+    elif method == "d2":  # D1 rides along for the recipes that use it
         out = {
             "descriptor": d2_histogram(mesh, seed=seed)[None],
             "weights": np.ones(1),

@@ -79,8 +79,12 @@ def average_precisions(
 
     Parameters
     ----------
-    distances, query_labels, database_labels
-        As for [`mean_average_precision`][vhks.evaluation.metrics.mean_average_precision].
+    distances : np.ndarray, shape (Q, M)
+        Query-to-database distances.
+    query_labels : np.ndarray, shape (Q,)
+        Label of the relevant database shapes of each query.
+    database_labels : np.ndarray, shape (M,)
+        Label of each database shape.
 
     Returns
     -------

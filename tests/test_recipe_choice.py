@@ -1,0 +1,72 @@
+"""How the recipes benchmark picks the default: robust targets, a level score, the shortest."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
+
+import bench_recipes as br
+
+from vhks.recipe import Recipe
+
+ROWS = ("isometry", "local scale", "noise")
+CLASSES = np.repeat(np.arange(10), 6)
+NULLS = np.repeat(np.arange(6), 5)
+
+
+def _point(name: str, class_ap: np.ndarray, row_ap: float, **weights: float) -> br.GridPoint:
+    rows = {row: np.full(len(NULLS), row_ap) for row in ROWS}
+    clusters = [CLASSES, *[NULLS] * len(ROWS)]
+    return br.GridPoint((0.0,), Recipe(name, power=0.5, **weights), [class_ap], rows, clusters)
+
+
+def test_the_robust_targets_are_the_issue_rows() -> None:
+    assert br.meets_robust_targets({"isometry": 99.0, "local scale": 95.0, "noise": 98.0})
+    assert not br.meets_robust_targets({"isometry": 98.9, "local scale": 99.0, "noise": 99.0})
+    assert not br.meets_robust_targets({"isometry": 100.0, "local scale": 94.9})
+    assert not br.meets_robust_targets({"isometry": 100.0, "noise": 97.9})
+
+
+def test_identical_points_have_no_gap_and_no_error() -> None:
+    ap = np.random.default_rng(0).random(len(CLASSES))
+    a, b = _point("a", ap, 1.0), _point("b", ap.copy(), 1.0)
+    assert a.score == b.score and br.score_gap_error(a, b) == 0.0
+
+
+def test_the_gap_error_follows_the_spread_of_the_paired_differences() -> None:
+    rng = np.random.default_rng(1)
+    ap = rng.random(len(CLASSES))
+    small = _point("small", ap + rng.normal(0, 0.01, len(ap)), 1.0)
+    large = _point("large", ap + rng.normal(0, 0.1, len(ap)), 1.0)
+    base = _point("base", ap, 1.0)
+    assert 0 < br.score_gap_error(base, small) < br.score_gap_error(base, large)
+
+
+def test_the_shortest_level_point_is_chosen_and_a_clear_loser_is_not() -> None:
+    rng = np.random.default_rng(2)
+    ap = rng.uniform(0.5, 1.0, len(CLASSES))
+    best = _point("best", ap, 1.0, boundary_bag=1.0, d2=1.0)  # 64 + 64 + 64 values
+    level = _point("level", ap - rng.normal(0.002, 0.02, len(ap)), 1.0, d2=1.0)  # 128
+    loser = _point("loser", ap - 0.3, 1.0)  # 64 values, but far behind
+    points = sorted([best, level, loser], key=lambda p: -p.score)
+    chosen, kept = br.choose_default(points)
+    assert chosen is level
+    assert [p for p, _ in kept] == [best, level]
+    assert kept[0][1] == 0.0
+
+
+def test_the_gap_resamples_whole_classes() -> None:
+    # one class of 10 (6 shapes each) carries a gap of 0.5 in AP: a draw of 10 classes
+    # holds it k ~ Binomial(10, 0.1) times, so the set's gap is 0.05 k, with standard
+    # deviation 0.05 · √0.9; the score halves it (one set beside the robust rows' mean)
+    shifted = np.where(CLASSES == 0, 0.5, 0.0)
+    a, b = _point("a", shifted, 1.0), _point("b", np.zeros(len(CLASSES)), 1.0)
+    expected = 100 * 0.05 * np.sqrt(0.9) / 2
+    assert br.score_gap_error(a, b) == pytest.approx(expected, rel=0.1)
+    # resampled shape by shape the error would be about half as large
+    assert br.score_gap_error(a, b) > 1.7 * 100 * 0.5 * np.sqrt(60 / 6 * 5 / 6) / 60 / 2

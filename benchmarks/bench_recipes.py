@@ -523,8 +523,10 @@ def recipe_cost(paths: list[Path]) -> str:
 
     ``bag``: the volume bag and sample. ``combined``: both bags from one soft
     assignment, both samples, D2, D1 and ShapeDNA's logs. ``combined_surface``: and
-    the surface bag. ``combined_rigid``, as an ingest computes it for any recipe: all
-    that and the shell harmonics. One process, in turn.
+    the surface bag. ``combined_robust``: its parts (ShapeDNA, the surface bag, the
+    shell harmonics), both bags and samples as every ingest keeps them.
+    ``combined_rigid``, as an ingest computes it for any recipe: all that and the shell
+    harmonics. One process, in turn.
     """
     from vhks.bof import sample_descriptors
     from vhks.describe import describe
@@ -537,9 +539,7 @@ def recipe_cost(paths: list[Path]) -> str:
         "describe": [],
         "describe, ARPACK (`solver='cholmod'`)": [],
         "bag: after it": [],
-        "combined: after it": [],
-        "combined_surface: after it": [],
-        "combined_rigid: after it": [],
+        **{f"{recipe}: after it": [] for recipe in COSTED},
     }
     for path in paths:
         mesh = load_mesh(path)

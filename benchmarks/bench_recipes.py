@@ -49,7 +49,6 @@ from vhks.evaluation.benchmark import (
     class_shapes,
     collect_queries,
     method_features,
-    strength_table,
     volume_and_boundary_bags,
 )
 from vhks.evaluation.metrics import average_precision, average_precisions
@@ -142,12 +141,7 @@ def class_map(parts: Parts, recipe: Recipe) -> tuple[float, float]:
 
 def leave_one_out(vectors: np.ndarray, labels: np.ndarray) -> tuple[float, float]:
     """Leave-one-out class retrieval by L1, (mAP %, nearest-neighbour %)."""
-    return _leave_one_out(_l1(vectors), labels)
-
-
-def _leave_one_out(distances: np.ndarray, labels: np.ndarray) -> tuple[float, float]:
-    """Leave-one-out class retrieval of a set's distances, shape (n, n): (mAP %, NN %)."""
-    precision, accuracy = _class_precisions(distances, labels)
+    precision, accuracy = _class_precisions(_l1(vectors), labels)
     return 100 * float(np.mean(precision)), 100 * float(np.mean(accuracy))
 
 
@@ -164,13 +158,9 @@ def _class_precisions(distances: np.ndarray, labels: np.ndarray) -> tuple[np.nda
 
 def robust_rows(parts: Parts, queries: list[Query], recipe: Recipe) -> dict[str, float]:
     """mAP % at strength ≤ 5 per row of the robust suite."""
-    return _robust_rows(_l1(parts.vectors(recipe), np.array(_nulls(queries))), queries)
-
-
-def _robust_rows(distances: np.ndarray, queries: list[Query]) -> dict[str, float]:
-    """mAP % at strength ≤ 5 per row, from query-to-null distances, shape (n, n_nulls)."""
-    table = strength_table(distances, queries, _nulls(queries), ["isometry", *TRANSFORMATIONS])
-    return {name: 100 * row[-1] for name, row in table.items()}
+    distances = _l1(parts.vectors(recipe), np.array(_nulls(queries)))
+    precisions = _robust_precisions(distances, queries, _row_queries(queries))
+    return {name: 100 * float(np.mean(p)) for name, p in precisions.items()}
 
 
 def _nulls(queries: list[Query]) -> list[int]:

@@ -57,6 +57,7 @@ nav:
           - vhks.surface: reference/surface.md
           - vhks.solid_surface: reference/solid_surface.md
           - vhks.harmonics: reference/harmonics.md
+          - vhks.thickness: reference/thickness.md
           - vhks.shape_distribution: reference/shape_distribution.md
           - vhks.synthetic: reference/synthetic.md
           - vhks.render: reference/render.md

@@ -58,14 +58,21 @@ from vhks.recipe import DEFAULT_RECIPE, DEFAULT_WORDS, Recipe, get_recipe, log_s
 from vhks.threads import limit_threads
 
 GRID = {
-    "boundary_bag": (0.0, 0.25, 0.5, 1.0),
-    "shapedna": (0.0, 0.06, 0.125, 0.25),
+    "boundary_bag": (0.0, 0.25, 0.5),
+    "shapedna": (0.0, 0.06, 0.125),
     "d2": (0.0, 0.06, 0.125),
     "d1": (0.0, 0.06, 0.125, 0.25),
-    "surface_bag": (0.0, 0.5, 1.0, 1.5, 2.0),
-    "harmonics": (0.0, 0.5, 1.0, 1.5),
+    "surface_bag": (1.5, 2.0, 2.5),
+    "harmonics": (1.0, 1.5, 2.0),
+    "thickness": (0.0, 0.2, 0.4, 0.6),
+    "d2_inout": (0.0, 0.15, 0.25, 0.35),
 }
-"""Weights tried per part, in units of the part's median L1 (the volume bag's is 1)."""
+"""Weights tried per part, in units of the part's median L1 (the volume bag's is 1).
+
+The levels of the first six parts are those at which points met every robust target
+in the wider grid before the thickness and the inside/outside D2 (boundary bag up to 1,
+ShapeDNA up to 0.25, surface bag from 0, harmonics from 0: the recipes report at
+cc2027c), with one more step of the surface bag and of the harmonics."""
 
 ROBUST_TARGETS = {"isometry": 99.0, "local scale": 95.0}
 """The robust suite's targets at strength ≤ 5 (mAP %) for these rows; every other row's is
@@ -92,13 +99,15 @@ class Parts:
     d1: np.ndarray
     surface: np.ndarray
     harmonics: np.ndarray
+    thickness: np.ndarray
+    d2_inout: np.ndarray
     labels: np.ndarray
     seconds: np.ndarray
 
     def vectors(self, recipe: Recipe) -> np.ndarray:
         """The recipe's vectors of the set, shape (n, dim)."""
-        names = ("shapedna", "d2", "d1", "surface_bag", "harmonics")
-        fields = (self.shapedna, self.d2, self.d1, self.surface, self.harmonics)
+        names = ("shapedna", "d2", "d1", "surface_bag", "harmonics", "thickness", "d2_inout")
+        fields = [getattr(self, "surface" if name == "surface_bag" else name) for name in names]
         rows = zip(self.volume, self.boundary, *fields, strict=True)
         return np.array(
             [
@@ -123,6 +132,8 @@ def _parts(queries: list[Query], cache: Path, workers: int) -> Parts:
         np.array([f["d1"] for f in features]),
         np.array([f["surface_bag"] for f in features]),
         np.array([f["harmonics"] for f in features]),
+        np.array([f["thickness"] for f in features]),
+        np.array([f["d2_inout"] for f in features]),
         np.array([q.label for q in queries]),
         np.array([float(f["seconds"]) for f in features]),
     )
@@ -251,6 +262,8 @@ def _entered(parts: Parts) -> dict[str, np.ndarray]:
         "d1": np.sqrt(parts.d1),
         "surface_bag": np.sqrt(parts.surface),
         "harmonics": np.sqrt(parts.harmonics),
+        "thickness": np.sqrt(parts.thickness),
+        "d2_inout": np.sqrt(parts.d2_inout),
     }
 
 
@@ -716,6 +729,8 @@ def main(argv: list[str] | None = None) -> int:
         "log ShapeDNA": "shapedna",
         "surface bag": "surface",
         "shell harmonics (Kazhdan et al.)": "harmonics",
+        "thickness": "thickness",
+        "inside/outside D2 (Ip et al.)": "d2_inout",
     }
     for name, field in baselines.items():
         cells = " | ".join(

@@ -129,6 +129,23 @@ def test_the_surface_bag_is_a_bag_of_the_shipped_surface_words() -> None:
     assert np.abs(bags[0] - bags[1]).sum() > 0.1
 
 
+def test_the_solid_parts_of_a_box_see_its_inside_and_its_depths() -> None:
+    from vhks.describe import describe
+    from vhks.recipe import global_parts
+
+    box = trimesh.creation.box((2.0, 1.0, 1.0))
+    description = describe(box)
+    probes = np.array([[0.0, 0.0, 0.0], [0.9, 0.4, -0.4], [1.3, 0.0, 0.0], [0.0, 0.0, 0.7]])
+    np.testing.assert_array_equal(description.contains(probes), [True, True, False, False])
+    parts = global_parts(box, description, ("thickness", "d2_inout"))
+    assert parts["thickness"].shape == (GLOBAL_PARTS["thickness"],)
+    assert parts["thickness"].sum() == pytest.approx(1.0)
+    inside, outside, mixed = parts["d2_inout"].reshape(3, -1).sum(axis=1)
+    # a box is convex: only pairs on one face, whose segments run along the boundary
+    # cells, can read as other than inside
+    assert inside > 0.9 and inside + outside + mixed == pytest.approx(1.0)
+
+
 def test_log_shapedna_keeps_forty_values_padding_short_spectra() -> None:
     np.testing.assert_allclose(log_shapedna(np.array([1.0, np.e, np.nan]))[:3], [0, 1, 1])
     assert log_shapedna(np.array([np.e**2])).tolist() == [2.0] * 40

@@ -36,7 +36,7 @@ from vhks.spectrum import (
     stretch_for_tolerance,
     truncated_spectrum,
 )
-from vhks.voxelize import MIN_COMPACTNESS, Solid, voxelize
+from vhks.voxelize import MIN_COMPACTNESS, Solid, find_cells, voxelize
 
 logger = logging.getLogger(__name__)
 
@@ -262,6 +262,23 @@ class Description:
     def shapedna(self) -> np.ndarray:
         """Volumetric ShapeDNA λ V^(2/3) of the non-zero eigenvalues, shape (k − c,)."""
         return shapedna(self.eigenvalues, self.volume, self.n_components)
+
+    def contains(self, points: np.ndarray) -> np.ndarray:
+        """Whether points lie inside the solid: in a cell at least half full.
+
+        Parameters
+        ----------
+        points : np.ndarray, shape (M, 3)
+            Positions, mesh units.
+
+        Returns
+        -------
+        np.ndarray of bool, shape (M,)
+        """
+        cells = np.rint((np.asarray(points, dtype=np.float64) - self.origin) / self.pitch)
+        rows = find_cells(self.voxels, cells.astype(np.int64))
+        fill = self.weights[rows.clip(min=0)] / self.pitch**3
+        return (rows >= 0) & (fill >= 0.5)
 
     def summary(self) -> dict:
         """JSON-ready figures: sizes, pitch, eigenpairs, truncation and timings."""

@@ -16,9 +16,14 @@ a flat L1 index. Parts:
   ([`Vocabulary.surface`][vhks.bof.Vocabulary.surface]), the same for every collection;
 - ``harmonics``: the spherical-harmonic amplitudes of the solid's mass in radial
   shells ([`vhks.harmonics`][vhks.harmonics]): its extrinsic form, which changes
-  when a shape bends.
+  when a shape bends;
+- ``thickness``: how deep inside the solid its volume lies
+  ([`vhks.thickness`][vhks.thickness]);
+- ``d2_inout``: D2 split by whether each pair's segment runs inside the solid,
+  outside it or both
+  ([`d2_inside_outside`][vhks.shape_distribution.d2_inside_outside]).
 
-Histogram parts (the bags, D2, D1, the surface bag, the harmonics) enter as
+Histogram parts (every part but ShapeDNA) enter as
 square roots when ``power`` is ½: L1 between square roots weighs a change in a
 rare bin as much as one in a common bin (a Hellinger-like distance), which
 ranked classes better than the raw fractions. The weights fold in the typical
@@ -39,8 +44,16 @@ from vhks.bof import Vocabulary
 from vhks.describe import Description
 from vhks.errors import ConfigError, MeshError
 from vhks.harmonics import HARMONICS_LENGTH, shell_harmonics
-from vhks.shape_distribution import D1_BINS, D2_BINS, d1_histogram, d2_histogram
+from vhks.shape_distribution import (
+    D1_BINS,
+    D2_BINS,
+    INOUT_BINS,
+    d1_histogram,
+    d2_histogram,
+    d2_inside_outside,
+)
 from vhks.solid_surface import boundary_hks
+from vhks.thickness import THICKNESS_BINS, thickness_histogram
 
 logger = logging.getLogger(__name__)
 
@@ -56,6 +69,8 @@ GLOBAL_PARTS: dict[str, int] = {
     "d1": D1_BINS,
     "surface_bag": SURFACE_WORDS,
     "harmonics": HARMONICS_LENGTH,
+    "thickness": THICKNESS_BINS,
+    "d2_inout": 3 * INOUT_BINS,
 }
 """Parts that need no words, with their lengths: computed once per shape and stored."""
 
@@ -68,11 +83,11 @@ class Recipe:
     ----------
     name : str
         The name collections refer to it by.
-    volume_bag, boundary_bag, shapedna, d2, d1, surface_bag, harmonics : float
+    volume_bag, boundary_bag, shapedna, d2, d1, surface_bag, harmonics, thickness, d2_inout : float
         Weight of each part; a part's contribution to the L1 distance is
         multiplied by it.
     power : float
-        Power applied to the histogram parts (bags, D2, D1, surface bag, harmonics) before
+        Power applied to the histogram parts (every part but ShapeDNA) before
         weighting: 1 keeps the fractions, ½ takes square roots.
     """
 
@@ -84,11 +99,13 @@ class Recipe:
     d1: float = 0.0
     surface_bag: float = 0.0
     harmonics: float = 0.0
+    thickness: float = 0.0
+    d2_inout: float = 0.0
     power: float = 1.0
 
     def __post_init__(self) -> None:
         weights = [self.volume_bag, self.boundary_bag, self.shapedna, self.d2, self.d1]
-        weights += [self.surface_bag, self.harmonics]
+        weights += [self.surface_bag, self.harmonics, self.thickness, self.d2_inout]
         if min(weights) < 0 or self.volume_bag <= 0:
             raise ConfigError("recipe weights must be ≥ 0, with a positive volume bag")
         if not 0 < self.power <= 1:
@@ -211,7 +228,7 @@ def global_parts(
     Parameters
     ----------
     mesh : trimesh.Trimesh
-        The shape's surface as loaded (D2 and D1 are drawn on it).
+        The shape's surface as loaded (D2, D1 and the inside/outside D2 are drawn on it).
     description : Description
         Its description (ShapeDNA comes from its spectrum).
     names : tuple of str
@@ -222,7 +239,8 @@ def global_parts(
     dict of str to np.ndarray
         ``shapedna``: log λ V^(2/3), shape (40,), dimensionless, padded with its last
         value when the spectrum holds fewer; ``d2`` (64,), ``d1`` (32,), ``surface_bag``
-        (64,) and ``harmonics`` (64,): fractions summing to 1.
+        (64,), ``harmonics`` (64,), ``thickness`` (32,) and ``d2_inout`` (48,): fractions
+        summing to 1.
     """
     parts: dict[str, np.ndarray] = {}
     if "shapedna" in names:
@@ -235,6 +253,12 @@ def global_parts(
         parts["surface_bag"] = surface_bag(description)
     if "harmonics" in names:
         parts["harmonics"] = shell_harmonics(description.voxels, description.weights)
+    if "thickness" in names:
+        parts["thickness"] = thickness_histogram(
+            description.voxels, description.weights, description.pitch
+        )
+    if "d2_inout" in names:
+        parts["d2_inout"] = d2_inside_outside(mesh, description.contains)
     return parts
 
 

@@ -651,3 +651,37 @@ def keep_components(solid: Solid, min_component_fraction: float = 0.01) -> Solid
         dropped_volume=solid.dropped_volume + dropped,
         component=new_label[labels[keep]].astype(np.int64),
     )
+
+
+def find_cells(voxels: np.ndarray, points: np.ndarray) -> np.ndarray:
+    """Where grid points lie among a solid's cells.
+
+    Parameters
+    ----------
+    voxels : np.ndarray of int, shape (N, 3)
+        Grid indices of the cells (distinct).
+    points : np.ndarray of int, shape (M, 3)
+        Grid indices to look up.
+
+    Returns
+    -------
+    np.ndarray of int64, shape (M,)
+        The row of ``voxels`` each point is, −1 where it is none of them.
+    """
+    voxels = np.asarray(voxels, dtype=np.int64)
+    points = np.asarray(points, dtype=np.int64)
+    if len(voxels) == 0 or len(points) == 0:
+        return np.full(len(points), -1, dtype=np.int64)
+    low = np.minimum(points.min(axis=0), voxels.min(axis=0))
+    span = np.maximum(points.max(axis=0), voxels.max(axis=0)) - low + 1
+
+    def keys(indices: np.ndarray) -> np.ndarray:
+        shifted = indices - low
+        return (shifted[:, 0] * span[1] + shifted[:, 1]) * span[2] + shifted[:, 2]
+
+    cell_keys = keys(voxels)
+    order = np.argsort(cell_keys)
+    wanted = keys(points)
+    found = np.searchsorted(cell_keys, wanted, sorter=order).clip(max=len(order) - 1)
+    rows = order[found]
+    return np.where(cell_keys[rows] == wanted, rows, -1)

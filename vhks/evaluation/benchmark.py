@@ -133,6 +133,10 @@ def _shape_mesh(query: Query, seed: int):
     return transform(mesh, query.transformation, query.strength, seed)
 
 
+SOLID_PARTS = ("surface_bag", "harmonics", "thickness", "d2_inout")
+"""Word-free parts cached with each shape's VHKS features: those that need its solid."""
+
+
 def compute_features(method: str, query: Query, seed: int, config: DescribeConfig) -> dict:
     """Local descriptors (or a global vector) of one benchmark shape.
 
@@ -141,15 +145,13 @@ def compute_features(method: str, query: Query, seed: int, config: DescribeConfi
     dict
         ``descriptor`` (N × D) and ``weights`` (N); for ``vhks`` also
         ``shapedna`` (L normalized eigenvalues of the same spectrum, NaN-padded),
-        ``eigenpairs``, ``sheet_fraction``, ``surface_bag`` (the solid's boundary
-        HKS over the shipped surface words) and ``harmonics`` (its shell
-        harmonics); for ``d2`` the histogram as a
+        ``eigenpairs``, ``sheet_fraction`` and the parts of
+        [`SOLID_PARTS`][vhks.evaluation.benchmark.SOLID_PARTS]; for ``d2`` the histogram as a
         one-row descriptor; plus ``seconds`` (from the file's bytes on).
     """
     import time
 
-    from vhks.harmonics import shell_harmonics
-    from vhks.recipe import surface_bag
+    from vhks.recipe import global_parts
     from vhks.shape_distribution import d1_histogram, d2_histogram
     from vhks.surface import surface_hks
 
@@ -173,8 +175,7 @@ def compute_features(method: str, query: Query, seed: int, config: DescribeConfi
             out["shapedna"] = np.pad(dna, (0, SHAPEDNA_LENGTH - len(dna)), constant_values=np.nan)
             out["eigenpairs"] = len(description.eigenvalues)
             out["sheet_fraction"] = description.solid["sheet_fraction"]
-            out["surface_bag"] = surface_bag(description)
-            out["harmonics"] = shell_harmonics(description.voxels, description.weights)
+            out |= global_parts(mesh, description, SOLID_PARTS)
     out["seconds"] = time.perf_counter() - start
     return out
 
@@ -276,7 +277,7 @@ def method_features(
     ]
 
 
-REQUIRED_KEYS = {"vhks": "harmonics", "d2": "d1"}
+REQUIRED_KEYS = {"vhks": "d2_inout", "d2": "d1"}
 """A key each cached method's files must hold (older files lack it and are recomputed)."""
 
 
@@ -351,13 +352,8 @@ def _recipe_vectors(
         [
             recipe.vector(
                 *volume_and_boundary_bags(vocabulary, f),
-                {
-                    "shapedna": log_shapedna(f["shapedna"]),
-                    "d2": f["d2"],
-                    "d1": f["d1"],
-                    "surface_bag": f["surface_bag"],
-                    "harmonics": f["harmonics"],
-                },
+                {"shapedna": log_shapedna(f["shapedna"])}
+                | {name: f[name] for name in ("d2", "d1", *SOLID_PARTS)},
             )
             for f in features
         ]

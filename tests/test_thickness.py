@@ -1,0 +1,108 @@
+"""Thickness distribution and the inside/outside D2: exact depths, known distributions."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import trimesh
+
+from vhks.errors import MeshError
+from vhks.shape_distribution import INOUT_BINS, d2_inside_outside
+from vhks.thickness import THICKNESS_REACH, cell_depths, soft_histogram, thickness_histogram
+from vhks.voxelize import find_cells, voxelize
+
+
+def _cube_cells(n: int) -> np.ndarray:
+    axis = np.arange(n)
+    return np.stack(np.meshgrid(axis, axis, axis, indexing="ij"), axis=-1).reshape(-1, 3)
+
+
+def test_a_full_cube_of_cells_has_its_depths_to_the_nearest_face() -> None:
+    n = 7
+    cells = _cube_cells(n)
+    depths = cell_depths(cells, np.ones(len(cells)))
+    to_face = np.minimum(cells + 1, n - cells).min(axis=1) - 0.5
+    np.testing.assert_allclose(depths, to_face)
+
+
+def test_cells_below_half_full_lie_at_half_their_fill() -> None:
+    cells = _cube_cells(3)
+    fill = np.ones(len(cells))
+    fill[0] = 0.4
+    depths = cell_depths(cells, fill)
+    assert depths[0] == pytest.approx(0.2)
+    # the corner's neighbours now see it as outside: one cell away, less half a cell
+    neighbours = np.abs(cells - cells[0]).sum(axis=1) == 1
+    np.testing.assert_allclose(depths[neighbours], 0.5)
+
+
+def test_a_ball_has_the_volume_fraction_of_its_depth_shells() -> None:
+    # the volume within depth d of a ball of radius R is 1 − (1 − d/R)³ of it
+    ball = trimesh.creation.icosphere(subdivisions=5, radius=1.0)
+    solid = voxelize(ball, target_voxels=30_000)
+    weights = solid.fill * solid.pitch**3
+    histogram = thickness_histogram(solid.voxels, weights, solid.pitch)
+    radius = (4 * np.pi / 3) ** (-1 / 3)  # R in cube roots of the volume
+    edges = np.linspace(0, THICKNESS_REACH, len(histogram) + 1)[1:-1]
+    expected = 1 - (1 - edges / radius) ** 3
+    # depths are resolved to half a cell; the fraction grows at most 3/R per unit depth
+    half_cell = 0.5 * solid.pitch / float(weights.sum()) ** (1 / 3)
+    error = np.abs(np.cumsum(histogram)[:-1] - expected).max()
+    assert error <= 3 / radius * half_cell
+    assert histogram[-1] == pytest.approx((1 - THICKNESS_REACH / radius) ** 3, abs=0.02)
+
+
+def test_the_thickness_distribution_ignores_the_scale_and_the_position() -> None:
+    rng = np.random.default_rng(0)
+    cells = _cube_cells(6)[rng.random(216) < 0.8]
+    fill = rng.uniform(0.2, 1.0, len(cells))
+    first = thickness_histogram(cells, fill * 0.1**3, 0.1)
+    second = thickness_histogram(cells + 40, fill * 3.0**3, 3.0)
+    np.testing.assert_allclose(first, second)
+    assert first.sum() == pytest.approx(1.0)
+
+
+def test_a_solid_without_volume_is_refused() -> None:
+    with pytest.raises(MeshError, match="no volume"):
+        thickness_histogram(_cube_cells(2), np.zeros(8), 1.0)
+
+
+def test_a_soft_histogram_shares_a_value_between_its_two_nearest_bins() -> None:
+    histogram = soft_histogram(np.array([0.25]), np.array([2.0]), bins=4, reach=1.0)
+    # bin centres 0.125, 0.375, …: 0.25 lies halfway between the first two
+    np.testing.assert_allclose(histogram, [0.5, 0.5, 0.0, 0.0])
+
+
+def test_find_cells_gives_the_row_of_each_cell_and_minus_one_elsewhere() -> None:
+    cells = np.array([[0, 0, 0], [2, 1, 0], [5, 5, 5]])
+    found = find_cells(cells, np.array([[5, 5, 5], [0, 0, 0], [1, 1, 1], [2, 1, 0], [-3, 9, 0]]))
+    np.testing.assert_array_equal(found, [2, 0, -1, 1, -1])
+
+
+def _in_boxes(centres: list[np.ndarray]):
+    def contains(points: np.ndarray) -> np.ndarray:
+        return np.any([np.all(np.abs(points - c) <= 1 + 1e-9, axis=1) for c in centres], axis=0)
+
+    return contains
+
+
+def test_the_segments_of_a_convex_solid_all_run_inside() -> None:
+    cube = trimesh.creation.box(extents=(2, 2, 2))
+    histogram = d2_inside_outside(cube, _in_boxes([np.zeros(3)]))
+    assert histogram.shape == (3 * INOUT_BINS,)
+    assert histogram[:INOUT_BINS].sum() == pytest.approx(1.0)
+
+
+def test_two_apart_cubes_draw_half_their_pairs_across_the_gap() -> None:
+    centres = [np.zeros(3), np.array([10.0, 0, 0])]
+    boxes = trimesh.util.concatenate(
+        [trimesh.creation.box(extents=(2, 2, 2)).apply_translation(c) for c in centres]
+    )
+    inside, outside, mixed = d2_inside_outside(boxes, _in_boxes(centres)).reshape(3, -1)
+    # a pair joins the two cubes with probability ½ (equal areas), and its segment
+    # crosses the gap: mixed, or outside when it leaves from the facing sides
+    across = outside + mixed
+    assert across.sum() == pytest.approx(0.5, abs=0.03) and mixed.sum() > 0.1
+    assert inside.sum() == pytest.approx(1 - across.sum())
+    # the pairs across are the long ones: beyond the mean distance, and no others are
+    assert across[: INOUT_BINS // 3].sum() == 0 and inside[INOUT_BINS // 3 :].sum() == 0

@@ -36,7 +36,9 @@ def test_the_bag_recipe_is_the_volume_bag_itself() -> None:
     assert RECIPES["bag"].dim(64) == 64 and RECIPES["bag"].global_parts == ()
 
 
-@pytest.mark.parametrize("name", ["combined_surface", "combined_rigid", "combined_robust"])
+@pytest.mark.parametrize(
+    "name", ["combined_surface", "combined_rigid", "combined_robust", "combined_solid"]
+)
 def test_the_l1_of_two_vectors_is_the_weighted_sum_of_their_parts_l1(name: str) -> None:
     rng = np.random.default_rng(1)
     recipe = get_recipe(name)
@@ -56,18 +58,30 @@ def test_the_l1_of_two_vectors_is_the_weighted_sum_of_their_parts_l1(name: str) 
         + recipe.d1 * l1(np.sqrt(pa["d1"]), np.sqrt(pb["d1"]))
         + recipe.surface_bag * l1(np.sqrt(pa["surface_bag"]), np.sqrt(pb["surface_bag"]))
         + recipe.harmonics * l1(np.sqrt(pa["harmonics"]), np.sqrt(pb["harmonics"]))
+        + recipe.thickness * l1(np.sqrt(pa["thickness"]), np.sqrt(pb["thickness"]))
+        + recipe.d2_inout * l1(np.sqrt(pa["d2_inout"]), np.sqrt(pb["d2_inout"]))
     )
     assert l1(a, b) == pytest.approx(expected, rel=1e-5)
 
 
-def test_the_default_recipe_is_the_volume_bag_shapedna_surface_bag_and_harmonics() -> None:
+def test_the_default_recipe_is_both_bags_and_the_parts_that_need_the_solid() -> None:
     default = get_recipe(DEFAULT_RECIPE)
-    assert not default.needs_boundary
-    assert default.global_parts == ("shapedna", "surface_bag", "harmonics")
-    assert DEFAULT_DIM == default.dim(64) == 64 + 40 + 64 + 64
-    volume, _, parts = _shape(np.random.default_rng(5))
-    vector = default.vector(volume, None, parts)  # no boundary sample needed
+    assert default.needs_boundary
+    assert default.global_parts == ("surface_bag", "harmonics", "thickness", "d2_inout")
+    assert DEFAULT_DIM == default.dim(64) == 2 * 64 + 64 + 64 + 32 + 48
+    volume, boundary, parts = _shape(np.random.default_rng(5))
+    vector = default.vector(volume, boundary, parts)
     np.testing.assert_allclose(vector[:64], np.sqrt(volume), rtol=1e-6)
+    expected = default.d2_inout * np.sqrt(parts["d2_inout"])
+    np.testing.assert_allclose(vector[-48:], expected, rtol=1e-6)
+
+
+def test_the_robust_recipe_needs_no_boundary_sample() -> None:
+    robust = get_recipe("combined_robust")
+    assert not robust.needs_boundary
+    assert robust.global_parts == ("shapedna", "surface_bag", "harmonics")
+    volume, _, parts = _shape(np.random.default_rng(5))
+    assert len(robust.vector(volume, None, parts)) == robust.dim(64) == 64 + 40 + 64 + 64
 
 
 def test_a_recipe_refuses_missing_parts_and_bad_weights() -> None:

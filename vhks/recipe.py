@@ -185,12 +185,24 @@ _COMBINED_ROBUST = Recipe(
     power=0.5,
 )
 
+_COMBINED_SOLID = Recipe(
+    "combined_solid",
+    volume_bag=1.0,
+    boundary_bag=0.23483,
+    surface_bag=1.81487,
+    harmonics=1.81633,
+    thickness=0.77116,
+    d2_inout=0.25363,
+    power=0.5,
+)
+
 RECIPES: dict[str, Recipe] = {
     "bag": Recipe("bag"),
     "combined": _COMBINED,
     "combined_surface": _COMBINED_SURFACE,
     "combined_rigid": replace(_COMBINED_SURFACE, name="combined_rigid", harmonics=RIGID_HARMONICS),
     "combined_robust": _COMBINED_ROBUST,
+    "combined_solid": _COMBINED_SOLID,
 }
 """The recipes a collection can name. ``bag`` is the paper's volume bag alone (the
 vectors of collections made before recipes); ``combined`` adds the boundary bag,
@@ -198,11 +210,13 @@ ShapeDNA, D2 and D1 (the default of collections made before the surface bag);
 ``combined_surface`` adds the surface bag to it (the default of collections made
 before ``combined_robust``); ``combined_rigid`` adds the shell harmonics to that, for
 collections of rigid objects (parts, products, assets), where a bent shape is another
-shape. ``combined_robust`` is the default: the volume bag, ShapeDNA, the surface bag
-and the shell harmonics, the two last weighted most; of the weights that meet every
+shape. ``combined_robust`` holds the volume bag, ShapeDNA, the surface bag and the shell
+harmonics (the default of collections made before ``combined_solid``).
+``combined_solid`` is the default: the volume and boundary bags, the surface bag, the
+shell harmonics, the thickness and the inside/outside D2; of the weights that meet every
 target of the robust suite and score level with the best of them, the shortest vector."""
 
-DEFAULT_RECIPE = "combined_robust"
+DEFAULT_RECIPE = "combined_solid"
 """The recipe of new collections and of the library's default vectors."""
 
 

@@ -54,7 +54,14 @@ from vhks.evaluation.benchmark import (
 from vhks.evaluation.metrics import average_precision, average_precisions
 from vhks.evaluation.report import Report, add_report_option, default_report_path, script_argv
 from vhks.evaluation.transformations import STRENGTHS
-from vhks.recipe import DEFAULT_RECIPE, DEFAULT_WORDS, Recipe, get_recipe, log_shapedna
+from vhks.recipe import (
+    DEFAULT_RECIPE,
+    DEFAULT_WORDS,
+    GLOBAL_PARTS,
+    Recipe,
+    get_recipe,
+    log_shapedna,
+)
 from vhks.threads import limit_threads
 
 GRID = {
@@ -507,6 +514,7 @@ def variants(
         "+ ShapeDNA + D2 + D1 (combined)": get_recipe("combined"),
         "+ surface bag (combined_surface)": surface,
         "+ shell harmonics (combined_rigid)": get_recipe("combined_rigid"),
+        "combined_robust (the default before)": get_recipe("combined_robust"),
         f"default ({DEFAULT_RECIPE})": get_recipe(DEFAULT_RECIPE),
         "grid's best score (this run)": chosen,
     }
@@ -517,8 +525,11 @@ def variants(
     return steps
 
 
-COSTED = ("combined", "combined_surface", "combined_robust", "combined_rigid")
-"""Recipes the cost table times; the last holds every part, as every ingest computes."""
+COSTED = ("combined", "combined_surface", "combined_rigid", "combined_robust", "combined_solid")
+"""Recipes the cost table times, besides every part (what every ingest computes)."""
+
+EVERY_PART = "every part"
+"""The cost table's step that computes every part, as an ingest does whatever the recipe."""
 
 
 def recipe_cost(paths: list[Path]) -> str:
@@ -526,10 +537,10 @@ def recipe_cost(paths: list[Path]) -> str:
 
     ``bag``: the volume bag and sample. ``combined``: both bags from one soft
     assignment, both samples, D2, D1 and ShapeDNA's logs. ``combined_surface``: and
-    the surface bag. ``combined_robust``: its parts (ShapeDNA, the surface bag, the
-    shell harmonics), both bags and samples as every ingest keeps them.
-    ``combined_rigid``, as an ingest computes it for any recipe: all that and the shell
-    harmonics. One process, in turn.
+    the surface bag. ``combined_rigid``: and the shell harmonics. ``combined_robust`` and
+    ``combined_solid``: their parts, with both bags and samples as every ingest keeps
+    them. ``every part``, as an ingest computes it for any recipe: both bags and samples
+    and every word-free part. One process, in turn.
     """
     from vhks.bof import sample_descriptors
     from vhks.describe import describe
@@ -542,7 +553,7 @@ def recipe_cost(paths: list[Path]) -> str:
         "describe": [],
         "describe, ARPACK (`solver='cholmod'`)": [],
         "bag: after it": [],
-        **{f"{recipe}: after it": [] for recipe in COSTED},
+        **{f"{recipe}: after it": [] for recipe in (*COSTED, EVERY_PART)},
     }
     for path in paths:
         mesh = load_mesh(path)
@@ -557,27 +568,29 @@ def recipe_cost(paths: list[Path]) -> str:
         words.encode(descriptors, volume)
         sample_descriptors(descriptors, volume, 2048)
         seconds["bag: after it"].append(time.perf_counter() - clock)
-        for recipe in COSTED:
+        for recipe in (*COSTED, EVERY_PART):
+            names = GLOBAL_PARTS if recipe == EVERY_PART else get_recipe(recipe).global_parts
             clock = time.perf_counter()
             boundary = bag_weights(volume, "boundary")
             words.encode_weighted(descriptors, [volume, boundary])
             sample_descriptors(descriptors, volume, 2048)
             sample_descriptors(descriptors, boundary, 2048)
-            global_parts(mesh, description, get_recipe(recipe).global_parts)
+            global_parts(mesh, description, tuple(names))
             seconds[f"{recipe}: after it"].append(time.perf_counter() - clock)
     lines = ["| step | median s | max s |", "|---|---:|---:|"]
     for step, values in seconds.items():
         lines.append(f"| {step} | {np.median(values):.3f} | {np.max(values):.3f} |")
     median = {step: float(np.median(values)) for step, values in seconds.items()}
     bag_path = median["describe"] + median["bag: after it"]
-    for recipe in COSTED:
+    for recipe in (*COSTED, EVERY_PART):
         extra = median[f"{recipe}: after it"] - median["bag: after it"]
+        name = recipe.capitalize() if recipe == EVERY_PART else f"`{recipe}`"
         lines.append(
-            f"\n`{recipe}` adds {extra:.3f} s per shape: {100 * extra / bag_path:.1f} % of the "
+            f"\n{name} adds {extra:.3f} s per shape: {100 * extra / bag_path:.1f} % of the "
             "`bag` path."
         )
     before = median["describe, ARPACK (`solver='cholmod'`)"] + median["bag: after it"]
-    now = median["describe"] + median[f"{COSTED[-1]}: after it"]
+    now = median["describe"] + median[f"{EVERY_PART}: after it"]
     lines.append(
         f"An ingest's description then costs {now:.3f} s (describe, every part) against "
         f"{before:.3f} s for ARPACK's describe and `bag`, the path before the Lanczos solver "
@@ -744,7 +757,7 @@ def main(argv: list[str] | None = None) -> int:
         "## Robust queries at strength ≤ 5 that rank another shape first\n\n"
         + "\n".join(
             misses_line(name, top_misses(*robust, get_recipe(name)))
-            for name in ("combined_surface", DEFAULT_RECIPE)
+            for name in ("combined_surface", "combined_robust", DEFAULT_RECIPE)
         )
     )
     timed = _timed_shapes(data, args.cost_shapes)

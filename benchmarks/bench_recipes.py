@@ -9,7 +9,9 @@ features (bags, ShapeDNA) and D2/D1 of every shape of
 - the *selection* data: TOSCA-5k + Sumner as classes (leave-one-out), their
   robust-suite queries, and one half of SHREC'07 watertight (the shapes of even
   rank within their class);
-- the *held-out* data: the other half of SHREC'07 and all of ``psb_soups``.
+- the *held-out* data: the other half of SHREC'07, all of ``psb_soups``, and a second
+  draw of the robust suite's transformations (seed
+  [`FRESH_SEED`][bench_recipes.FRESH_SEED]).
 
 The weights are chosen on the selection data only, by a grid over each part's
 weight in units of that part's median L1 on the TOSCA + Sumner classes: the
@@ -88,6 +90,9 @@ ROBUST_TARGETS = {"isometry": 99.0, "local scale": 95.0}
 OTHER_ROW_TARGET = 98.0
 """The target of every robust row not in [`ROBUST_TARGETS`][bench_recipes.ROBUST_TARGETS]."""
 
+FRESH_SEED = 1
+"""Seed of the second draw of the robust suite's transformations, held out of the choice."""
+
 BOOTSTRAP_ROUNDS = 1000
 """Resamplings of the selection data behind a score gap's standard error."""
 
@@ -127,8 +132,8 @@ class Parts:
         return Parts(*(getattr(self, f)[rows] for f in self.__dataclass_fields__))
 
 
-def _parts(queries: list[Query], cache: Path, workers: int) -> Parts:
-    features = method_features("combined", queries, cache, workers=workers)
+def _parts(queries: list[Query], cache: Path, workers: int, seed: int = 0) -> Parts:
+    features = method_features("combined", queries, cache, seed, workers=workers)
     words = Vocabulary.default()
     bags = np.array([volume_and_boundary_bags(words, f) for f in features])
     return Parts(
@@ -727,7 +732,8 @@ def main(argv: list[str] | None = None) -> int:
         "| recipe | dim | " + " | ".join(f"{s} mAP / NN" for s in sets) + " |",
         "|---|---:|" + "---:|" * len(sets),
     ]
-    robust_lines = []
+    robust_lines, fresh_lines = [], []
+    fresh = (_parts(robust_queries, cache, args.workers, FRESH_SEED), robust_queries)
     for name, recipe in variants(chosen, targeted, rigid).items():
         cells = " | ".join(
             "{:.1f} / {:.1f}".format(*class_map(parts, recipe)) for parts in sets.values()
@@ -737,6 +743,8 @@ def main(argv: list[str] | None = None) -> int:
         if not robust_lines:
             robust_lines = ["| recipe | " + " | ".join(row) + " |", "|---|" + "---:|" * len(row)]
         robust_lines.append(f"| {name} | " + " | ".join(f"{v:.2f}" for v in row.values()) + " |")
+        row = robust_rows(*fresh, recipe)
+        fresh_lines.append(f"| {name} | " + " | ".join(f"{v:.2f}" for v in row.values()) + " |")
     baselines = {
         "D2 (Osada et al.)": "d2",
         "log ShapeDNA": "shapedna",
@@ -753,6 +761,13 @@ def main(argv: list[str] | None = None) -> int:
         lines.append(f"| {name}, alone | {getattr(classes, field).shape[1]} | {cells} |")
     report.add("## Class retrieval, leave-one-out\n\n" + "\n".join(lines))
     report.add("## Robust suite, mAP % at strength ≤ 5\n\n" + "\n".join(robust_lines))
+    report.add(
+        f"## Robust suite on a fresh draw of the transformations (seed {FRESH_SEED}), "
+        "mAP % at strength ≤ 5\n\n"
+        "The same shapes and strengths, each transformation drawn again: no weight was "
+        "chosen on these queries (the isometry row, real poses, is the same).\n\n"
+        + "\n".join([*robust_lines[:2], *fresh_lines])
+    )
     report.add(
         "## Robust queries at strength ≤ 5 that rank another shape first\n\n"
         + "\n".join(

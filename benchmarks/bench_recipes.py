@@ -18,10 +18,13 @@ weight in units of that part's median L1 on the TOSCA + Sumner classes: the
 score is the mean of three mAPs — TOSCA + Sumner classes, SHREC'07 selection
 half, and the robust suite (mean over its rows at strength ≤ 5). Among the grid
 points that meet every robust target (isometry ≥ 99, local scale ≥ 95, every
-other row ≥ 98), the default recipe is the shortest vector whose score is level
+other row ≥ 98), the grid's choice is the shortest vector whose score is level
 with the best of them: a gap no larger than its bootstrap standard error (classes
 and null shapes resampled), which the selection data cannot tell from chance. The best
-score without the targets is reported beside it. The weight of the shell harmonics
+score without the targets is reported beside it. The grid spans the candidate parts
+([`CANDIDATE_PARTS`][vhks.recipe.CANDIDATE_PARTS]); while the choice holds one, it is
+reported but not shipped, and the default stays the choice of the grid without them
+(``combined_robust``). The weight of the shell harmonics
 in ``combined_rigid`` is chosen on top of ``combined_surface``'s weights, by a
 score for rigid objects: the mean of the SHREC'07 selection half's mAP and of
 the robust rows other than isometry (a bent shape is another rigid object).
@@ -519,7 +522,6 @@ def variants(
         "+ ShapeDNA + D2 + D1 (combined)": get_recipe("combined"),
         "+ surface bag (combined_surface)": surface,
         "+ shell harmonics (combined_rigid)": get_recipe("combined_rigid"),
-        "combined_robust (the default before)": get_recipe("combined_robust"),
         f"default ({DEFAULT_RECIPE})": get_recipe(DEFAULT_RECIPE),
         "grid's best score (this run)": chosen,
     }
@@ -530,7 +532,7 @@ def variants(
     return steps
 
 
-COSTED = ("combined", "combined_surface", "combined_rigid", "combined_robust", "combined_solid")
+COSTED = ("combined", "combined_surface", "combined_rigid", "combined_robust")
 """Recipes the cost table times, besides every part (what every ingest computes)."""
 
 EVERY_PART = "every part"
@@ -542,10 +544,10 @@ def recipe_cost(paths: list[Path]) -> str:
 
     ``bag``: the volume bag and sample. ``combined``: both bags from one soft
     assignment, both samples, D2, D1 and ShapeDNA's logs. ``combined_surface``: and
-    the surface bag. ``combined_rigid``: and the shell harmonics. ``combined_robust`` and
-    ``combined_solid``: their parts, with both bags and samples as every ingest keeps
-    them. ``every part``, as an ingest computes it for any recipe: both bags and samples
-    and every word-free part. One process, in turn.
+    the surface bag. ``combined_rigid``: and the shell harmonics. ``combined_robust``: its
+    parts, with both bags and samples as every ingest keeps them. ``every part``, as an
+    ingest computes it for any recipe: both bags and samples and every stored word-free
+    part. One process, in turn.
     """
     from vhks.bof import sample_descriptors
     from vhks.describe import describe
@@ -772,7 +774,7 @@ def main(argv: list[str] | None = None) -> int:
         "## Robust queries at strength ≤ 5 that rank another shape first\n\n"
         + "\n".join(
             misses_line(name, top_misses(*robust, get_recipe(name)))
-            for name in ("combined_surface", "combined_robust", DEFAULT_RECIPE)
+            for name in ("combined_surface", DEFAULT_RECIPE)
         )
     )
     timed = _timed_shapes(data, args.cost_shapes)

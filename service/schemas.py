@@ -188,7 +188,7 @@ class FeaturesOut(BaseModel):
     bag: list[float] = Field(
         description="the vector under the collection's recipe (for 'bag': the bag of "
         "features, summing to 1; for the 'combined' recipes: weighted square roots of the "
-        "bags and the other histogram parts, and log ShapeDNA)"
+        "bags, shape distributions and (combined_rigid) shell harmonics, and log ShapeDNA)"
     )
     sample_size: int
     descriptor_dim: int

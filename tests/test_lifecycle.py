@@ -516,8 +516,6 @@ def test_an_ingest_after_another_replica_switched_the_recipe_reloads_this_index(
         ("surface_bag", "combined_surface"),
         ("harmonics", "combined_rigid"),
         ("harmonics", "combined_robust"),
-        ("thickness", "combined_solid"),
-        ("d2_inout", "combined_solid"),
     ],
 )
 def test_shapes_described_before_a_part_existed_are_described_again_for_a_recipe_using_it(

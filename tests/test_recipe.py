@@ -2,15 +2,19 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 import trimesh
 
 from vhks.errors import ConfigError
 from vhks.recipe import (
+    CANDIDATE_PARTS,
     DEFAULT_DIM,
     DEFAULT_RECIPE,
     GLOBAL_PARTS,
+    PARTS,
     RECIPES,
     Recipe,
     get_recipe,
@@ -25,7 +29,7 @@ def _histogram(rng: np.random.Generator, n: int) -> np.ndarray:
 
 
 def _shape(rng: np.random.Generator) -> tuple[np.ndarray, np.ndarray, dict]:
-    parts = {name: _histogram(rng, size) for name, size in GLOBAL_PARTS.items()}
+    parts = {name: _histogram(rng, size) for name, size in PARTS.items()}
     parts["shapedna"] = np.log(np.sort(rng.random(GLOBAL_PARTS["shapedna"]) * 100 + 1))
     return _histogram(rng, 64), _histogram(rng, 64), parts
 
@@ -36,15 +40,23 @@ def test_the_bag_recipe_is_the_volume_bag_itself() -> None:
     assert RECIPES["bag"].dim(64) == 64 and RECIPES["bag"].global_parts == ()
 
 
-@pytest.mark.parametrize(
-    "name", ["combined_surface", "combined_rigid", "combined_robust", "combined_solid"]
+CANDIDATE = Recipe(
+    "candidate", boundary_bag=0.2, surface_bag=1.8, harmonics=1.8, thickness=0.8, d2_inout=0.25
 )
-def test_the_l1_of_two_vectors_is_the_weighted_sum_of_their_parts_l1(name: str) -> None:
+"""A recipe with the candidate parts, as the benchmarks weigh them."""
+
+
+@pytest.mark.parametrize(
+    "recipe",
+    [get_recipe(n) for n in ("combined_surface", "combined_rigid", "combined_robust")]
+    + [replace(CANDIDATE, power=0.5)],
+    ids=lambda recipe: recipe.name,
+)
+def test_the_l1_of_two_vectors_is_the_weighted_sum_of_their_parts_l1(recipe: Recipe) -> None:
     rng = np.random.default_rng(1)
-    recipe = get_recipe(name)
     (va, ba, pa), (vb, bb, pb) = _shape(rng), _shape(rng)
     a, b = recipe.vector(va, ba, pa), recipe.vector(vb, bb, pb)
-    lengths = {"volume_bag": 64, "boundary_bag": 64, **GLOBAL_PARTS}
+    lengths = {"volume_bag": 64, "boundary_bag": 64, **PARTS}
     assert len(a) == recipe.dim(64) == sum(lengths[n] for n in lengths if getattr(recipe, n) > 0)
 
     def l1(x, y) -> float:
@@ -64,24 +76,24 @@ def test_the_l1_of_two_vectors_is_the_weighted_sum_of_their_parts_l1(name: str) 
     assert l1(a, b) == pytest.approx(expected, rel=1e-5)
 
 
-def test_the_default_recipe_is_both_bags_and_the_parts_that_need_the_solid() -> None:
+def test_the_default_recipe_is_the_volume_bag_shapedna_surface_bag_and_harmonics() -> None:
     default = get_recipe(DEFAULT_RECIPE)
-    assert default.needs_boundary
-    assert default.global_parts == ("surface_bag", "harmonics", "thickness", "d2_inout")
-    assert DEFAULT_DIM == default.dim(64) == 2 * 64 + 64 + 64 + 32 + 48
-    volume, boundary, parts = _shape(np.random.default_rng(5))
-    vector = default.vector(volume, boundary, parts)
-    np.testing.assert_allclose(vector[:64], np.sqrt(volume), rtol=1e-6)
-    expected = default.d2_inout * np.sqrt(parts["d2_inout"])
-    np.testing.assert_allclose(vector[-48:], expected, rtol=1e-6)
-
-
-def test_the_robust_recipe_needs_no_boundary_sample() -> None:
-    robust = get_recipe("combined_robust")
-    assert not robust.needs_boundary
-    assert robust.global_parts == ("shapedna", "surface_bag", "harmonics")
+    assert not default.needs_boundary
+    assert default.global_parts == ("shapedna", "surface_bag", "harmonics")
+    assert DEFAULT_DIM == default.dim(64) == 64 + 40 + 64 + 64
     volume, _, parts = _shape(np.random.default_rng(5))
-    assert len(robust.vector(volume, None, parts)) == robust.dim(64) == 64 + 40 + 64 + 64
+    vector = default.vector(volume, None, parts)  # no boundary sample needed
+    np.testing.assert_allclose(vector[:64], np.sqrt(volume), rtol=1e-6)
+
+
+def test_candidate_parts_are_weighed_after_the_stored_ones_and_used_by_no_named_recipe() -> None:
+    assert not set(CANDIDATE_PARTS) & set(GLOBAL_PARTS)
+    assert all(not set(r.global_parts) & set(CANDIDATE_PARTS) for r in RECIPES.values())
+    assert CANDIDATE.global_parts == ("surface_bag", "harmonics", "thickness", "d2_inout")
+    assert CANDIDATE.dim(64) == 2 * 64 + 64 + 64 + 32 + 48
+    volume, boundary, parts = _shape(np.random.default_rng(5))
+    vector = CANDIDATE.vector(volume, boundary, parts)
+    np.testing.assert_allclose(vector[-48:], CANDIDATE.d2_inout * parts["d2_inout"], rtol=1e-6)
 
 
 def test_a_recipe_refuses_missing_parts_and_bad_weights() -> None:
@@ -152,11 +164,13 @@ def test_the_solid_parts_of_a_box_see_its_inside_and_its_depths() -> None:
     probes = np.array([[0.0, 0.0, 0.0], [0.9, 0.4, -0.4], [1.3, 0.0, 0.0], [0.0, 0.0, 0.7]])
     np.testing.assert_array_equal(description.contains(probes), [True, True, False, False])
     parts = global_parts(box, description, ("thickness", "d2_inout"))
-    assert parts["thickness"].shape == (GLOBAL_PARTS["thickness"],)
+    assert parts["thickness"].shape == (CANDIDATE_PARTS["thickness"],)
     assert parts["thickness"].sum() == pytest.approx(1.0)
     inside, outside, mixed = parts["d2_inout"].reshape(3, -1).sum(axis=1)
     # a box is convex: only pairs on one face, whose segments run along the boundary
-    # cells, can read as other than inside
+    # cells, can read as other than inside (axis-aligned, its faces lie between cell
+    # layers; turned, they cut cells on either side of half full, which is why the
+    # part is a candidate only)
     assert inside > 0.9 and inside + outside + mixed == pytest.approx(1.0)
 
 

@@ -17,10 +17,10 @@ a flat L1 index. Parts:
 - ``harmonics``: the spherical-harmonic amplitudes of the solid's mass in radial
   shells ([`vhks.harmonics`][vhks.harmonics]): its extrinsic form, which changes
   when a shape bends;
-- ``thickness``: how deep inside the solid its volume lies
-  ([`vhks.thickness`][vhks.thickness]);
-- ``d2_inout``: D2 split by whether each pair's segment runs inside the solid,
-  outside it or both
+- candidate parts ([`CANDIDATE_PARTS`][vhks.recipe.CANDIDATE_PARTS]), which the
+  benchmarks measure but no collection stores: ``thickness``, how deep inside the
+  solid its volume lies ([`vhks.thickness`][vhks.thickness]), and ``d2_inout``, D2
+  split by whether each pair's segment runs inside the solid, outside it or both
   ([`d2_inside_outside`][vhks.shape_distribution.d2_inside_outside]).
 
 Histogram parts (every part but ShapeDNA) enter as
@@ -69,10 +69,17 @@ GLOBAL_PARTS: dict[str, int] = {
     "d1": D1_BINS,
     "surface_bag": SURFACE_WORDS,
     "harmonics": HARMONICS_LENGTH,
-    "thickness": THICKNESS_BINS,
-    "d2_inout": 3 * INOUT_BINS,
 }
 """Parts that need no words, with their lengths: computed once per shape and stored."""
+
+CANDIDATE_PARTS: dict[str, int] = {"thickness": THICKNESS_BINS, "d2_inout": 3 * INOUT_BINS}
+"""Word-free parts the benchmarks measure, with their lengths. An ingest does not compute
+them and no recipe a collection can name uses them: both change when a solid with flat
+faces is turned (the cells' depths come in steps of one cell, and a chord along a face
+runs through cells on either side of half full), which the robust suite does not test."""
+
+PARTS: dict[str, int] = GLOBAL_PARTS | CANDIDATE_PARTS
+"""Every word-free part a recipe can weigh, in vector order."""
 
 
 @dataclass(frozen=True)
@@ -119,12 +126,12 @@ class Recipe:
     @property
     def global_parts(self) -> tuple[str, ...]:
         """The word-free parts the vector holds, in vector order."""
-        return tuple(name for name in GLOBAL_PARTS if getattr(self, name) > 0)
+        return tuple(name for name in PARTS if getattr(self, name) > 0)
 
     def dim(self, n_words: int) -> int:
         """Length of the vector for a vocabulary of ``n_words`` words."""
         bags = n_words * (1 + self.needs_boundary)
-        return bags + sum(GLOBAL_PARTS[name] for name in self.global_parts)
+        return bags + sum(PARTS[name] for name in self.global_parts)
 
     def vector(
         self,
@@ -185,24 +192,12 @@ _COMBINED_ROBUST = Recipe(
     power=0.5,
 )
 
-_COMBINED_SOLID = Recipe(
-    "combined_solid",
-    volume_bag=1.0,
-    boundary_bag=0.23483,
-    surface_bag=1.81487,
-    harmonics=1.81633,
-    thickness=0.77116,
-    d2_inout=0.25363,
-    power=0.5,
-)
-
 RECIPES: dict[str, Recipe] = {
     "bag": Recipe("bag"),
     "combined": _COMBINED,
     "combined_surface": _COMBINED_SURFACE,
     "combined_rigid": replace(_COMBINED_SURFACE, name="combined_rigid", harmonics=RIGID_HARMONICS),
     "combined_robust": _COMBINED_ROBUST,
-    "combined_solid": _COMBINED_SOLID,
 }
 """The recipes a collection can name. ``bag`` is the paper's volume bag alone (the
 vectors of collections made before recipes); ``combined`` adds the boundary bag,
@@ -210,13 +205,11 @@ ShapeDNA, D2 and D1 (the default of collections made before the surface bag);
 ``combined_surface`` adds the surface bag to it (the default of collections made
 before ``combined_robust``); ``combined_rigid`` adds the shell harmonics to that, for
 collections of rigid objects (parts, products, assets), where a bent shape is another
-shape. ``combined_robust`` holds the volume bag, ShapeDNA, the surface bag and the shell
-harmonics (the default of collections made before ``combined_solid``).
-``combined_solid`` is the default: the volume and boundary bags, the surface bag, the
-shell harmonics, the thickness and the inside/outside D2; of the weights that meet every
+shape. ``combined_robust`` is the default: the volume bag, ShapeDNA, the surface bag
+and the shell harmonics, the two last weighted most; of the weights that meet every
 target of the robust suite and score level with the best of them, the shortest vector."""
 
-DEFAULT_RECIPE = "combined_solid"
+DEFAULT_RECIPE = "combined_robust"
 """The recipe of new collections and of the library's default vectors."""
 
 
@@ -246,7 +239,8 @@ def global_parts(
     description : Description
         Its description (ShapeDNA comes from its spectrum).
     names : tuple of str
-        Parts to compute, of [`GLOBAL_PARTS`][vhks.recipe.GLOBAL_PARTS].
+        Parts to compute, of [`PARTS`][vhks.recipe.PARTS]; an ingest computes those of
+        [`GLOBAL_PARTS`][vhks.recipe.GLOBAL_PARTS].
 
     Returns
     -------

@@ -77,6 +77,15 @@ def test_find_cells_gives_the_row_of_each_cell_and_minus_one_elsewhere() -> None
     cells = np.array([[0, 0, 0], [2, 1, 0], [5, 5, 5]])
     found = find_cells(cells, np.array([[5, 5, 5], [0, 0, 0], [1, 1, 1], [2, 1, 0], [-3, 9, 0]]))
     np.testing.assert_array_equal(found, [2, 0, -1, 1, -1])
+    # points far outside the cells' box are none of them (no wrapped keys)
+    far = np.array([[0, 2**32 - 1, 2**32 - 1], [7, 0, 0], [-(2**40), 0, 0]])
+    np.testing.assert_array_equal(find_cells(cells, far), [-1, -1, -1])
+    assert find_cells(cells, np.empty((0, 3), dtype=int)).shape == (0,)
+
+
+def test_a_histogram_without_weight_is_refused() -> None:
+    with pytest.raises(MeshError, match="positive sum"):
+        soft_histogram(np.array([0.1, 0.2]), np.zeros(2), bins=4, reach=1.0)
 
 
 def _in_boxes(centres: list[np.ndarray]):

@@ -276,7 +276,9 @@ class Description:
         np.ndarray of bool, shape (M,)
         """
         cells = np.rint((np.asarray(points, dtype=np.float64) - self.origin) / self.pitch)
-        rows = find_cells(self.voxels, cells.astype(np.int64))
+        finite = np.all(np.isfinite(cells), axis=1)  # a non-finite point lies in no cell
+        rows = np.full(len(cells), -1, dtype=np.int64)
+        rows[finite] = find_cells(self.voxels, cells[finite].astype(np.int64))
         fill = self.weights[rows.clip(min=0)] / self.pitch**3
         return (rows >= 0) & (fill >= 0.5)
 

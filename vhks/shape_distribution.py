@@ -10,7 +10,10 @@ Distances are divided by their mean (scale invariance) and compared by L1.
 
 The inside/outside D2 (Ip, Lapadat, Sieger and Regli 2002) splits D2's pairs by
 whether the segment between them runs inside the solid, outside it or both; it
-needs the solid, and so is a part of the descriptor rather than a baseline.
+needs the solid, and so is a part of the descriptor rather than a baseline. A chord
+between two points of one flat face runs through boundary cells, inside or not as
+they are above or below half full, so it depends on how the solid lies on the grid:
+it is a candidate part ([`CANDIDATE_PARTS`][vhks.recipe.CANDIDATE_PARTS]).
 """
 
 from __future__ import annotations
@@ -20,7 +23,7 @@ from collections.abc import Callable
 import numpy as np
 import trimesh
 
-from vhks.errors import MeshError
+from vhks.errors import ConfigError, MeshError
 
 D2_BINS = 64
 """Histogram bins over [0, D2_RANGE) mean distances."""
@@ -148,6 +151,8 @@ def d2_inside_outside(
     MeshError
         If the surface has no area or no extent.
     """
+    if n_pairs < 1 or bins < 1:
+        raise ConfigError(f"the inside/outside D2 needs pairs and bins, got {n_pairs}, {bins}")
     points = _random_points(mesh, 2 * n_pairs, seed)
     start, end = points[:n_pairs], points[n_pairs:]
     along = 0.05 + 0.9 * (np.arange(INOUT_SAMPLES) + 0.5) / INOUT_SAMPLES

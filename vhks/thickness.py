@@ -12,6 +12,11 @@ Depths are measured between cell centres: a cell at least half full lies
 inside, and its depth is the distance to the nearest centre of a cell that is
 not (a cut cell below half full or an empty neighbour), less half a cell; a
 cell below half full has a depth of half its fill, in cells.
+
+Depths come in steps of one cell, several bins wide at the default resolution,
+so the histogram of a solid with flat faces is a comb whose teeth move when the
+solid is turned: it is a candidate part ([`CANDIDATE_PARTS`][vhks.recipe.CANDIDATE_PARTS])
+until it is smoothed over a cell.
 """
 
 from __future__ import annotations
@@ -92,7 +97,7 @@ def thickness_histogram(
     """
     weights = np.asarray(weights, dtype=np.float64)
     volume = float(weights.sum())
-    if not np.isfinite(volume) or volume <= 0 or pitch <= 0:
+    if not (np.isfinite(volume) and volume > 0 and np.isfinite(pitch) and pitch > 0):
         raise MeshError("the solid has no volume: a thickness distribution needs one")
     depths = cell_depths(voxels, weights / pitch**3) * pitch / volume ** (1 / 3)
     return soft_histogram(depths, weights, bins, THICKNESS_REACH)
@@ -116,7 +121,15 @@ def soft_histogram(values: np.ndarray, weights: np.ndarray, bins: int, reach: fl
     -------
     np.ndarray of float64, shape (bins,)
         Fractions of the weight, summing to 1.
+
+    Raises
+    ------
+    MeshError
+        If the weights do not have a positive sum.
     """
+    total = float(np.sum(weights))
+    if not (np.isfinite(total) and total > 0):
+        raise MeshError("a histogram needs weights with a positive sum")
     position = np.clip(np.asarray(values, dtype=np.float64) / reach * bins - 0.5, 0, bins - 1)
     low = np.floor(position).astype(np.int64)
     high = np.minimum(low + 1, bins - 1)

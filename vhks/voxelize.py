@@ -670,18 +670,17 @@ def find_cells(voxels: np.ndarray, points: np.ndarray) -> np.ndarray:
     """
     voxels = np.asarray(voxels, dtype=np.int64)
     points = np.asarray(points, dtype=np.int64)
+    rows = np.full(len(points), -1, dtype=np.int64)
     if len(voxels) == 0 or len(points) == 0:
-        return np.full(len(points), -1, dtype=np.int64)
-    low = np.minimum(points.min(axis=0), voxels.min(axis=0))
-    span = np.maximum(points.max(axis=0), voxels.max(axis=0)) - low + 1
-
-    def keys(indices: np.ndarray) -> np.ndarray:
-        shifted = indices - low
-        return (shifted[:, 0] * span[1] + shifted[:, 1]) * span[2] + shifted[:, 2]
-
-    cell_keys = keys(voxels)
+        return rows
+    # keys over the cells' own box: a point outside it is no cell, and the keys stay
+    # below the box's cell count, which a grid of cells cannot push past int64
+    low, high = voxels.min(axis=0), voxels.max(axis=0)
+    within = np.all((points >= low) & (points <= high), axis=1)
+    shape = tuple(int(n) for n in high - low + 1)
+    cell_keys = np.ravel_multi_index(tuple((voxels - low).T), shape)
+    wanted = np.ravel_multi_index(tuple((points[within] - low).T), shape)
     order = np.argsort(cell_keys)
-    wanted = keys(points)
-    found = np.searchsorted(cell_keys, wanted, sorter=order).clip(max=len(order) - 1)
-    rows = order[found]
-    return np.where(cell_keys[rows] == wanted, rows, -1)
+    found = order[np.searchsorted(cell_keys, wanted, sorter=order).clip(max=len(order) - 1)]
+    rows[within] = np.where(cell_keys[found] == wanted, found, -1)
+    return rows

@@ -706,8 +706,8 @@ def main(argv: list[str] | None = None) -> int:
         report.add(
             "## Level with the best of them (score gap ≤ its bootstrap standard error)\n\n"
             + "\n".join(level_table(level))
-            + "\n\nThe default is the shortest vector of these (the highest score among "
-            "equal lengths)."
+            + "\n\nThe grid's choice is the shortest vector of these (the highest score "
+            "among equal lengths); the default is it unless it holds a candidate part."
         )
     picks = {
         "best score": chosen,

@@ -8,7 +8,13 @@ import trimesh
 
 from vhks.errors import MeshError
 from vhks.shape_distribution import INOUT_BINS, d2_inside_outside
-from vhks.thickness import THICKNESS_REACH, cell_depths, soft_histogram, thickness_histogram
+from vhks.thickness import (
+    DEPTH_SPREAD,
+    THICKNESS_REACH,
+    cell_depths,
+    spread_histogram,
+    thickness_histogram,
+)
 from vhks.voxelize import find_cells, voxelize
 
 
@@ -45,11 +51,14 @@ def test_a_ball_has_the_volume_fraction_of_its_depth_shells() -> None:
     radius = (4 * np.pi / 3) ** (-1 / 3)  # R in cube roots of the volume
     edges = np.linspace(0, THICKNESS_REACH, len(histogram) + 1)[1:-1]
     expected = 1 - (1 - edges / radius) ** 3
-    # depths are resolved to half a cell; the fraction grows at most 3/R per unit depth
-    half_cell = 0.5 * solid.pitch / float(weights.sum()) ** (1 / 3)
+    # depths are resolved to half a cell and spread by a Gaussian of DEPTH_SPREAD cells,
+    # which moves a depth by σ√(2/π) on average; the fraction grows at most 3/R per unit
+    cell = solid.pitch / float(weights.sum()) ** (1 / 3)
+    shift = (0.5 + DEPTH_SPREAD * np.sqrt(2 / np.pi)) * cell
     error = np.abs(np.cumsum(histogram)[:-1] - expected).max()
-    assert error <= 3 / radius * half_cell
-    assert histogram[-1] == pytest.approx((1 - THICKNESS_REACH / radius) ** 3, abs=0.02)
+    assert error <= 3 / radius * shift
+    deeper = (1 - THICKNESS_REACH / radius) ** 3  # the last bin holds the deeper volume
+    assert abs(histogram[-1] - deeper) <= 3 / radius * shift
 
 
 def test_the_thickness_distribution_ignores_the_scale_and_the_position() -> None:
@@ -67,10 +76,14 @@ def test_a_solid_without_volume_is_refused() -> None:
         thickness_histogram(_cube_cells(2), np.zeros(8), 1.0)
 
 
-def test_a_soft_histogram_shares_a_value_between_its_two_nearest_bins() -> None:
-    histogram = soft_histogram(np.array([0.25]), np.array([2.0]), bins=4, reach=1.0)
-    # bin centres 0.125, 0.375, …: 0.25 lies halfway between the first two
-    np.testing.assert_allclose(histogram, [0.5, 0.5, 0.0, 0.0])
+def test_a_spread_histogram_shares_a_value_as_its_gaussian_does() -> None:
+    # the tails beyond 0 and 1 fold into the end bins
+    histogram = spread_histogram(np.array([0.25]), np.array([2.0]), 4, 1.0, spread=0.1)
+    # below 0.25 (the tail below 0 included): half; from 0.25 to 0.5, 2.5 σ: erf(2.5/√2)/2
+    erf_25 = 0.9875806693484477
+    np.testing.assert_allclose(histogram[:2], [0.5, 0.5 * erf_25], rtol=1e-9)
+    np.testing.assert_allclose(histogram[2:].sum(), 0.5 * (1 - erf_25), rtol=1e-9)
+    assert histogram.sum() == pytest.approx(1.0)
 
 
 def test_find_cells_gives_the_row_of_each_cell_and_minus_one_elsewhere() -> None:
@@ -85,7 +98,7 @@ def test_find_cells_gives_the_row_of_each_cell_and_minus_one_elsewhere() -> None
 
 def test_a_histogram_without_weight_is_refused() -> None:
     with pytest.raises(MeshError, match="positive sum"):
-        soft_histogram(np.array([0.1, 0.2]), np.zeros(2), bins=4, reach=1.0)
+        spread_histogram(np.array([0.1, 0.2]), np.zeros(2), bins=4, reach=1.0, spread=0.1)
 
 
 def _in_boxes(centres: list[np.ndarray]):
@@ -115,3 +128,16 @@ def test_two_apart_cubes_draw_half_their_pairs_across_the_gap() -> None:
     assert inside.sum() == pytest.approx(1 - across.sum())
     # the pairs across are the long ones: beyond the mean distance, and no others are
     assert across[: INOUT_BINS // 3].sum() == 0 and inside[INOUT_BINS // 3 :].sum() == 0
+
+
+def test_a_turned_box_keeps_its_inside_outside_d2() -> None:
+    from vhks.describe import describe
+    from vhks.recipe import global_parts
+
+    box = trimesh.creation.box((2.0, 1.0, 1.0))
+    turned = box.copy().apply_transform(trimesh.transformations.rotation_matrix(0.3, [0.3, 0.2, 1]))
+    parts = [global_parts(m, describe(m), ("d2_inout",))["d2_inout"] for m in (box, turned)]
+    # a convex solid: every chord inside, wherever its faces lie on the grid
+    assert all(p[:INOUT_BINS].sum() > 0.99 for p in parts)
+    # the turn moves it far less than a box of other proportions differs (0.08 apart)
+    assert np.abs(np.sqrt(parts[0]) - np.sqrt(parts[1])).sum() < 0.05

@@ -40,6 +40,8 @@ from vhks.voxelize import MIN_COMPACTNESS, Solid, find_cells, voxelize
 
 logger = logging.getLogger(__name__)
 
+_CORNERS = np.array([[i, j, k] for i in (0, 1) for j in (0, 1) for k in (0, 1)], dtype=np.int64)
+
 SIGNATURES: tuple[str, ...] = ("vhks", "si-vhks")
 NORMALIZATIONS: tuple[str, ...] = ("none", "trace")
 
@@ -263,24 +265,32 @@ class Description:
         """Volumetric ShapeDNA λ V^(2/3) of the non-zero eigenvalues, shape (k − c,)."""
         return shapedna(self.eigenvalues, self.volume, self.n_components)
 
-    def contains(self, points: np.ndarray) -> np.ndarray:
+    def contains(self, points: np.ndarray, near: bool = False) -> np.ndarray:
         """Whether points lie inside the solid: in a cell at least half full.
 
         Parameters
         ----------
         points : np.ndarray, shape (M, 3)
             Positions, mesh units.
+        near : bool
+            Count a point when any of the 8 cells whose centres surround it is at least
+            half full (within half a cell of such a cell along each axis): a point on a
+            face then counts wherever the face lies on the grid.
 
         Returns
         -------
         np.ndarray of bool, shape (M,)
         """
-        cells = np.rint((np.asarray(points, dtype=np.float64) - self.origin) / self.pitch)
-        finite = np.all(np.isfinite(cells), axis=1)  # a non-finite point lies in no cell
-        rows = np.full(len(cells), -1, dtype=np.int64)
-        rows[finite] = find_cells(self.voxels, cells[finite].astype(np.int64))
-        fill = self.weights[rows.clip(min=0)] / self.pitch**3
-        return (rows >= 0) & (fill >= 0.5)
+        position = (np.asarray(points, dtype=np.float64) - self.origin) / self.pitch
+        finite = np.all(np.isfinite(position), axis=1)  # a non-finite point lies in no cell
+        steps = _CORNERS if near else np.zeros((1, 3), dtype=np.int64)
+        base = np.floor(position[finite]) if near else np.rint(position[finite])
+        inside = np.zeros(len(position), dtype=bool)
+        for step in steps:
+            rows = find_cells(self.voxels, base.astype(np.int64) + step)
+            fill = self.weights[rows.clip(min=0)] / self.pitch**3
+            inside[finite] |= (rows >= 0) & (fill >= 0.5)
+        return inside
 
     def summary(self) -> dict:
         """JSON-ready figures: sizes, pitch, eigenpairs, truncation and timings."""

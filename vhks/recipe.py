@@ -74,9 +74,9 @@ GLOBAL_PARTS: dict[str, int] = {
 
 CANDIDATE_PARTS: dict[str, int] = {"thickness": THICKNESS_BINS, "d2_inout": 3 * INOUT_BINS}
 """Word-free parts the benchmarks measure, with their lengths. An ingest does not compute
-them and no recipe a collection can name uses them: both change when a solid with flat
-faces is turned (the cells' depths come in steps of one cell, and a chord along a face
-runs through cells on either side of half full), which the robust suite does not test."""
+them and no recipe a collection can name uses them until the robust suite tests turned
+solids and a choice is made with them: the thickness still moves when a solid with flat
+faces is turned (see [`vhks.thickness`][vhks.thickness])."""
 
 PARTS: dict[str, int] = GLOBAL_PARTS | CANDIDATE_PARTS
 """Every word-free part a recipe can weigh, in vector order."""
@@ -266,7 +266,9 @@ def global_parts(
             description.voxels, description.weights, description.pitch
         )
     if "d2_inout" in names:
-        parts["d2_inout"] = d2_inside_outside(mesh, description.contains)
+        parts["d2_inout"] = d2_inside_outside(
+            mesh, functools.partial(description.contains, near=True)
+        )
     return parts
 
 

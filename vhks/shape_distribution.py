@@ -11,9 +11,11 @@ Distances are divided by their mean (scale invariance) and compared by L1.
 The inside/outside D2 (Ip, Lapadat, Sieger and Regli 2002) splits D2's pairs by
 whether the segment between them runs inside the solid, outside it or both; it
 needs the solid, and so is a part of the descriptor rather than a baseline. A chord
-between two points of one flat face runs through boundary cells, inside or not as
-they are above or below half full, so it depends on how the solid lies on the grid:
-it is a candidate part ([`CANDIDATE_PARTS`][vhks.recipe.CANDIDATE_PARTS]).
+between two points of one flat face runs along the boundary cells, so the recipes test
+its points against the cells within half a cell
+([`Description.contains`][vhks.describe.Description.contains] with ``near``): tested
+against the nearest cell alone, the chord was inside or not as the face happened to lie
+on the grid.
 """
 
 from __future__ import annotations

@@ -13,16 +13,18 @@ inside, and its depth is the distance to the nearest centre of a cell that is
 not (a cut cell below half full or an empty neighbour), less half a cell; a
 cell below half full has a depth of half its fill, in cells.
 
-Depths come in steps of one cell, several bins wide at the default resolution,
-so the histogram of a solid with flat faces is a comb whose teeth move when the
-solid is turned: it is a candidate part ([`CANDIDATE_PARTS`][vhks.recipe.CANDIDATE_PARTS])
-until it is smoothed over a cell.
+Depths come in steps of one cell, several bins wide at the default resolution, so
+each is spread over a cell. A turned box still moves the distribution by about as much
+as a box of other proportions does, since a cut cell's depth (half its fill) and a full
+cell's (from its centre) disagree at half full: it is a candidate part
+([`CANDIDATE_PARTS`][vhks.recipe.CANDIDATE_PARTS]).
 """
 
 from __future__ import annotations
 
 import numpy as np
 from scipy.spatial import cKDTree
+from scipy.special import erf
 
 from vhks.errors import MeshError
 from vhks.voxelize import find_cells
@@ -32,6 +34,11 @@ THICKNESS_BINS = 32
 
 THICKNESS_REACH = 0.4
 """Upper end of the histogram, in cube roots of the volume (deeper cells count in the last bin)."""
+
+DEPTH_SPREAD = 1.0
+"""Standard deviation of the Gaussian each cell's depth is spread by, in cells: depths come
+in steps of one cell, several bins wide, and unspread they make a comb whose teeth move
+when the solid is turned."""
 
 _STEPS = np.array(
     [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], dtype=np.int64
@@ -87,8 +94,8 @@ def thickness_histogram(
     Returns
     -------
     np.ndarray of float64, shape (bins,)
-        Fraction of the volume per depth bin, summing to 1; each cell is shared
-        linearly between its two nearest bin centres. Dimensionless.
+        Fraction of the volume per depth bin, summing to 1; each cell's depth is spread
+        as a Gaussian of [`DEPTH_SPREAD`][vhks.thickness.DEPTH_SPREAD] cells. Dimensionless.
 
     Raises
     ------
@@ -99,23 +106,29 @@ def thickness_histogram(
     volume = float(weights.sum())
     if not (np.isfinite(volume) and volume > 0 and np.isfinite(pitch) and pitch > 0):
         raise MeshError("the solid has no volume: a thickness distribution needs one")
-    depths = cell_depths(voxels, weights / pitch**3) * pitch / volume ** (1 / 3)
-    return soft_histogram(depths, weights, bins, THICKNESS_REACH)
+    cell = pitch / volume ** (1 / 3)
+    depths = cell_depths(voxels, weights / pitch**3) * cell
+    return spread_histogram(depths, weights, bins, THICKNESS_REACH, DEPTH_SPREAD * cell)
 
 
-def soft_histogram(values: np.ndarray, weights: np.ndarray, bins: int, reach: float) -> np.ndarray:
-    """Weighted histogram over [0, reach), each value shared between its two nearest bin centres.
+def spread_histogram(
+    values: np.ndarray, weights: np.ndarray, bins: int, reach: float, spread: float
+) -> np.ndarray:
+    """Weighted histogram over [0, reach), each value spread as a Gaussian over the bins.
 
     Parameters
     ----------
     values : np.ndarray, shape (n,)
-        Non-negative values; those beyond the last bin centre count in the last bin.
+        Values, in the unit of ``reach``.
     weights : np.ndarray, shape (n,)
         Non-negative weights with a positive sum.
     bins : int
         Number of bins.
     reach : float
-        Upper end of the last bin.
+        Upper end of the last bin: the mass beyond it counts in the last bin, the mass
+        below 0 in the first.
+    spread : float
+        Standard deviation of each value's Gaussian, in the unit of ``reach`` (> 0).
 
     Returns
     -------
@@ -127,13 +140,12 @@ def soft_histogram(values: np.ndarray, weights: np.ndarray, bins: int, reach: fl
     MeshError
         If the weights do not have a positive sum.
     """
+    weights = np.asarray(weights, dtype=np.float64)
     total = float(np.sum(weights))
     if not (np.isfinite(total) and total > 0):
         raise MeshError("a histogram needs weights with a positive sum")
-    position = np.clip(np.asarray(values, dtype=np.float64) / reach * bins - 0.5, 0, bins - 1)
-    low = np.floor(position).astype(np.int64)
-    high = np.minimum(low + 1, bins - 1)
-    share = position - low
-    histogram = np.bincount(low, weights * (1 - share), bins)
-    histogram += np.bincount(high, weights * share, bins)
+    edges = np.linspace(0.0, reach, bins + 1)
+    below = 0.5 * (1 + erf((edges[None, :] - np.asarray(values)[:, None]) / (spread * np.sqrt(2))))
+    below[:, 0], below[:, -1] = 0.0, 1.0
+    histogram = weights @ np.diff(below, axis=1)
     return histogram / histogram.sum()

@@ -176,6 +176,7 @@ def compute_features(method: str, query: Query, seed: int, config: DescribeConfi
             out["eigenpairs"] = len(description.eigenvalues)
             out["sheet_fraction"] = description.solid["sheet_fraction"]
             out |= global_parts(mesh, description, SOLID_PARTS)
+            out["version"] = FEATURE_VERSION
     out["seconds"] = time.perf_counter() - start
     return out
 
@@ -280,6 +281,10 @@ def method_features(
 REQUIRED_KEYS = {"vhks": "d2_inout", "d2": "d1"}
 """A key each cached method's files must hold (older files lack it and are recomputed)."""
 
+FEATURE_VERSION = 2
+"""Version of the cached VHKS features' definitions: files of another are recomputed
+(2: the thickness spread over a cell, the inside/outside D2 tested within half a cell)."""
+
 
 def _complete(path: Path, method: str) -> bool:
     if not path.exists():
@@ -287,6 +292,10 @@ def _complete(path: Path, method: str) -> bool:
     if method not in REQUIRED_KEYS:
         return True
     with np.load(path) as stored:
+        if method == "vhks" and (
+            "version" not in stored.files or stored["version"] != FEATURE_VERSION
+        ):
+            return False
         return REQUIRED_KEYS[method] in stored.files
 
 

@@ -285,11 +285,11 @@ class Description:
         finite = np.all(np.isfinite(position), axis=1)  # a non-finite point lies in no cell
         steps = _CORNERS if near else np.zeros((1, 3), dtype=np.int64)
         base = np.floor(position[finite]) if near else np.rint(position[finite])
+        cells = (base.astype(np.int64)[None] + steps[:, None]).reshape(-1, 3)
+        rows = find_cells(self.voxels, cells)  # one lookup for every step
+        full = (rows >= 0) & (self.weights[rows.clip(min=0)] / self.pitch**3 >= 0.5)
         inside = np.zeros(len(position), dtype=bool)
-        for step in steps:
-            rows = find_cells(self.voxels, base.astype(np.int64) + step)
-            fill = self.weights[rows.clip(min=0)] / self.pitch**3
-            inside[finite] |= (rows >= 0) & (fill >= 0.5)
+        inside[finite] = full.reshape(len(steps), -1).any(axis=0)
         return inside
 
     def summary(self) -> dict:

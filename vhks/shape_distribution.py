@@ -161,11 +161,7 @@ def d2_inside_outside(
     samples = start[:, None] + along[None, :, None] * (end - start)[:, None]
     inside = contains(samples.reshape(-1, 3)).reshape(n_pairs, INOUT_SAMPLES).mean(axis=1)
     kind = np.where(inside >= 0.95, 0, np.where(inside <= 0.05, 1, 2))
-    distances = np.linalg.norm(start - end, axis=1)
-    scale = float(distances.mean())
-    if not scale > 0:
-        raise MeshError("the surface has no extent: a shape distribution needs distinct points")
-    relative = np.minimum(distances / scale, D2_RANGE * (1 - 1e-12))
+    relative = _relative_distances(np.linalg.norm(start - end, axis=1))
     cells = kind * bins + (relative / D2_RANGE * bins).astype(np.int64)
     return np.bincount(cells, minlength=3 * bins) / n_pairs
 
@@ -182,12 +178,17 @@ def _random_points(mesh: trimesh.Trimesh, n: int, seed: int) -> np.ndarray:
     return _surface_points(triangles, areas / total, n, np.random.default_rng(seed))
 
 
-def _relative_histogram(distances: np.ndarray, bins: int) -> np.ndarray:
-    """Histogram of distances over their mean, fractions summing to 1, shape (bins,)."""
+def _relative_distances(distances: np.ndarray) -> np.ndarray:
+    """Distances over their mean, the longer ones clipped just below D2_RANGE, shape (n,)."""
     scale = float(distances.mean())
     if not scale > 0:
         raise MeshError("the surface has no extent: a shape distribution needs distinct points")
-    relative = np.minimum(distances / scale, D2_RANGE * (1 - 1e-12))
+    return np.minimum(distances / scale, D2_RANGE * (1 - 1e-12))
+
+
+def _relative_histogram(distances: np.ndarray, bins: int) -> np.ndarray:
+    """Histogram of distances over their mean, fractions summing to 1, shape (bins,)."""
+    relative = _relative_distances(distances)
     histogram, _ = np.histogram(relative, bins=bins, range=(0.0, D2_RANGE))
     return histogram / len(distances)
 

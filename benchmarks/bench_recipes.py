@@ -7,9 +7,10 @@ It reuses (or fills) the benchmark's descriptor cache under ``OUT/cache``: VHKS
 features (bags, ShapeDNA) and D2/D1 of every shape of
 
 - the *selection* data: TOSCA-5k + Sumner as classes (leave-one-out), their
-  robust-suite queries, and one half of SHREC'07 watertight (the shapes of even
-  rank within their class);
-- the *held-out* data: the other half of SHREC'07, all of ``psb_soups``, and a second
+  robust-suite queries over two draws of its transformations
+  ([`SELECTION_SEEDS`][bench_recipes.SELECTION_SEEDS], pooled), and one half of
+  SHREC'07 watertight (the shapes of even rank within their class);
+- the *held-out* data: the other half of SHREC'07, all of ``psb_soups``, and a third
   draw of the robust suite's transformations (seed
   [`FRESH_SEED`][bench_recipes.FRESH_SEED]).
 
@@ -93,8 +94,11 @@ ROBUST_TARGETS = {"isometry": 99.0, "local scale": 95.0}
 OTHER_ROW_TARGET = 98.0
 """The target of every robust row not in [`ROBUST_TARGETS`][bench_recipes.ROBUST_TARGETS]."""
 
-FRESH_SEED = 1
-"""Seed of the second draw of the robust suite's transformations, held out of the choice."""
+SELECTION_SEEDS = (0, 1)
+"""Seeds of the draws of the robust suite's transformations the choice is made on, pooled."""
+
+FRESH_SEED = 2
+"""Seed of a further draw of the robust suite's transformations, held out of the choice."""
 
 BOOTSTRAP_ROUNDS = 1000
 """Resamplings of the selection data behind a score gap's standard error."""
@@ -133,6 +137,23 @@ class Parts:
 
     def subset(self, rows: np.ndarray) -> Parts:
         return Parts(*(getattr(self, f)[rows] for f in self.__dataclass_fields__))
+
+
+def _draws(
+    queries: list[Query], cache: Path, workers: int, seeds: tuple[int, ...]
+) -> tuple[Parts, list[Query]]:
+    """The robust suite's shapes over one or more draws of its transformations, pooled.
+
+    The nulls and the isometry queries (real poses, the same in every draw) come once,
+    then each seed's transformed queries, with the queries in that order.
+    """
+    fixed = [q for q in queries if q.transformation in ("null", "isometry")]
+    moved = [q for q in queries if q.transformation not in ("null", "isometry")]
+    drawn = [_parts(fixed, cache, workers)]
+    drawn += [_parts(moved, cache, workers, seed) for seed in seeds]
+    fields = Parts.__dataclass_fields__
+    pooled = Parts(*(np.concatenate([getattr(p, f) for p in drawn]) for f in fields))
+    return pooled, fixed + moved * len(seeds)
 
 
 def _parts(queries: list[Query], cache: Path, workers: int, seed: int = 0) -> Parts:
@@ -458,8 +479,8 @@ def grid_table(points: list[GridPoint]) -> list[str]:
     """Markdown rows of grid points: score, weights, the selection's mAPs, robust rows."""
     lines = [
         "| score | " + " | ".join(GRID) + " | T+S classes | SHREC'07 half A | isometry "
-        "| local scale | noise | mixed | robust mean |",
-        "|---:|" + "---:|" * (len(GRID) + 7),
+        "| local scale | noise | mixed | rotation | robust mean |",
+        "|---:|" + "---:|" * (len(GRID) + 8),
     ]
     for point in points:
         cells = " | ".join(f"{v:g}" for v in point.values)
@@ -467,7 +488,8 @@ def grid_table(points: list[GridPoint]) -> list[str]:
         lines.append(
             f"| {point.score:.2f} | {cells} | {point.maps[0]:.1f} | {point.maps[1]:.1f} "
             f"| {rows['isometry']:.2f} | {rows['local scale']:.2f} | {rows['noise']:.2f} "
-            f"| {rows['mixed']:.2f} | {np.mean(list(rows.values())):.2f} |"
+            f"| {rows['mixed']:.2f} | {rows['rotation']:.2f} "
+            f"| {np.mean(list(rows.values())):.2f} |"
         )
     return lines
 
@@ -668,7 +690,7 @@ def main(argv: list[str] | None = None) -> int:
     shrec_parts = _parts(class_shapes(shrec), cache, args.workers)
     half_a, half_b = _halves(shrec_parts.labels)
     soups_parts = _parts(class_shapes(soups), cache, args.workers)
-    robust = (_parts(robust_queries, cache, args.workers), robust_queries)
+    robust = _draws(robust_queries, cache, args.workers, SELECTION_SEEDS)
     selection = {
         "tosca + sumner classes": classes,
         "shrec07 half A": shrec_parts.subset(half_a),
@@ -685,7 +707,8 @@ def main(argv: list[str] | None = None) -> int:
         )
     report.add(
         f"Selection: {len(classes.labels)} TOSCA + Sumner shapes in "
-        f"{len(set(classes.labels))} classes, {len(robust_queries)} robust-suite queries, "
+        f"{len(set(classes.labels))} classes, {len(robust[1])} robust-suite queries "
+        f"(draws {', '.join(map(str, SELECTION_SEEDS))} pooled), "
         f"{len(half_a)} SHREC'07 shapes (half A). Held out: {len(half_b)} SHREC'07 shapes "
         f"(half B) and {len(soups_parts.labels)} psb_soups models. Shipped words; "
         f"descriptor cache `{cache}`; {len(points)} grid points; "
@@ -735,7 +758,7 @@ def main(argv: list[str] | None = None) -> int:
         "|---|---:|" + "---:|" * len(sets),
     ]
     robust_lines, fresh_lines = [], []
-    fresh = (_parts(robust_queries, cache, args.workers, FRESH_SEED), robust_queries)
+    fresh = _draws(robust_queries, cache, args.workers, (FRESH_SEED,))
     for name, recipe in variants(chosen, targeted, rigid).items():
         cells = " | ".join(
             "{:.1f} / {:.1f}".format(*class_map(parts, recipe)) for parts in sets.values()
@@ -762,12 +785,15 @@ def main(argv: list[str] | None = None) -> int:
         )
         lines.append(f"| {name}, alone | {getattr(classes, field).shape[1]} | {cells} |")
     report.add("## Class retrieval, leave-one-out\n\n" + "\n".join(lines))
-    report.add("## Robust suite, mAP % at strength ≤ 5\n\n" + "\n".join(robust_lines))
+    report.add(
+        f"## Robust suite, mAP % at strength ≤ 5 (draws {', '.join(map(str, SELECTION_SEEDS))}"
+        " pooled, the selection's)\n\n" + "\n".join(robust_lines)
+    )
     report.add(
         f"## Robust suite on a fresh draw of the transformations (seed {FRESH_SEED}), "
         "mAP % at strength ≤ 5\n\n"
         "The same shapes and strengths, each transformation drawn again: no weight was "
-        "chosen on these queries (the isometry row, real poses, is the same).\n\n"
+        "chosen on these queries (the isometry row, real poses, is the selection's).\n\n"
         + "\n".join([*robust_lines[:2], *fresh_lines])
     )
     report.add(

@@ -68,7 +68,8 @@ def test_each_transformation_is_reproducible_and_usable(blob, name, tmp_path):
 
 
 @pytest.mark.parametrize(
-    "name", ["scale", "local scale", "noise", "shot noise", "holes", "micro holes", "mixed"]
+    "name",
+    ["scale", "local scale", "noise", "shot noise", "holes", "micro holes", "mixed", "rotation"],
 )
 def test_random_transformations_depend_on_the_seed(blob, name):
     a, b = transform(blob, name, 3, seed=1), transform(blob, name, 3, seed=2)
@@ -78,6 +79,19 @@ def test_random_transformations_depend_on_the_seed(blob, name):
 def test_scale_strength_five_halves_or_doubles(blob):
     ratio = transform(blob, "scale", 5).extents / blob.extents
     assert np.allclose(ratio, 2.0) or np.allclose(ratio, 0.5)
+
+
+def test_a_rotation_is_rigid_about_the_centroid(blob):
+    turned = transform(blob, "rotation", 5)
+    centre = blob.vertices.mean(axis=0)
+    np.testing.assert_allclose(turned.vertices.mean(axis=0), centre, atol=1e-9)
+    np.testing.assert_allclose(
+        np.linalg.norm(turned.vertices - centre, axis=1),
+        np.linalg.norm(blob.vertices - centre, axis=1),
+    )
+    # strength 5 turns by 90°: the points move, the faces stay the mesh's own
+    assert not np.allclose(turned.vertices, blob.vertices, atol=1e-3)
+    np.testing.assert_array_equal(turned.faces, blob.faces)
 
 
 def test_holes_open_the_surface_and_sampling_remeshes(blob):

@@ -42,6 +42,43 @@ def test_cells_below_half_full_lie_at_half_their_fill() -> None:
     np.testing.assert_allclose(depths[neighbours], 0.5)
 
 
+def test_a_depth_moves_continuously_as_the_boundary_crosses_a_cell() -> None:
+    # a column 5 cells high whose top cell fills from 0.3 to 0.7: the boundary, a
+    # face-parallel plane, rises through it, and every depth rises with it
+    cells = np.array([[0, 0, z] for z in range(5)])
+    top = []
+    for f in np.linspace(0.3, 0.7, 9):
+        fill = np.ones(5)
+        fill[-1] = f
+        depths = cell_depths(cells, fill)
+        # in a column one cell wide the sides are a cell's half away: depth ½ for all but
+        # the top, whose volume lies f/2 deep on average
+        np.testing.assert_allclose(depths[:-1], 0.5)
+        top.append(depths[-1])
+    np.testing.assert_allclose(top, 0.5 * np.linspace(0.3, 0.7, 9))
+    # a slab: a full layer below a layer of fill f lies 1 + f − ½ below the boundary
+    cells = _cube_cells(5)
+    for f in (0.45, 0.5, 0.55):
+        fill = np.where(cells[:, 2] == 4, f, 1.0)
+        depths = cell_depths(cells, fill)
+        middle = np.all(cells == [2, 2, 3], axis=1)
+        assert depths[middle][0] == pytest.approx(min(0.5 + f, 2.5))
+
+
+def test_a_turned_box_keeps_its_thickness() -> None:
+    box = trimesh.creation.box((2.0, 1.0, 1.0))
+    turned = box.copy().apply_transform(trimesh.transformations.rotation_matrix(0.3, [0.3, 0.2, 1]))
+    other = trimesh.creation.box((2.0, 1.2, 0.8))
+    parts = []
+    for mesh in (box, turned, other):
+        solid = voxelize(mesh)
+        parts.append(
+            np.sqrt(thickness_histogram(solid.voxels, solid.fill * solid.pitch**3, solid.pitch))
+        )
+    moved, apart = np.abs(parts[0] - parts[1]).sum(), np.abs(parts[0] - parts[2]).sum()
+    assert moved < 0.05 and apart > 4 * moved
+
+
 def test_a_ball_has_the_volume_fraction_of_its_depth_shells() -> None:
     # the volume within depth d of a ball of radius R is 1 − (1 − d/R)³ of it
     ball = trimesh.creation.icosphere(subdivisions=5, radius=1.0)

@@ -74,9 +74,8 @@ GLOBAL_PARTS: dict[str, int] = {
 
 CANDIDATE_PARTS: dict[str, int] = {"thickness": THICKNESS_BINS, "d2_inout": 3 * INOUT_BINS}
 """Word-free parts the benchmarks measure, with their lengths. An ingest does not compute
-them and no recipe a collection can name uses them until the robust suite tests turned
-solids and a choice is made with them: the thickness still moves when a solid with flat
-faces is turned (see [`vhks.thickness`][vhks.thickness])."""
+them and no recipe a collection can name uses them until a choice made with them holds
+on data it was not made on (see the recipes benchmark)."""
 
 PARTS: dict[str, int] = GLOBAL_PARTS | CANDIDATE_PARTS
 """Every word-free part a recipe can weigh, in vector order."""

@@ -8,16 +8,12 @@ that the heat signatures find alike often differ here. Bending a shape keeps
 its depths, so the distribution stays put under the isometries the volumetric
 signatures are built for; a local change of scale or surface noise moves it.
 
-Depths are measured between cell centres: a cell at least half full lies
-inside, and its depth is the distance to the nearest centre of a cell that is
-not (a cut cell below half full or an empty neighbour), less half a cell; a
-cell below half full has a depth of half its fill, in cells.
-
-Depths come in steps of one cell, several bins wide at the default resolution, so
-each is spread over a cell. A turned box still moves the distribution by about as much
-as a box of other proportions does, since a cut cell's depth (half its fill) and a full
-cell's (from its centre) disagree at half full: it is a candidate part
-([`CANDIDATE_PARTS`][vhks.recipe.CANDIDATE_PARTS]).
+Depths are continuous in the fills, so that a turned solid keeps its distribution:
+the boundary is taken to cross a cell that is not full as a plane would, at a depth of
+its fill less ½ from its centre (an empty neighbour, at −½). A cell's centre lies at the
+least of its distance to such a cell plus that cell's offset, over the nearest ones (its
+own offset, for a cell not full), and the volume it holds lies (1 − fill)/2 deeper on
+average: half its fill, for a cell the boundary crosses as a face-parallel plane would.
 """
 
 from __future__ import annotations
@@ -40,13 +36,20 @@ DEPTH_SPREAD = 1.0
 in steps of one cell, several bins wide, and unspread they make a comb whose teeth move
 when the solid is turned."""
 
+NEAREST_CROSSED = 8
+"""Crossed cells each centre's depth is first sought among; four times as many are tried
+for the centres where a farther one could still give a smaller depth."""
+
+_FULL_TOLERANCE = 1e-6
+"""A cell whose fill is within this of 1 is full: the boundary does not cross it."""
+
 _STEPS = np.array(
     [[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, -1, 0], [0, 0, 1], [0, 0, -1]], dtype=np.int64
 )
 
 
 def cell_depths(voxels: np.ndarray, fill: np.ndarray) -> np.ndarray:
-    """Distance of each cell's centre to the solid's boundary, in cells.
+    """Mean depth below the solid's boundary of the volume in each cell, in cells.
 
     Parameters
     ----------
@@ -58,21 +61,46 @@ def cell_depths(voxels: np.ndarray, fill: np.ndarray) -> np.ndarray:
     Returns
     -------
     np.ndarray of float64, shape (N,)
-        Depths in cell edges: the nearest centre not inside, less ½, for cells at
-        least half full; half the fill for the others.
+        Depths in cell edges: the centre's depth plus (1 − fill)/2, where the centre's
+        depth is the least, over the crossed cells (cells not full and empty neighbours),
+        of the distance to that cell plus its fill less ½. A full cube of cells gets
+        its distance to the nearest face less ½; a cell of fill f whose neighbours are
+        full, f/2.
     """
     voxels = np.asarray(voxels, dtype=np.int64)
     fill = np.asarray(fill, dtype=np.float64)
-    inside = fill >= 0.5
-    depths = 0.5 * fill
-    if not inside.any():
-        return depths
-    neighbours = (voxels[inside][:, None, :] + _STEPS[None]).reshape(-1, 3)
+    crossed = fill < 1.0 - _FULL_TOLERANCE
+    neighbours = np.unique((voxels[:, None, :] + _STEPS[None]).reshape(-1, 3), axis=0)
     empty = neighbours[find_cells(voxels, neighbours) < 0]
-    outside = np.concatenate([voxels[~inside], empty])
-    distances, _ = cKDTree(outside).query(voxels[inside])
-    depths[inside] = distances - 0.5
-    return depths
+    centres = np.concatenate([voxels[crossed], empty]).astype(np.float64)
+    offsets = np.concatenate([fill[crossed], np.zeros(len(empty))]) - 0.5
+    centre_depths = _least_offset_distances(voxels.astype(np.float64), centres, offsets)
+    return centre_depths + 0.5 * (1.0 - fill)
+
+
+def _least_offset_distances(
+    points: np.ndarray, centres: np.ndarray, offsets: np.ndarray
+) -> np.ndarray:
+    """min over j of ‖points_i − centres_j‖ + offsets_j, exactly, for offsets ≥ −½.
+
+    The nearest few centres are tried first, and more for the points whose farthest
+    tried centre could still give less (its distance less ½ below the least found).
+    """
+    tree = cKDTree(centres)
+    least = np.full(len(points), np.inf)
+    open_rows = np.arange(len(points))
+    nearest = NEAREST_CROSSED
+    while len(open_rows):
+        nearest = min(nearest, len(centres))
+        distances, rows = tree.query(points[open_rows], k=nearest)
+        distances = distances.reshape(len(open_rows), -1)
+        rows = rows.reshape(len(open_rows), -1)
+        least[open_rows] = (distances + offsets[rows]).min(axis=1)
+        if nearest == len(centres):
+            break
+        open_rows = open_rows[distances[:, -1] - 0.5 < least[open_rows]]
+        nearest *= 4
+    return least
 
 
 def thickness_histogram(

@@ -281,9 +281,9 @@ def method_features(
 REQUIRED_KEYS = {"vhks": "d2_inout", "d2": "d1"}
 """A key each cached method's files must hold (older files lack it and are recomputed)."""
 
-FEATURE_VERSION = 2
+FEATURE_VERSION = 3
 """Version of the cached VHKS features' definitions: files of another are recomputed
-(2: the thickness spread over a cell, the inside/outside D2 tested within half a cell)."""
+(3: the thickness from depths continuous in the fills)."""
 
 
 def _complete(path: Path, method: str) -> bool:

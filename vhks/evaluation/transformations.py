@@ -138,9 +138,25 @@ def topology(mesh: trimesh.Trimesh, strength: int, rng: np.random.Generator) -> 
     return _rebuild(vertices, mesh.faces)
 
 
+def rotation(mesh: trimesh.Trimesh, strength: int, rng: np.random.Generator) -> trimesh.Trimesh:
+    """Turn about the centroid by 18°·strength about a uniformly random axis.
+
+    A rigid motion every part ignores in the continuum: what moves is where the grid's
+    cells fall on the solid, the floor of every voxel descriptor's noise.
+    """
+    axis = rng.normal(size=3)
+    turn = trimesh.transformations.rotation_matrix(
+        np.pi / 10 * strength, axis / np.linalg.norm(axis), mesh.vertices.mean(axis=0)
+    )
+    return _rebuild(trimesh.transform_points(mesh.vertices, turn), mesh.faces)
+
+
 def mixed(mesh: trimesh.Trimesh, strength: int, rng: np.random.Generator) -> trimesh.Trimesh:
-    """Three different transformations of the others, in random order, at this strength."""
-    names = [name for name in TRANSFORMATIONS if name != "mixed"]
+    """Three different transformations of the others, in random order, at this strength.
+
+    Rotation, a rigid motion, is left out of the draw: its row measures it alone.
+    """
+    names = [name for name in TRANSFORMATIONS if name not in ("mixed", "rotation")]
     for name in rng.choice(names, size=3, replace=False):
         mesh = TRANSFORMATIONS[str(name)](mesh, strength, rng)
     return mesh
@@ -157,8 +173,10 @@ TRANSFORMATIONS = {
     "noise": noise,
     "shot noise": shot_noise,
     "mixed": mixed,
+    "rotation": rotation,
 }
-"""The synthetic transformations by name (the paper's Table 1 rows but isometry)."""
+"""The synthetic transformations by name: the paper's Table 1 rows but isometry, and a
+rotation (added last, so that the seeds of the others are as they were)."""
 
 
 def transform(mesh: trimesh.Trimesh, name: str, strength: int, seed: int = 0) -> trimesh.Trimesh:

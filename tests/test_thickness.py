@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 import trimesh
 
+from vhks import voxelize as voxelize_module
 from vhks.errors import MeshError
 from vhks.shape_distribution import INOUT_BINS, d2_inside_outside
 from vhks.thickness import (
@@ -15,7 +16,7 @@ from vhks.thickness import (
     spread_histogram,
     thickness_histogram,
 )
-from vhks.voxelize import find_cells, voxelize
+from vhks.voxelize import any_marked, find_cells, voxelize
 
 
 def _cube_cells(n: int) -> np.ndarray:
@@ -131,6 +132,23 @@ def test_find_cells_gives_the_row_of_each_cell_and_minus_one_elsewhere() -> None
     far = np.array([[0, 2**32 - 1, 2**32 - 1], [7, 0, 0], [-(2**40), 0, 0]])
     np.testing.assert_array_equal(find_cells(cells, far), [-1, -1, -1])
     assert find_cells(cells, np.empty((0, 3), dtype=int)).shape == (0,)
+
+
+def test_any_marked_looks_up_a_dense_grid_as_it_searches_the_cells(monkeypatch) -> None:
+    rng = np.random.default_rng(4)
+    cells = np.unique(rng.integers(0, 12, size=(600, 3)), axis=0)
+    marked = rng.random(len(cells)) < 0.5
+    points = np.concatenate([rng.integers(-3, 15, size=(3000, 3)), [[2**40, 0, 0]]])
+    steps = np.array([[i, j, k] for i in (0, 1) for j in (0, 1) for k in (0, 1)])
+    dense = any_marked(cells, marked, points, steps)
+    monkeypatch.setattr(voxelize_module, "DENSE_LOOKUP_CELLS", 0)
+    searched = any_marked(cells, marked, points, steps)
+    np.testing.assert_array_equal(dense, searched)
+    # by hand: a point is flagged when a marked cell lies at one of its steps
+    wanted = {tuple(c) for c in cells[marked]}
+    expected = [any(tuple(p + s) in wanted for s in steps) for p in points]
+    np.testing.assert_array_equal(dense, expected)
+    assert not any_marked(cells, np.zeros(len(cells), bool), points, steps).any()
 
 
 def test_a_histogram_without_weight_is_refused() -> None:

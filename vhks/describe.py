@@ -36,7 +36,7 @@ from vhks.spectrum import (
     stretch_for_tolerance,
     truncated_spectrum,
 )
-from vhks.voxelize import MIN_COMPACTNESS, Solid, find_cells, voxelize
+from vhks.voxelize import MIN_COMPACTNESS, Solid, any_marked, voxelize
 
 logger = logging.getLogger(__name__)
 
@@ -285,11 +285,9 @@ class Description:
         finite = np.all(np.isfinite(position), axis=1)  # a non-finite point lies in no cell
         steps = _CORNERS if near else np.zeros((1, 3), dtype=np.int64)
         base = np.floor(position[finite]) if near else np.rint(position[finite])
-        cells = (base.astype(np.int64)[None] + steps[:, None]).reshape(-1, 3)
-        rows = find_cells(self.voxels, cells)  # one lookup for every step
-        full = (rows >= 0) & (self.weights[rows.clip(min=0)] / self.pitch**3 >= 0.5)
+        full = self.weights / self.pitch**3 >= 0.5
         inside = np.zeros(len(position), dtype=bool)
-        inside[finite] = full.reshape(len(steps), -1).any(axis=0)
+        inside[finite] = any_marked(self.voxels, full, base.astype(np.int64), steps)
         return inside
 
     def summary(self) -> dict:

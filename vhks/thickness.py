@@ -23,7 +23,6 @@ from scipy.spatial import cKDTree
 from scipy.special import erf
 
 from vhks.errors import MeshError
-from vhks.voxelize import find_cells
 
 THICKNESS_BINS = 32
 """Histogram bins."""
@@ -70,12 +69,23 @@ def cell_depths(voxels: np.ndarray, fill: np.ndarray) -> np.ndarray:
     voxels = np.asarray(voxels, dtype=np.int64)
     fill = np.asarray(fill, dtype=np.float64)
     crossed = fill < 1.0 - _FULL_TOLERANCE
-    neighbours = np.unique((voxels[:, None, :] + _STEPS[None]).reshape(-1, 3), axis=0)
-    empty = neighbours[find_cells(voxels, neighbours) < 0]
+    empty = _empty_neighbours(voxels)
     centres = np.concatenate([voxels[crossed], empty]).astype(np.float64)
     offsets = np.concatenate([fill[crossed], np.zeros(len(empty))]) - 0.5
     centre_depths = _least_offset_distances(voxels.astype(np.float64), centres, offsets)
     return centre_depths + 0.5 * (1.0 - fill)
+
+
+def _empty_neighbours(voxels: np.ndarray) -> np.ndarray:
+    """The grid points next to a cell (across a face) that are no cell, shape (E, 3)."""
+    # keys over the box grown by a cell: no dense grid, whatever the box's size
+    low = voxels.min(axis=0) - 1
+    shape = tuple(int(n) for n in voxels.max(axis=0) - low + 2)
+    cells = np.ravel_multi_index(tuple((voxels - low).T), shape)
+    neighbours = (voxels[:, None, :] + _STEPS[None]).reshape(-1, 3) - low
+    keys = np.unique(np.ravel_multi_index(tuple(neighbours.T), shape))
+    keys = keys[~np.isin(keys, cells)]
+    return np.stack(np.unravel_index(keys, shape), axis=1) + low
 
 
 def _least_offset_distances(

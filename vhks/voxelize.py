@@ -684,3 +684,50 @@ def find_cells(voxels: np.ndarray, points: np.ndarray) -> np.ndarray:
     found = order[np.searchsorted(cell_keys, wanted, sorter=order).clip(max=len(order) - 1)]
     rows[within] = np.where(cell_keys[found] == wanted, found, -1)
     return rows
+
+
+DENSE_LOOKUP_CELLS = 1 << 24
+"""Largest box, in cells, that [`any_marked`][vhks.voxelize.any_marked] looks points up in
+as a dense grid (16 MiB of flags); a larger box is searched cell by cell."""
+
+
+def any_marked(
+    voxels: np.ndarray, marked: np.ndarray, points: np.ndarray, steps: np.ndarray
+) -> np.ndarray:
+    """Whether any of the grid points ``points + steps`` is a marked cell, for each point.
+
+    Parameters
+    ----------
+    voxels : np.ndarray of int, shape (N, 3)
+        Grid indices of the cells (distinct).
+    marked : np.ndarray of bool, shape (N,)
+        Which cells count.
+    points : np.ndarray of int, shape (M, 3)
+        Grid indices.
+    steps : np.ndarray of int, shape (S, 3)
+        Offsets from each point to the grid points looked at.
+
+    Returns
+    -------
+    np.ndarray of bool, shape (M,)
+    """
+    voxels, points = np.asarray(voxels, dtype=np.int64), np.asarray(points, dtype=np.int64)
+    steps = np.asarray(steps, dtype=np.int64)
+    result = np.zeros(len(points), dtype=bool)
+    if not np.any(marked) or len(points) == 0:
+        return result
+    # a point's steps reach the marked box when it lies within the box less the steps
+    low = voxels[marked].min(axis=0) - steps.max(axis=0)
+    high = voxels[marked].max(axis=0) - steps.min(axis=0)
+    shape = high - low + 1
+    if np.prod(shape.astype(np.float64)) > DENSE_LOOKUP_CELLS:
+        rows = find_cells(voxels, (points[None] + steps[:, None]).reshape(-1, 3))
+        hits = (rows >= 0) & np.asarray(marked)[rows.clip(min=0)]
+        return hits.reshape(len(steps), -1).any(axis=0)
+    within = np.all((points >= low) & (points <= high), axis=1)
+    grid = np.zeros(tuple(int(n) for n in shape), dtype=bool)
+    for step in steps:  # a point is flagged when a marked cell lies at one of its steps
+        cells = voxels[marked] - step - low
+        grid[tuple(cells.T)] = True
+    result[within] = grid[tuple((points[within] - low).T)]
+    return result

@@ -7,12 +7,12 @@ It reuses (or fills) the benchmark's descriptor cache under ``OUT/cache``: VHKS
 features (bags, ShapeDNA) and D2/D1 of every shape of
 
 - the *selection* data: TOSCA-5k + Sumner as classes (leave-one-out), their
-  robust-suite queries over two draws of its transformations
+  robust-suite queries over three draws of its transformations
   ([`SELECTION_SEEDS`][bench_recipes.SELECTION_SEEDS], pooled), and one half of
   SHREC'07 watertight (the shapes of even rank within their class);
-- the *held-out* data: the other half of SHREC'07, all of ``psb_soups``, and a third
-  draw of the robust suite's transformations (seed
-  [`FRESH_SEED`][bench_recipes.FRESH_SEED]).
+- the *held-out* data: the other half of SHREC'07, all of ``psb_soups``, and two more
+  draws of the robust suite's transformations
+  ([`FRESH_SEEDS`][bench_recipes.FRESH_SEEDS], pooled).
 
 The weights are chosen on the selection data only, by a grid over each part's
 weight in units of that part's median L1 on the TOSCA + Sumner classes: the
@@ -22,10 +22,11 @@ points that meet every robust target (isometry ≥ 99, local scale ≥ 95, every
 other row ≥ 98), the grid's choice is the shortest vector whose score is level
 with the best of them: a gap no larger than its bootstrap standard error (classes
 and null shapes resampled), which the selection data cannot tell from chance. The best
-score without the targets is reported beside it. The grid spans the candidate parts
-([`CANDIDATE_PARTS`][vhks.recipe.CANDIDATE_PARTS]); while the choice holds one, it is
-reported but not shipped, and the default stays the choice of the grid without them
-(``combined_robust``). The weight of the shell harmonics
+score without the targets is reported beside it. The grid spans the candidate part
+([`CANDIDATE_PARTS`][vhks.recipe.CANDIDATE_PARTS]); a choice that holds it is reported
+but not shipped. The default (``combined_inout``) is the choice of a run that held none,
+shipped since it scored no lower than the default before it (``combined_robust``) on any
+held-out set or row. The weight of the shell harmonics
 in ``combined_rigid`` is chosen on top of ``combined_surface``'s weights, by a
 score for rigid objects: the mean of the SHREC'07 selection half's mAP and of
 the robust rows other than isometry (a bent shape is another rigid object).
@@ -94,11 +95,13 @@ ROBUST_TARGETS = {"isometry": 99.0, "local scale": 95.0}
 OTHER_ROW_TARGET = 98.0
 """The target of every robust row not in [`ROBUST_TARGETS`][bench_recipes.ROBUST_TARGETS]."""
 
-SELECTION_SEEDS = (0, 1)
-"""Seeds of the draws of the robust suite's transformations the choice is made on, pooled."""
+SELECTION_SEEDS = (0, 1, 2)
+"""Seeds of the draws of the robust suite's transformations the choice is made on, pooled:
+one draw's row of a transformation holds 55 queries, where one miss is 1.8 points."""
 
-FRESH_SEED = 2
-"""Seed of a further draw of the robust suite's transformations, held out of the choice."""
+FRESH_SEEDS = (3, 4)
+"""Seeds of further draws of the robust suite's transformations, pooled and held out of the
+choice."""
 
 BOOTSTRAP_ROUNDS = 1000
 """Resamplings of the selection data behind a score gap's standard error."""
@@ -544,6 +547,7 @@ def variants(
         "+ ShapeDNA + D2 + D1 (combined)": get_recipe("combined"),
         "+ surface bag (combined_surface)": surface,
         "+ shell harmonics (combined_rigid)": get_recipe("combined_rigid"),
+        "combined_robust (the default before)": get_recipe("combined_robust"),
         f"default ({DEFAULT_RECIPE})": get_recipe(DEFAULT_RECIPE),
         "grid's best score (this run)": chosen,
     }
@@ -554,7 +558,7 @@ def variants(
     return steps
 
 
-COSTED = ("combined", "combined_surface", "combined_rigid", "combined_robust")
+COSTED = ("combined", "combined_surface", "combined_rigid", "combined_robust", "combined_inout")
 """Recipes the cost table times, besides every part (what every ingest computes)."""
 
 EVERY_PART = "every part"
@@ -566,10 +570,10 @@ def recipe_cost(paths: list[Path]) -> str:
 
     ``bag``: the volume bag and sample. ``combined``: both bags from one soft
     assignment, both samples, D2, D1 and ShapeDNA's logs. ``combined_surface``: and
-    the surface bag. ``combined_rigid``: and the shell harmonics. ``combined_robust``: its
-    parts, with both bags and samples as every ingest keeps them. ``every part``, as an
-    ingest computes it for any recipe: both bags and samples and every stored word-free
-    part. One process, in turn.
+    the surface bag. ``combined_rigid``: and the shell harmonics. ``combined_robust`` and
+    ``combined_inout``: their parts, with both bags and samples as every ingest keeps
+    them. ``every part``, as an ingest computes it for any recipe: both bags and samples
+    and every stored word-free part. One process, in turn.
     """
     from vhks.bof import sample_descriptors
     from vhks.describe import describe
@@ -758,7 +762,7 @@ def main(argv: list[str] | None = None) -> int:
         "|---|---:|" + "---:|" * len(sets),
     ]
     robust_lines, fresh_lines = [], []
-    fresh = _draws(robust_queries, cache, args.workers, (FRESH_SEED,))
+    fresh = _draws(robust_queries, cache, args.workers, FRESH_SEEDS)
     for name, recipe in variants(chosen, targeted, rigid).items():
         cells = " | ".join(
             "{:.1f} / {:.1f}".format(*class_map(parts, recipe)) for parts in sets.values()
@@ -790,7 +794,8 @@ def main(argv: list[str] | None = None) -> int:
         " pooled, the selection's)\n\n" + "\n".join(robust_lines)
     )
     report.add(
-        f"## Robust suite on a fresh draw of the transformations (seed {FRESH_SEED}), "
+        f"## Robust suite on fresh draws of the transformations (draws "
+        f"{', '.join(map(str, FRESH_SEEDS))} pooled), "
         "mAP % at strength ≤ 5\n\n"
         "The same shapes and strengths, each transformation drawn again: no weight was "
         "chosen on these queries (the isometry row, real poses, is the selection's).\n\n"
@@ -800,7 +805,7 @@ def main(argv: list[str] | None = None) -> int:
         "## Robust queries at strength ≤ 5 that rank another shape first\n\n"
         + "\n".join(
             misses_line(name, top_misses(*robust, get_recipe(name)))
-            for name in ("combined_surface", DEFAULT_RECIPE)
+            for name in ("combined_surface", "combined_robust", DEFAULT_RECIPE)
         )
     )
     timed = _timed_shapes(data, args.cost_shapes)

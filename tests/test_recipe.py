@@ -43,12 +43,13 @@ def test_the_bag_recipe_is_the_volume_bag_itself() -> None:
 CANDIDATE = Recipe(
     "candidate", boundary_bag=0.2, surface_bag=1.8, harmonics=1.8, thickness=0.8, d2_inout=0.25
 )
-"""A recipe with the candidate parts, as the benchmarks weigh them."""
+"""A recipe with the candidate part, as the benchmarks weigh it."""
 
 
 @pytest.mark.parametrize(
     "recipe",
     [get_recipe(n) for n in ("combined_surface", "combined_rigid", "combined_robust")]
+    + [get_recipe("combined_inout")]
     + [replace(CANDIDATE, power=0.5)],
     ids=lambda recipe: recipe.name,
 )
@@ -76,24 +77,37 @@ def test_the_l1_of_two_vectors_is_the_weighted_sum_of_their_parts_l1(recipe: Rec
     assert l1(a, b) == pytest.approx(expected, rel=1e-5)
 
 
-def test_the_default_recipe_is_the_volume_bag_shapedna_surface_bag_and_harmonics() -> None:
+def test_the_default_recipe_is_both_bags_the_surface_bag_harmonics_and_inout_d2() -> None:
     default = get_recipe(DEFAULT_RECIPE)
-    assert not default.needs_boundary
-    assert default.global_parts == ("shapedna", "surface_bag", "harmonics")
-    assert DEFAULT_DIM == default.dim(64) == 64 + 40 + 64 + 64
+    assert default.needs_boundary
+    assert default.global_parts == ("surface_bag", "harmonics", "d2_inout")
+    assert DEFAULT_DIM == default.dim(64) == 64 + 64 + 64 + 64 + 48
+    volume, boundary, parts = _shape(np.random.default_rng(5))
+    vector = default.vector(volume, boundary, parts)
+    np.testing.assert_allclose(vector[:64], np.sqrt(volume), rtol=1e-6)
+    np.testing.assert_allclose(
+        vector[-48:], default.d2_inout * np.sqrt(parts["d2_inout"]), rtol=1e-6
+    )
+
+
+def test_the_robust_recipe_keeps_its_vectors_for_the_collections_made_with_it() -> None:
+    robust = get_recipe("combined_robust")
+    assert not robust.needs_boundary
+    assert robust.global_parts == ("shapedna", "surface_bag", "harmonics")
+    assert robust.dim(64) == 64 + 40 + 64 + 64
     volume, _, parts = _shape(np.random.default_rng(5))
-    vector = default.vector(volume, None, parts)  # no boundary sample needed
+    vector = robust.vector(volume, None, parts)  # no boundary sample needed
     np.testing.assert_allclose(vector[:64], np.sqrt(volume), rtol=1e-6)
 
 
 def test_candidate_parts_are_weighed_after_the_stored_ones_and_used_by_no_named_recipe() -> None:
     assert not set(CANDIDATE_PARTS) & set(GLOBAL_PARTS)
     assert all(not set(r.global_parts) & set(CANDIDATE_PARTS) for r in RECIPES.values())
-    assert CANDIDATE.global_parts == ("surface_bag", "harmonics", "thickness", "d2_inout")
-    assert CANDIDATE.dim(64) == 2 * 64 + 64 + 64 + 32 + 48
+    assert CANDIDATE.global_parts == ("surface_bag", "harmonics", "d2_inout", "thickness")
+    assert CANDIDATE.dim(64) == 2 * 64 + 64 + 64 + 48 + 32
     volume, boundary, parts = _shape(np.random.default_rng(5))
     vector = CANDIDATE.vector(volume, boundary, parts)
-    np.testing.assert_allclose(vector[-48:], CANDIDATE.d2_inout * parts["d2_inout"], rtol=1e-6)
+    np.testing.assert_allclose(vector[-32:], CANDIDATE.thickness * parts["thickness"], rtol=1e-6)
 
 
 def test_a_recipe_refuses_missing_parts_and_bad_weights() -> None:
@@ -168,9 +182,7 @@ def test_the_solid_parts_of_a_box_see_its_inside_and_its_depths() -> None:
     assert parts["thickness"].sum() == pytest.approx(1.0)
     inside, outside, mixed = parts["d2_inout"].reshape(3, -1).sum(axis=1)
     # a box is convex: only pairs on one face, whose segments run along the boundary
-    # cells, can read as other than inside (axis-aligned, its faces lie between cell
-    # layers; turned, they cut cells on either side of half full, which is why the
-    # part is a candidate only)
+    # cells, can read as other than inside
     assert inside > 0.9 and inside + outside + mixed == pytest.approx(1.0)
 
 

@@ -17,11 +17,11 @@ a flat L1 index. Parts:
 - ``harmonics``: the spherical-harmonic amplitudes of the solid's mass in radial
   shells ([`vhks.harmonics`][vhks.harmonics]): its extrinsic form, which changes
   when a shape bends;
-- candidate parts ([`CANDIDATE_PARTS`][vhks.recipe.CANDIDATE_PARTS]), which the
+- ``d2_inout``: D2 split by whether each pair's segment runs inside the solid,
+  outside it or both ([`d2_inside_outside`][vhks.shape_distribution.d2_inside_outside]);
+- a candidate part ([`CANDIDATE_PARTS`][vhks.recipe.CANDIDATE_PARTS]), which the
   benchmarks measure but no collection stores: ``thickness``, how deep inside the
-  solid its volume lies ([`vhks.thickness`][vhks.thickness]), and ``d2_inout``, D2
-  split by whether each pair's segment runs inside the solid, outside it or both
-  ([`d2_inside_outside`][vhks.shape_distribution.d2_inside_outside]).
+  solid its volume lies ([`vhks.thickness`][vhks.thickness]).
 
 Histogram parts (every part but ShapeDNA) enter as
 square roots when ``power`` is ½: L1 between square roots weighs a change in a
@@ -69,10 +69,11 @@ GLOBAL_PARTS: dict[str, int] = {
     "d1": D1_BINS,
     "surface_bag": SURFACE_WORDS,
     "harmonics": HARMONICS_LENGTH,
+    "d2_inout": 3 * INOUT_BINS,
 }
 """Parts that need no words, with their lengths: computed once per shape and stored."""
 
-CANDIDATE_PARTS: dict[str, int] = {"thickness": THICKNESS_BINS, "d2_inout": 3 * INOUT_BINS}
+CANDIDATE_PARTS: dict[str, int] = {"thickness": THICKNESS_BINS}
 """Word-free parts the benchmarks measure, with their lengths. An ingest does not compute
 them and no recipe a collection can name uses them until a choice made with them holds
 on data it was not made on (see the recipes benchmark)."""
@@ -191,12 +192,23 @@ _COMBINED_ROBUST = Recipe(
     power=0.5,
 )
 
+_COMBINED_INOUT = Recipe(
+    "combined_inout",
+    volume_bag=1.0,
+    boundary_bag=0.46966,
+    surface_bag=2.41983,
+    harmonics=2.42178,
+    d2_inout=0.24897,
+    power=0.5,
+)
+
 RECIPES: dict[str, Recipe] = {
     "bag": Recipe("bag"),
     "combined": _COMBINED,
     "combined_surface": _COMBINED_SURFACE,
     "combined_rigid": replace(_COMBINED_SURFACE, name="combined_rigid", harmonics=RIGID_HARMONICS),
     "combined_robust": _COMBINED_ROBUST,
+    "combined_inout": _COMBINED_INOUT,
 }
 """The recipes a collection can name. ``bag`` is the paper's volume bag alone (the
 vectors of collections made before recipes); ``combined`` adds the boundary bag,
@@ -204,11 +216,14 @@ ShapeDNA, D2 and D1 (the default of collections made before the surface bag);
 ``combined_surface`` adds the surface bag to it (the default of collections made
 before ``combined_robust``); ``combined_rigid`` adds the shell harmonics to that, for
 collections of rigid objects (parts, products, assets), where a bent shape is another
-shape. ``combined_robust`` is the default: the volume bag, ShapeDNA, the surface bag
-and the shell harmonics, the two last weighted most; of the weights that meet every
-target of the robust suite and score level with the best of them, the shortest vector."""
+shape; ``combined_robust`` holds the volume bag, ShapeDNA, the surface bag and the shell
+harmonics (the default of collections made before ``combined_inout``).
+``combined_inout`` is the default: the volume and boundary bags, the surface bag, the
+shell harmonics and the inside/outside D2, the surface bag and the harmonics weighted
+most; of the weights that meet every target of the robust suite over three draws of its
+transformations and score level with the best of them, the shortest vector."""
 
-DEFAULT_RECIPE = "combined_robust"
+DEFAULT_RECIPE = "combined_inout"
 """The recipe of new collections and of the library's default vectors."""
 
 

@@ -50,9 +50,11 @@ class CollectionConfig(BaseModel):
     recipe: RecipeName = Field(
         DEFAULT_RECIPE,
         description="how a shape's parts make its one vector (vhks.recipe): "
-        "'combined_robust' (the volume bag, ShapeDNA, the solid's boundary HKS bag and its "
-        "shell harmonics, 232 values, weighted to hold under the robust suite's "
-        "transformations), "
+        "'combined_inout' (the volume and boundary bags, the solid's boundary HKS bag, its "
+        "shell harmonics and the inside/outside D2, 304 values, weighted to hold under the "
+        "robust suite's transformations), "
+        "'combined_robust' (the volume bag, ShapeDNA, the boundary HKS bag and the shell "
+        "harmonics, 232 values), "
         "'combined_surface' (bags, ShapeDNA, D2, D1 and the solid's boundary HKS bag), "
         "'combined_rigid' (the same and the solid's shell harmonics, for rigid objects), "
         "'combined' (without the boundary HKS bag) or 'bag' (the volume bag alone)",

@@ -516,6 +516,7 @@ def test_an_ingest_after_another_replica_switched_the_recipe_reloads_this_index(
         ("surface_bag", "combined_surface"),
         ("harmonics", "combined_rigid"),
         ("harmonics", "combined_robust"),
+        ("d2_inout", "combined_inout"),
     ],
 )
 def test_shapes_described_before_a_part_existed_are_described_again_for_a_recipe_using_it(

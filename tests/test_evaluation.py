@@ -89,8 +89,15 @@ def test_a_rotation_is_rigid_about_the_centroid(blob):
         np.linalg.norm(turned.vertices - centre, axis=1),
         np.linalg.norm(blob.vertices - centre, axis=1),
     )
-    # strength 5 turns by 90°: the points move, the faces stay the mesh's own
-    assert not np.allclose(turned.vertices, blob.vertices, atol=1e-3)
+    # strength s turns by 18° s: the best rotation taking the points to their turned
+    # places (Kabsch) has the angle 90° at strength 5, 36° at strength 2
+    for strength, degrees in ((5, 90.0), (2, 36.0)):
+        moved = transform(blob, "rotation", strength)
+        a, b = blob.vertices - centre, moved.vertices - centre
+        u, _, vt = np.linalg.svd(a.T @ b)
+        turn = (u @ vt).T
+        angle = np.degrees(np.arccos(np.clip((np.trace(turn) - 1) / 2, -1, 1)))
+        assert angle == pytest.approx(degrees, abs=1e-6)
     np.testing.assert_array_equal(turned.faces, blob.faces)
 
 

@@ -77,7 +77,26 @@ def test_a_turned_box_keeps_its_thickness() -> None:
             np.sqrt(thickness_histogram(solid.voxels, solid.fill * solid.pitch**3, solid.pitch))
         )
     moved, apart = np.abs(parts[0] - parts[1]).sum(), np.abs(parts[0] - parts[2]).sum()
-    assert moved < 0.05 and apart > 4 * moved
+    assert moved < 0.035 and apart > 5 * moved
+
+
+def test_the_depth_search_is_exact_however_many_rounds_it_takes() -> None:
+    from vhks.thickness import _least_offset_distances
+
+    rng = np.random.default_rng(7)
+    # a sphere of centres around the points, at nearly one distance: the nearest few
+    # need not settle a point
+    directions = rng.normal(size=(3000, 3))
+    centres = 20 * directions / np.linalg.norm(directions, axis=1, keepdims=True)
+    centres = np.concatenate([centres, rng.uniform(-25, 25, size=(500, 3))])
+    offsets = rng.uniform(-0.5, 0.5, len(centres))
+    points = rng.uniform(-3, 3, size=(400, 3))
+    brute = (np.linalg.norm(points[:, None] - centres[None], axis=2) + offsets).min(axis=1)
+    np.testing.assert_allclose(_least_offset_distances(points, centres, offsets), brute)
+
+
+def test_an_empty_set_of_cells_has_no_depths() -> None:
+    assert cell_depths(np.empty((0, 3), dtype=int), np.empty(0)).shape == (0,)
 
 
 def test_a_ball_has_the_volume_fraction_of_its_depth_shells() -> None:
@@ -140,6 +159,7 @@ def test_any_marked_looks_up_a_dense_grid_as_it_searches_the_cells(monkeypatch) 
     marked = rng.random(len(cells)) < 0.5
     points = np.concatenate([rng.integers(-3, 15, size=(3000, 3)), [[2**40, 0, 0]]])
     steps = np.array([[i, j, k] for i in (0, 1) for j in (0, 1) for k in (0, 1)])
+    steps = np.concatenate([steps, [[-2, 0, 1], [0, -1, -1]]])  # steps either way
     dense = any_marked(cells, marked, points, steps)
     monkeypatch.setattr(voxelize_module, "DENSE_LOOKUP_CELLS", 0)
     searched = any_marked(cells, marked, points, steps)

@@ -14,6 +14,11 @@ its fill less ½ from its centre (an empty neighbour, at −½). A cell's centre
 least of its distance to such a cell plus that cell's offset, over the nearest ones (its
 own offset, for a cell not full), and the volume it holds lies (1 − fill)/2 deeper on
 average: half its fill, for a cell the boundary crosses as a face-parallel plane would.
+Every cell not full counts as crossed, so a cell just short of full inside the solid (a
+void smaller than a cell) is a boundary that its neighbours' depths fall to: the depths
+are continuous in the fills where the boundary crosses cells, not as an inner cell
+empties. The search for each centre's depth is exact, and costs most for the centres
+of a round solid, which have much of the boundary at nearly their depth.
 """
 
 from __future__ import annotations
@@ -31,13 +36,15 @@ THICKNESS_REACH = 0.4
 """Upper end of the histogram, in cube roots of the volume (deeper cells count in the last bin)."""
 
 DEPTH_SPREAD = 1.0
-"""Standard deviation of the Gaussian each cell's depth is spread by, in cells: depths come
-in steps of one cell, several bins wide, and unspread they make a comb whose teeth move
-when the solid is turned."""
+"""Standard deviation of the Gaussian each cell's depth is spread by, in cells: depths are
+measured from a lattice of cell centres, a cell apart, which is several bins wide."""
 
 NEAREST_CROSSED = 8
 """Crossed cells each centre's depth is first sought among; four times as many are tried
 for the centres where a farther one could still give a smaller depth."""
+
+_QUERY_VALUES = 1 << 21
+"""Distances one k-nearest query of the depth search holds at once (16 MiB of float64)."""
 
 _FULL_TOLERANCE = 1e-6
 """A cell whose fill is within this of 1 is full: the boundary does not cross it."""
@@ -68,6 +75,8 @@ def cell_depths(voxels: np.ndarray, fill: np.ndarray) -> np.ndarray:
     """
     voxels = np.asarray(voxels, dtype=np.int64)
     fill = np.asarray(fill, dtype=np.float64)
+    if len(voxels) == 0:
+        return np.empty(0)
     crossed = fill < 1.0 - _FULL_TOLERANCE
     empty = _empty_neighbours(voxels)
     centres = np.concatenate([voxels[crossed], empty]).astype(np.float64)
@@ -102,13 +111,15 @@ def _least_offset_distances(
     nearest = NEAREST_CROSSED
     while len(open_rows):
         nearest = min(nearest, len(centres))
-        distances, rows = tree.query(points[open_rows], k=nearest)
-        distances = distances.reshape(len(open_rows), -1)
-        rows = rows.reshape(len(open_rows), -1)
-        least[open_rows] = (distances + offsets[rows]).min(axis=1)
+        still_open = []
+        for block in np.array_split(open_rows, -(-len(open_rows) * nearest // _QUERY_VALUES)):
+            distances, rows = tree.query(points[block], k=nearest)
+            distances = distances.reshape(len(block), -1)
+            least[block] = (distances + offsets[rows.reshape(len(block), -1)]).min(axis=1)
+            still_open.append(block[distances[:, -1] - 0.5 < least[block]])
         if nearest == len(centres):
             break
-        open_rows = open_rows[distances[:, -1] - 0.5 < least[open_rows]]
+        open_rows = np.concatenate(still_open)
         nearest *= 4
     return least
 

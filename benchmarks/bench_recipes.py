@@ -65,6 +65,7 @@ from vhks.recipe import (
     DEFAULT_RECIPE,
     DEFAULT_WORDS,
     GLOBAL_PARTS,
+    PARTS,
     Recipe,
     get_recipe,
     log_shapedna,
@@ -128,7 +129,7 @@ class Parts:
 
     def vectors(self, recipe: Recipe) -> np.ndarray:
         """The recipe's vectors of the set, shape (n, dim)."""
-        names = ("shapedna", "d2", "d1", "surface_bag", "harmonics", "thickness", "d2_inout")
+        names = tuple(PARTS)
         fields = [getattr(self, "surface" if name == "surface_bag" else name) for name in names]
         rows = zip(self.volume, self.boundary, *fields, strict=True)
         return np.array(

@@ -95,6 +95,33 @@ def test_the_depth_search_is_exact_however_many_rounds_it_takes() -> None:
     np.testing.assert_allclose(_least_offset_distances(points, centres, offsets), brute)
 
 
+@pytest.mark.parametrize("grid_cells_per_cell", [64, 1])
+def test_the_lattice_depth_search_is_exact_on_a_round_solid(
+    monkeypatch: pytest.MonkeyPatch, grid_cells_per_cell: int
+) -> None:
+    # a ball of cells with random fills in its outer layers: the centre's depth needs
+    # vectors past the first reach (the grid is padded again), and a grid of one cell
+    # per cell is too small, so every cell goes to the k-d tree
+    from vhks import thickness
+    from vhks.thickness import _empty_neighbours, _lattice_least_offset_distances
+
+    monkeypatch.setattr(thickness, "GRID_CELLS_PER_CELL", grid_cells_per_cell)
+    rng = np.random.default_rng(3)
+    axis = np.arange(-9, 10)
+    grid = np.stack(np.meshgrid(axis, axis, axis, indexing="ij"), axis=-1).reshape(-1, 3)
+    radius = np.linalg.norm(grid, axis=1)
+    cells = grid[radius <= 8.5]
+    fill = np.where(np.linalg.norm(cells, axis=1) > 6.5, rng.uniform(0.05, 1.0, len(cells)), 1.0)
+    crossed = fill < 1.0
+    empty = _empty_neighbours(cells)
+    centres = np.concatenate([cells[crossed], empty])
+    offsets = np.concatenate([fill[crossed], np.zeros(len(empty))]) - 0.5
+    found = _lattice_least_offset_distances(cells, centres, offsets)
+    brute = (np.linalg.norm(cells[:, None] - centres[None], axis=2) + offsets).min(axis=1)
+    np.testing.assert_allclose(found, brute, rtol=0, atol=1e-12)
+    assert brute.max() > thickness.FIRST_REACH  # the search went past its first reach
+
+
 def test_an_empty_set_of_cells_has_no_depths() -> None:
     assert cell_depths(np.empty((0, 3), dtype=int), np.empty(0)).shape == (0,)
 

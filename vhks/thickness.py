@@ -17,8 +17,10 @@ average: half its fill, for a cell the boundary crosses as a face-parallel plane
 Every cell not full counts as crossed, so a cell just short of full inside the solid (a
 void smaller than a cell) is a boundary that its neighbours' depths fall to: the depths
 are continuous in the fills where the boundary crosses cells, not as an inner cell
-empties. The search for each centre's depth is exact, and costs most for the centres
-of a round solid, which have much of the boundary at nearly their depth.
+empties. The search for each centre's depth is exact: it walks the lattice vectors in
+order of length on a dense grid of the crossed cells' offsets, and stops for each centre
+once no longer vector can give less; it costs most for the centres of a round solid,
+which have much of the boundary at nearly their depth.
 """
 
 from __future__ import annotations
@@ -28,6 +30,7 @@ from scipy.spatial import cKDTree
 from scipy.special import erf
 
 from vhks.errors import MeshError
+from vhks.voxelize import DENSE_LOOKUP_CELLS
 
 THICKNESS_BINS = 32
 """Histogram bins."""
@@ -40,11 +43,18 @@ DEPTH_SPREAD = 1.0
 measured from a lattice of cell centres, a cell apart, which is several bins wide."""
 
 NEAREST_CROSSED = 8
-"""Crossed cells each centre's depth is first sought among; four times as many are tried
-for the centres where a farther one could still give a smaller depth."""
+"""Crossed cells a centre's depth is first sought among by the k-d tree (a solid too
+sparse in its box for a dense grid); four times as many are tried for the centres where
+a farther one could still give a smaller depth."""
+
+FIRST_REACH = 4
+"""Longest lattice vector, in cells, the depth search first pads its grid for."""
+
+GRID_CELLS_PER_CELL = 64
+"""Largest dense grid the depth search builds, in grid cells per cell of the solid."""
 
 _QUERY_VALUES = 1 << 21
-"""Distances one k-nearest query of the depth search holds at once (16 MiB of float64)."""
+"""Distances one step of the depth search holds at once (16 MiB of float64)."""
 
 _FULL_TOLERANCE = 1e-6
 """A cell whose fill is within this of 1 is full: the boundary does not cross it."""
@@ -79,9 +89,9 @@ def cell_depths(voxels: np.ndarray, fill: np.ndarray) -> np.ndarray:
         return np.empty(0)
     crossed = fill < 1.0 - _FULL_TOLERANCE
     empty = _empty_neighbours(voxels)
-    centres = np.concatenate([voxels[crossed], empty]).astype(np.float64)
+    centres = np.concatenate([voxels[crossed], empty])
     offsets = np.concatenate([fill[crossed], np.zeros(len(empty))]) - 0.5
-    centre_depths = _least_offset_distances(voxels.astype(np.float64), centres, offsets)
+    centre_depths = _lattice_least_offset_distances(voxels, centres, offsets)
     return centre_depths + 0.5 * (1.0 - fill)
 
 
@@ -95,6 +105,106 @@ def _empty_neighbours(voxels: np.ndarray) -> np.ndarray:
     keys = np.unique(np.ravel_multi_index(tuple(neighbours.T), shape))
     keys = keys[~np.isin(keys, cells)]
     return np.stack(np.unravel_index(keys, shape), axis=1) + low
+
+
+def _lattice_least_offset_distances(
+    voxels: np.ndarray, centres: np.ndarray, offsets: np.ndarray
+) -> np.ndarray:
+    """min over j of ‖voxels_i − centres_j‖ + offsets_j, exactly, on the integer lattice.
+
+    The cells' centres and the crossed cells are grid points, so the differences are
+    lattice vectors: they are tried in order of length, each a lookup in a dense grid
+    of the offsets (∞ where no crossed cell is), and a cell is done once the next
+    length less ½ is no less than its least. The grid is padded by the longest vector
+    tried so far, which doubles from [`FIRST_REACH`][vhks.thickness.FIRST_REACH] while
+    cells are left; cells left when the padded grid would be too large (a sparse solid
+    in a large box) are searched by a k-d tree instead.
+
+    Parameters
+    ----------
+    voxels : np.ndarray of int64, shape (N, 3)
+        The cells (each face-neighbour of one is a cell or a crossed cell).
+    centres : np.ndarray of int64, shape (M, 3)
+        The crossed cells.
+    offsets : np.ndarray of float64, shape (M,)
+        Their offsets, in [−½, ½).
+
+    Returns
+    -------
+    np.ndarray of float64, shape (N,)
+    """
+    low = centres.min(axis=0)
+    box = centres.max(axis=0) - low + 1
+    longest = _search_reach(len(voxels), box)
+    largest_grid = min(DENSE_LOOKUP_CELLS, GRID_CELLS_PER_CELL * len(voxels))
+    least = np.full(len(voxels), np.inf)
+    rows = np.arange(len(voxels))
+    reach, tried = min(FIRST_REACH, longest), -1.0
+    while len(rows):
+        shape = box + 2 * reach
+        if np.prod(shape.astype(np.float64)) > largest_grid:
+            points = voxels[rows].astype(np.float64)
+            least[rows] = _least_offset_distances(points, centres.astype(np.float64), offsets)
+            break
+        strides = np.array([shape[1] * shape[2], shape[2], 1], dtype=np.int64)
+        grid = np.full(int(np.prod(shape)), np.inf)
+        grid[(centres - low + reach) @ strides] = offsets
+        flat = (voxels - low + reach) @ strides
+        vectors, lengths, starts = _lattice_shells(reach)
+        steps = vectors @ strides
+        ends = [*starts[1:], len(lengths)]
+        for start, end in zip(starts, ends, strict=True):
+            if lengths[start] <= tried:
+                continue
+            rows = rows[lengths[start] - 0.5 < least[rows]]
+            if len(rows) == 0:
+                break
+            for block in np.array_split(rows, -(-len(rows) * (end - start) // _QUERY_VALUES)):
+                nearest = grid[flat[block, None] + steps[None, start:end]].min(axis=1)
+                least[block] = np.minimum(least[block], nearest + lengths[start])
+        if reach == longest:
+            break
+        reach, tried = min(2 * reach, longest), float(reach)
+    return least
+
+
+def _search_reach(cells: int, box: np.ndarray) -> int:
+    """The longest lattice vector the depth search of a solid can need, in cells.
+
+    A centre's least is at most its distance to the nearest crossed cell plus ½, so no
+    vector longer than that distance plus 1 can lower it. Every grid point nearer than
+    that distance is a full cell (a face-connected path inside the ball would otherwise
+    step from a cell to an empty neighbour), so the ball holds at most ``cells`` grid
+    points and its radius is at most (3·cells/4π)^(1/3) + √3/2; and a line from the
+    centre along the box's shortest edge leaves the solid within half that edge plus 1.
+    """
+    ball = (3 * cells / (4 * np.pi)) ** (1 / 3) + np.sqrt(3) / 2 + 1
+    return int(np.ceil(min(ball, int(box.min()) // 2 + 2)))
+
+
+def _lattice_shells(reach: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The lattice vectors no longer than ``reach``, by length.
+
+    Returns
+    -------
+    vectors : np.ndarray of int64, shape (n, 3)
+        Sorted by length.
+    lengths : np.ndarray of float64, shape (n,)
+        Their lengths.
+    starts : np.ndarray of int, shape (s,)
+        Where each length begins.
+    """
+    axis = np.arange(-reach, reach + 1)
+    vectors = np.stack(np.meshgrid(axis, axis, axis, indexing="ij"), axis=-1).reshape(-1, 3)
+    squared = np.einsum("ij,ij->i", vectors, vectors)
+    inside = np.flatnonzero(squared <= reach * reach)
+    order = inside[np.argsort(squared[inside], kind="stable")]
+    squared = squared[order]
+    return (
+        vectors[order],
+        np.sqrt(squared.astype(np.float64)),
+        np.flatnonzero(np.diff(squared, prepend=-1)),
+    )
 
 
 def _least_offset_distances(

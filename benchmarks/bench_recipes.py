@@ -7,7 +7,7 @@ It reuses (or fills) the benchmark's descriptor cache under ``OUT/cache``: VHKS
 features (bags, ShapeDNA) and D2/D1 of every shape of
 
 - the *selection* data: TOSCA-5k + Sumner as classes (leave-one-out), their
-  robust-suite queries over three draws of its transformations
+  robust-suite queries over five draws of its transformations
   ([`SELECTION_SEEDS`][bench_recipes.SELECTION_SEEDS], pooled), and one half of
   SHREC'07 watertight (the shapes of even rank within their class);
 - the *held-out* data: the other half of SHREC'07, all of ``psb_soups``, and two more
@@ -24,9 +24,13 @@ with the best of them: a gap no larger than its bootstrap standard error (classe
 and null shapes resampled), which the selection data cannot tell from chance. The best
 score without the targets is reported beside it. The grid spans the candidate part
 ([`CANDIDATE_PARTS`][vhks.recipe.CANDIDATE_PARTS]); a choice that holds it is reported
-but not shipped. The default (``combined_inout``) is the choice of a run that held none,
-shipped since it scored no lower than the default before it (``combined_robust``) on any
-held-out set or row. The weight of the shell harmonics
+but not shipped. A choice replaces the default only if it scores no lower than it on
+every held-out set and every robust row of the fresh draws; the report says whether this
+run's does. The default (``combined_inout``) is the choice of an earlier run (draws 0 to 2
+selected, 3 and 4 held out) that met that rule against ``combined_robust``. After the
+choice, the report measures every grid point on the fresh draws, as a ceiling of what
+the weights alone can reach there, and how far each transformation moves a shape against
+the distance between null shapes. The weight of the shell harmonics
 in ``combined_rigid`` is chosen on top of ``combined_surface``'s weights, by a
 score for rigid objects: the mean of the SHREC'07 selection half's mAP and of
 the robust rows other than isometry (a bent shape is another rigid object).
@@ -73,21 +77,21 @@ from vhks.recipe import (
 from vhks.threads import limit_threads
 
 GRID = {
-    "boundary_bag": (0.0, 0.25, 0.5),
-    "shapedna": (0.0, 0.06, 0.125),
-    "d2": (0.0, 0.06, 0.125),
-    "d1": (0.0, 0.06, 0.125, 0.25),
-    "surface_bag": (1.5, 2.0, 2.5),
-    "harmonics": (1.0, 1.5, 2.0),
-    "thickness": (0.0, 0.2, 0.4, 0.6),
-    "d2_inout": (0.0, 0.15, 0.25, 0.35),
+    "boundary_bag": (0.375, 0.5, 0.625),
+    "shapedna": (0.0, 0.03, 0.06),
+    "d2": (0.0, 0.03),
+    "d1": (0.0, 0.06, 0.125),
+    "surface_bag": (1.75, 2.0, 2.25, 2.5),
+    "harmonics": (1.5, 1.75, 2.0, 2.25),
+    "thickness": (0.0, 0.1, 0.2, 0.3),
+    "d2_inout": (0.1, 0.15, 0.2, 0.25, 0.3),
 }
 """Weights tried per part, in units of the part's median L1 (the volume bag's is 1).
 
-The levels of the first six parts are those at which points met every robust target
-in the wider grid before the thickness and the inside/outside D2 (boundary bag up to 1,
-ShapeDNA up to 0.25, surface bag from 0, harmonics from 0: the recipes report at
-cc2027c), with one more step of the surface bag and of the harmonics."""
+Finer steps around the points that met every robust target in the coarser grid of the
+run before (the recipes report at 57751b4: boundary bag 0 to 0.5, ShapeDNA, D2 and D1 0
+to 0.125 or 0.25, surface bag 1.5 to 2.5, harmonics 1 to 2, thickness 0 to 0.6,
+inside/outside D2 0 to 0.35), where D2 carried no weight."""
 
 ROBUST_TARGETS = {"isometry": 99.0, "local scale": 95.0}
 """The robust suite's targets at strength ≤ 5 (mAP %) for these rows; every other row's is
@@ -96,13 +100,14 @@ ROBUST_TARGETS = {"isometry": 99.0, "local scale": 95.0}
 OTHER_ROW_TARGET = 98.0
 """The target of every robust row not in [`ROBUST_TARGETS`][bench_recipes.ROBUST_TARGETS]."""
 
-SELECTION_SEEDS = (0, 1, 2)
+SELECTION_SEEDS = (0, 1, 2, 3, 4)
 """Seeds of the draws of the robust suite's transformations the choice is made on, pooled:
-one draw's row of a transformation holds 55 queries, where one miss is 1.8 points."""
+one draw's row of a transformation holds 55 queries, where one miss is 1.8 points. Draws 3
+and 4 were held out of the run before; having been seen, they now join the selection."""
 
-FRESH_SEEDS = (3, 4)
+FRESH_SEEDS = (5, 6)
 """Seeds of further draws of the robust suite's transformations, pooled and held out of the
-choice."""
+choice: no run before this one has measured them."""
 
 BOOTSTRAP_ROUNDS = 1000
 """Resamplings of the selection data behind a score gap's standard error."""
@@ -219,7 +224,7 @@ def _nulls(queries: list[Query]) -> list[int]:
 
 
 def _row_queries(queries: list[Query]) -> dict[str, np.ndarray]:
-    """Rows of the queries of each robust row at strength ≤ 5, by row name."""
+    """Rows of the queries of each robust row at strength ≤ 5, by row name (rows with some)."""
     rows = {}
     for name in ("isometry", *TRANSFORMATIONS):
         chosen = [
@@ -227,7 +232,8 @@ def _row_queries(queries: list[Query]) -> dict[str, np.ndarray]:
             for i, q in enumerate(queries)
             if q.transformation == name and q.strength <= max(STRENGTHS)
         ]
-        rows[name] = np.array(chosen, dtype=int)
+        if chosen:
+            rows[name] = np.array(chosen, dtype=int)
     return rows
 
 
@@ -398,6 +404,79 @@ def grid(selection: dict[str, Parts], robust: tuple[Parts, list[Query]]) -> list
         robust_precisions = _robust_precisions(_summed(robust_distances, weights), queries, rows)
         points.append(GridPoint(values, recipe, precisions, robust_precisions, clusters))
     return sorted(points, key=lambda point: -point.score)
+
+
+def held_out_ceiling(points: list[GridPoint], fresh: tuple[Parts, list[Query]]) -> list[str]:
+    """What reweighting can reach on the held-out draws: the best of every grid point.
+
+    Each point's robust rows on the fresh draws; no choice is made from them. Returns
+    markdown lines: how many points meet every target there, and for each row the best
+    any point reaches, and the best among points that keep isometry ≥ its target.
+    """
+    robust_parts, queries = fresh
+    nulls, rows = np.array(_nulls(queries)), _row_queries(queries)
+    distances = {name: _l1(v, nulls) for name, v in _entered(robust_parts).items()}
+    tables = []
+    for point in points:
+        weights = {name: getattr(point.recipe, name) for name in GRID} | {"volume_bag": 1.0}
+        precisions = _robust_precisions(_summed(distances, weights), queries, rows)
+        tables.append({name: 100 * float(np.mean(p)) for name, p in precisions.items()})
+    meeting = sum(meets_robust_targets(row) for row in tables)
+    keeping = [row for row in tables if row["isometry"] >= ROBUST_TARGETS["isometry"]]
+    lines = [
+        f"{meeting} of {len(points)} grid points meet every robust target on the held-out "
+        f"draws; {len(keeping)} keep isometry ≥ {ROBUST_TARGETS['isometry']:g}.",
+        "",
+        "| row | target | best of every point | best keeping isometry |",
+        "|---|---:|---:|---:|",
+    ]
+    for name in tables[0]:
+        target = ROBUST_TARGETS.get(name, OTHER_ROW_TARGET)
+        kept = max((row[name] for row in keeping), default=float("nan"))
+        best = max(row[name] for row in tables)
+        lines.append(f"| {name} | {target:g} | {best:.2f} | {kept:.2f} |")
+    return lines
+
+
+def ships(choice: Recipe, default: Recipe, held_out: dict[str, Parts], fresh: tuple) -> bool:
+    """Whether the choice scores no lower than the default on every held-out set and row.
+
+    The sets' mAP and nearest-neighbour rates, and the fresh draws' robust rows: the
+    rule by which a new choice replaces the default.
+    """
+    for parts in held_out.values():
+        pairs = zip(class_map(parts, choice), class_map(parts, default), strict=True)
+        if any(new < old for new, old in pairs):
+            return False
+    new, old = robust_rows(*fresh, choice), robust_rows(*fresh, default)
+    return all(new[name] >= old[name] for name in new)
+
+
+def twin_gaps(robust: tuple[Parts, list[Query]], recipe: Recipe) -> list[str]:
+    """How far each robust row's strongest transformations move a shape, against its twin.
+
+    Markdown rows: per row at the strongest strength, the median L1 of a query to its
+    own null shape, and the median over null shapes of the L1 to the nearest other null.
+    """
+    parts, queries = robust
+    nulls = np.array(_nulls(queries))
+    distances = _l1(parts.vectors(recipe), nulls)
+    own = {queries[i].label: k for k, i in enumerate(nulls)}
+    between = distances[nulls].copy()
+    np.fill_diagonal(between, np.inf)
+    twin = float(np.median(between.min(axis=1)))
+    strongest = max(STRENGTHS)
+    lines = [
+        f"Median L1 from a null shape to the nearest other null: {twin:.3f}.",
+        "",
+        f"| row | median L1 to its own null at strength {strongest} | over the twin gap |",
+        "|---|---:|---:|",
+    ]
+    for name, chosen in _row_queries(queries).items():
+        chosen = [i for i in chosen if queries[i].strength == strongest] or chosen
+        moved = float(np.median([distances[i, own[queries[i].label]] for i in chosen]))
+        lines.append(f"| {name} | {moved:.3f} | {moved / twin:.2f} |")
+    return lines
 
 
 def _summed(distances: dict[str, np.ndarray], weights: dict[str, float]) -> np.ndarray:
@@ -790,6 +869,15 @@ def main(argv: list[str] | None = None) -> int:
         )
         lines.append(f"| {name}, alone | {getattr(classes, field).shape[1]} | {cells} |")
     report.add("## Class retrieval, leave-one-out\n\n" + "\n".join(lines))
+    if targeted is not None:
+        held_out = {"SHREC'07 B": sets["SHREC'07 B (held out)"], "psb_soups": soups_parts}
+        verdict = ships(targeted[1], get_recipe(DEFAULT_RECIPE), held_out, fresh)
+        report.add(
+            f"Shipping rule: the grid's choice replaces the default (`{DEFAULT_RECIPE}`) only "
+            "if it scores no lower on every held-out set (mAP and nearest neighbour) and "
+            f"every robust row of the fresh draws. This run's choice: "
+            f"{'it does' if verdict else 'it does not, and the default stays'}."
+        )
     report.add(
         f"## Robust suite, mAP % at strength ≤ 5 (draws {', '.join(map(str, SELECTION_SEEDS))}"
         " pooled, the selection's)\n\n" + "\n".join(robust_lines)
@@ -801,6 +889,15 @@ def main(argv: list[str] | None = None) -> int:
         "The same shapes and strengths, each transformation drawn again: no weight was "
         "chosen on these queries (the isometry row, real poses, is the selection's).\n\n"
         + "\n".join([*robust_lines[:2], *fresh_lines])
+    )
+    report.add(
+        "## What reweighting can reach on the fresh draws (every grid point)\n\n"
+        "Measured after the choice, which they took no part in: a ceiling of the grid's "
+        "weights on data the choice did not see.\n\n" + "\n".join(held_out_ceiling(points, fresh))
+    )
+    report.add(
+        f"## How far the transformations move a shape (`{DEFAULT_RECIPE}`, selection draws)\n\n"
+        + "\n".join(twin_gaps(robust, get_recipe(DEFAULT_RECIPE)))
     )
     report.add(
         "## Robust queries at strength ≤ 5 that rank another shape first\n\n"

@@ -70,3 +70,46 @@ def test_the_gap_resamples_whole_classes() -> None:
     assert br.score_gap_error(a, b) == pytest.approx(expected, rel=0.1)
     # resampled shape by shape the error would be about half as large
     assert br.score_gap_error(a, b) > 1.7 * 100 * 0.5 * np.sqrt(60 / 6 * 5 / 6) / 60 / 2
+
+
+def _parts(volume: list[list[float]], d2: list[list[float]], labels: list[str]) -> br.Parts:
+    n = len(labels)
+    empty = np.zeros((n, 1))
+    return br.Parts(
+        np.array(volume), empty, empty, np.array(d2), empty, empty, empty, empty, empty,
+        np.array(labels), np.zeros(n),
+    )  # fmt: skip
+
+
+def _robust_set() -> tuple[br.Parts, list[br.Query]]:
+    # null shapes a and b; a noisy copy of a whose D2 moved towards b's
+    queries = [
+        br.Query("a", Path("a"), "null", 0),
+        br.Query("b", Path("b"), "null", 0),
+        br.Query("a", Path("a"), "isometry", 1),
+        br.Query("a", Path("a"), "noise", 5),
+    ]
+    volume = [[1.0, 0.0], [0.0, 1.0], [0.9, 0.1], [0.8, 0.2]]
+    d2 = [[1.0, 0.0], [0.0, 1.0], [1.0, 0.0], [0.0, 1.0]]
+    return _parts(volume, d2, [q.label for q in queries]), queries
+
+
+def test_a_choice_ships_only_if_no_held_out_set_or_row_falls() -> None:
+    fresh = _robust_set()
+    classes = _parts([[1, 0], [0.9, 0.1], [0, 1], [0.1, 0.9]], [[0, 1]] * 4, ["x", "x", "y", "y"])
+    held_out = {"classes": classes}
+    volume_only, with_d2 = Recipe("v"), Recipe("d", d2=4.0)
+    # the D2 weight sends the noisy copy to b: its noise row falls, so it does not ship
+    assert br.robust_rows(*fresh, with_d2)["noise"] < br.robust_rows(*fresh, volume_only)["noise"]
+    assert not br.ships(with_d2, volume_only, held_out, fresh)
+    assert br.ships(volume_only, with_d2, held_out, fresh)
+    assert br.ships(volume_only, volume_only, held_out, fresh)
+
+
+def test_the_twin_gap_table_measures_each_row_against_the_nearest_other_null() -> None:
+    lines = br.twin_gaps(_robust_set(), Recipe("v"))
+    # the nulls are 2 apart in L1; the noisy copy 0.4 from a, the pose 0.2
+    assert lines[0] == "Median L1 from a null shape to the nearest other null: 2.000."
+    rows = {line.split(" | ")[0][2:]: line for line in lines[4:]}
+    assert rows["noise"] == "| noise | 0.400 | 0.20 |"
+    assert rows["isometry"] == "| isometry | 0.200 | 0.10 |"

@@ -814,7 +814,8 @@ def main(argv: list[str] | None = None) -> int:
             "## Level with the best of them (score gap ≤ its bootstrap standard error)\n\n"
             + "\n".join(level_table(level))
             + "\n\nThe grid's choice is the shortest vector of these (the highest score "
-            "among equal lengths); the default is it unless it holds a candidate part."
+            "among equal lengths). It replaces the default only under the shipping rule "
+            "below, and never while it holds a candidate part."
         )
     picks = {
         "best score": chosen,

@@ -66,6 +66,7 @@ from vhks.evaluation.metrics import average_precision, average_precisions
 from vhks.evaluation.report import Report, add_report_option, default_report_path, script_argv
 from vhks.evaluation.transformations import STRENGTHS
 from vhks.recipe import (
+    CANDIDATE_PARTS,
     DEFAULT_RECIPE,
     DEFAULT_WORDS,
     GLOBAL_PARTS,
@@ -88,10 +89,10 @@ GRID = {
 }
 """Weights tried per part, in units of the part's median L1 (the volume bag's is 1).
 
-Finer steps around the points that met every robust target in the coarser grid of the
-run before (the recipes report at 57751b4: boundary bag 0 to 0.5, ShapeDNA, D2 and D1 0
-to 0.125 or 0.25, surface bag 1.5 to 2.5, harmonics 1 to 2, thickness 0 to 0.6,
-inside/outside D2 0 to 0.35), where D2 carried no weight."""
+Finer steps around the default's point of the run before (the recipes report at
+57751b4), spanning its level points' surface bag, harmonics and thickness, with lighter
+D2 and inside/outside D2 than that run's best point meeting the targets (D2 0.125,
+inside/outside D2 0.35, surface bag 2.5), which lies outside this grid."""
 
 ROBUST_TARGETS = {"isometry": 99.0, "local scale": 95.0}
 """The robust suite's targets at strength ≤ 5 (mAP %) for these rows; every other row's is
@@ -107,10 +108,14 @@ and 4 were held out of the run before; having been seen, they now join the selec
 
 FRESH_SEEDS = (5, 6)
 """Seeds of further draws of the robust suite's transformations, pooled and held out of the
-choice: no run before this one has measured them."""
+choice (first drawn for the run that moved draws 3 and 4 into the selection)."""
 
 BOOTSTRAP_ROUNDS = 1000
 """Resamplings of the selection data behind a score gap's standard error."""
+
+TIE_TOLERANCE = 1e-9
+"""Percentage points below which two figures are equal: the same precisions averaged over
+queries in another order differ in the last bits."""
 
 RIGID_GRID = (0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0)
 """Weights of the shell harmonics tried for ``combined_rigid``, in the same units."""
@@ -224,7 +229,7 @@ def _nulls(queries: list[Query]) -> list[int]:
 
 
 def _row_queries(queries: list[Query]) -> dict[str, np.ndarray]:
-    """Rows of the queries of each robust row at strength ≤ 5, by row name (rows with some)."""
+    """Rows of the queries of each robust row at strength ≤ 5, by row name."""
     rows = {}
     for name in ("isometry", *TRANSFORMATIONS):
         chosen = [
@@ -232,8 +237,7 @@ def _row_queries(queries: list[Query]) -> dict[str, np.ndarray]:
             for i, q in enumerate(queries)
             if q.transformation == name and q.strength <= max(STRENGTHS)
         ]
-        if chosen:
-            rows[name] = np.array(chosen, dtype=int)
+        rows[name] = np.array(chosen, dtype=int)
     return rows
 
 
@@ -250,8 +254,15 @@ def _robust_precisions(
 
 
 def meets_robust_targets(rows: dict[str, float]) -> bool:
-    """Whether every robust row reaches its target (mAP % at strength ≤ 5)."""
-    return all(value >= ROBUST_TARGETS.get(name, OTHER_ROW_TARGET) for name, value in rows.items())
+    """Whether every robust row reaches its target (mAP % at strength ≤ 5).
+
+    A row at its target to within [`TIE_TOLERANCE`][bench_recipes.TIE_TOLERANCE]
+    reaches it; a row without queries (NaN) does not.
+    """
+    return all(
+        value >= ROBUST_TARGETS.get(name, OTHER_ROW_TARGET) - TIE_TOLERANCE
+        for name, value in rows.items()
+    )
 
 
 def top_misses(parts: Parts, queries: list[Query], recipe: Recipe) -> list[tuple[str, str, str]]:
@@ -411,7 +422,8 @@ def held_out_ceiling(points: list[GridPoint], fresh: tuple[Parts, list[Query]]) 
 
     Each point's robust rows on the fresh draws; no choice is made from them. Returns
     markdown lines: how many points meet every target there, and for each row the best
-    any point reaches, and the best among points that keep isometry ≥ its target.
+    any point reaches and the best among points that keep isometry ≥ its target (each
+    row's best may come from another point).
     """
     robust_parts, queries = fresh
     nulls, rows = np.array(_nulls(queries)), _row_queries(queries)
@@ -427,7 +439,7 @@ def held_out_ceiling(points: list[GridPoint], fresh: tuple[Parts, list[Query]]) 
         f"{meeting} of {len(points)} grid points meet every robust target on the held-out "
         f"draws; {len(keeping)} keep isometry ≥ {ROBUST_TARGETS['isometry']:g}.",
         "",
-        "| row | target | best of every point | best keeping isometry |",
+        "| row | target | best of any point | best of a point keeping isometry |",
         "|---|---:|---:|---:|",
     ]
     for name in tables[0]:
@@ -441,22 +453,28 @@ def held_out_ceiling(points: list[GridPoint], fresh: tuple[Parts, list[Query]]) 
 def ships(choice: Recipe, default: Recipe, held_out: dict[str, Parts], fresh: tuple) -> bool:
     """Whether the choice scores no lower than the default on every held-out set and row.
 
-    The sets' mAP and nearest-neighbour rates, and the fresh draws' robust rows: the
-    rule by which a new choice replaces the default.
+    The sets' mAP and nearest-neighbour rates, and the fresh draws' robust rows (a row
+    without queries is skipped): the rule by which a new choice replaces the default.
+    Equal figures summed in another order count as equal (within
+    [`TIE_TOLERANCE`][bench_recipes.TIE_TOLERANCE]); a choice that holds a candidate
+    part never ships.
     """
+    if any(getattr(choice, name) > 0 for name in CANDIDATE_PARTS):
+        return False
     for parts in held_out.values():
         pairs = zip(class_map(parts, choice), class_map(parts, default), strict=True)
-        if any(new < old for new, old in pairs):
+        if any(new < old - TIE_TOLERANCE for new, old in pairs):
             return False
     new, old = robust_rows(*fresh, choice), robust_rows(*fresh, default)
-    return all(new[name] >= old[name] for name in new)
+    return all(np.isnan(old[name]) or new[name] >= old[name] - TIE_TOLERANCE for name in new)
 
 
 def twin_gaps(robust: tuple[Parts, list[Query]], recipe: Recipe) -> list[str]:
     """How far each robust row's strongest transformations move a shape, against its twin.
 
-    Markdown rows: per row at the strongest strength, the median L1 of a query to its
-    own null shape, and the median over null shapes of the L1 to the nearest other null.
+    Markdown rows: per row at the strongest strength (the isometry row: every real
+    pose), the median L1 of a query to its own null shape, and the median over null
+    shapes of the L1 to the nearest other null.
     """
     parts, queries = robust
     nulls = np.array(_nulls(queries))
@@ -469,11 +487,15 @@ def twin_gaps(robust: tuple[Parts, list[Query]], recipe: Recipe) -> list[str]:
     lines = [
         f"Median L1 from a null shape to the nearest other null: {twin:.3f}.",
         "",
-        f"| row | median L1 to its own null at strength {strongest} | over the twin gap |",
+        f"| row | median L1 to its own null at strength {strongest} (isometry: every pose) "
+        "| over the twin gap |",
         "|---|---:|---:|",
     ]
     for name, chosen in _row_queries(queries).items():
-        chosen = [i for i in chosen if queries[i].strength == strongest] or chosen
+        if name != "isometry":  # a real pose's strength is only the order it was dealt in
+            chosen = [i for i in chosen if queries[i].strength == strongest]
+        if len(chosen) == 0:
+            continue
         moved = float(np.median([distances[i, own[queries[i].label]] for i in chosen]))
         lines.append(f"| {name} | {moved:.3f} | {moved / twin:.2f} |")
     return lines
@@ -791,7 +813,8 @@ def main(argv: list[str] | None = None) -> int:
         )
     report.add(
         f"Selection: {len(classes.labels)} TOSCA + Sumner shapes in "
-        f"{len(set(classes.labels))} classes, {len(robust[1])} robust-suite queries "
+        f"{len(set(classes.labels))} classes, {len(robust[1]) - len(_nulls(robust[1]))} "
+        f"robust-suite queries of {len(_nulls(robust[1]))} null shapes "
         f"(draws {', '.join(map(str, SELECTION_SEEDS))} pooled), "
         f"{len(half_a)} SHREC'07 shapes (half A). Held out: {len(half_b)} SHREC'07 shapes "
         f"(half B) and {len(soups_parts.labels)} psb_soups models. Shipped words; "

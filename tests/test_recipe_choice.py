@@ -94,6 +94,7 @@ def _robust_set() -> tuple[br.Parts, list[br.Query]]:
     return _parts(volume, d2, [q.label for q in queries]), queries
 
 
+@pytest.mark.filterwarnings("ignore:Mean of empty slice", "ignore:invalid value encountered")
 def test_a_choice_ships_only_if_no_held_out_set_or_row_falls() -> None:
     fresh = _robust_set()
     classes = _parts([[1, 0], [0.9, 0.1], [0, 1], [0.1, 0.9]], [[0, 1]] * 4, ["x", "x", "y", "y"])
@@ -104,8 +105,28 @@ def test_a_choice_ships_only_if_no_held_out_set_or_row_falls() -> None:
     assert not br.ships(with_d2, volume_only, held_out, fresh)
     assert br.ships(volume_only, with_d2, held_out, fresh)
     assert br.ships(volume_only, volume_only, held_out, fresh)
+    # a candidate part keeps a choice out, however it scores
+    assert not br.ships(Recipe("t", thickness=1e-6), volume_only, held_out, fresh)
 
 
+@pytest.mark.filterwarnings("ignore:Mean of empty slice", "ignore:invalid value encountered")
+def test_the_held_out_ceiling_takes_each_row_at_its_best_over_the_points() -> None:
+    fresh = _robust_set()
+    points = [
+        _point("v", np.ones(len(CLASSES)), 1.0),
+        _point("d", np.ones(len(CLASSES)), 1.0, d2=4.0),
+    ]
+    lines = br.held_out_ceiling(points, fresh)
+    # rows without queries meet no target, so no point meets them all
+    assert lines[0] == (
+        "0 of 2 grid points meet every robust target on the held-out draws; 2 keep isometry ≥ 99."
+    )
+    rows = {line.split(" | ")[0][2:]: line for line in lines[4:]}
+    assert rows["noise"] == "| noise | 98 | 100.00 | 100.00 |"
+    assert rows["isometry"] == "| isometry | 99 | 100.00 | 100.00 |"
+
+
+@pytest.mark.filterwarnings("ignore:Mean of empty slice", "ignore:invalid value encountered")
 def test_the_twin_gap_table_measures_each_row_against_the_nearest_other_null() -> None:
     lines = br.twin_gaps(_robust_set(), Recipe("v"))
     # the nulls are 2 apart in L1; the noisy copy 0.4 from a, the pose 0.2

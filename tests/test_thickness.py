@@ -95,17 +95,22 @@ def test_the_depth_search_is_exact_however_many_rounds_it_takes() -> None:
     np.testing.assert_allclose(_least_offset_distances(points, centres, offsets), brute)
 
 
-@pytest.mark.parametrize("grid_cells_per_cell", [64, 1])
+@pytest.mark.parametrize(
+    ("grid_cells_per_cell", "largest_grid"), [(64, 1 << 24), (1, 1 << 24), (64, 30_000)]
+)
 def test_the_lattice_depth_search_is_exact_on_a_round_solid(
-    monkeypatch: pytest.MonkeyPatch, grid_cells_per_cell: int
+    monkeypatch: pytest.MonkeyPatch, grid_cells_per_cell: int, largest_grid: int
 ) -> None:
     # a ball of cells with random fills in its outer layers: the centre's depth needs
-    # vectors past the first reach (the grid is padded again), and a grid of one cell
-    # per cell is too small, so every cell goes to the k-d tree
+    # vectors past the first reach (the grid is padded again); a grid of one cell per
+    # cell is too small, so every cell goes to the k-d tree; and a cap between the first
+    # padded grid (27³ cells) and the second (35³) sends the cells left after the first
+    # reach to the tree
     from vhks import thickness
     from vhks.thickness import _empty_neighbours, _lattice_least_offset_distances
 
     monkeypatch.setattr(thickness, "GRID_CELLS_PER_CELL", grid_cells_per_cell)
+    monkeypatch.setattr(thickness, "DENSE_LOOKUP_CELLS", largest_grid)
     rng = np.random.default_rng(3)
     axis = np.arange(-9, 10)
     grid = np.stack(np.meshgrid(axis, axis, axis, indexing="ij"), axis=-1).reshape(-1, 3)

@@ -51,10 +51,12 @@ FIRST_REACH = 4
 """Longest lattice vector, in cells, the depth search first pads its grid for."""
 
 GRID_CELLS_PER_CELL = 64
-"""Largest dense grid the depth search builds, in grid cells per cell of the solid."""
+"""Largest dense grid the depth search builds, in grid cells per cell of the solid (one
+float64 offset each: 512 bytes per cell, 5 MiB for 10⁴ cells)."""
 
 _QUERY_VALUES = 1 << 21
-"""Distances one step of the depth search holds at once (16 MiB of float64)."""
+"""Distances one step of the depth search holds at once (16 MiB of float64, and as much
+again of int64 grid indices)."""
 
 _FULL_TOLERANCE = 1e-6
 """A cell whose fill is within this of 1 is full: the boundary does not cross it."""

@@ -27,9 +27,9 @@ from vhks.describe import describe
 from vhks.evaluation.report import Report, add_report_option, script_argv
 from vhks.mesh import load_mesh
 from vhks.thickness import (
-    _empty_neighbours,
     _lattice_least_offset_distances,
     _least_offset_distances,
+    crossed_cells,
     thickness_histogram,
 )
 from vhks.threads import limit_threads
@@ -49,10 +49,7 @@ def best_of(runs: int, work: Callable[[], object]) -> tuple[float, object]:
 def compare(voxels: np.ndarray, fill: np.ndarray, pitch: float) -> tuple[float, float, float, bool]:
     """Seconds of the lattice search, of the k-d tree, of the distribution; whether equal."""
     voxels = np.asarray(voxels, dtype=np.int64)
-    crossed = fill < 1.0 - 1e-6
-    empty = _empty_neighbours(voxels)
-    centres = np.concatenate([voxels[crossed], empty])
-    offsets = np.concatenate([fill[crossed], np.zeros(len(empty))]) - 0.5
+    centres, offsets = crossed_cells(voxels, fill)
     lattice, found = best_of(3, lambda: _lattice_least_offset_distances(voxels, centres, offsets))
     points, sites = voxels.astype(np.float64), centres.astype(np.float64)
     tree, expected = best_of(3, lambda: _least_offset_distances(points, sites, offsets))

@@ -107,7 +107,7 @@ def test_the_lattice_depth_search_is_exact_on_a_round_solid(
     # padded grid (27³ cells) and the second (35³) sends the cells left after the first
     # reach to the tree
     from vhks import thickness
-    from vhks.thickness import _empty_neighbours, _lattice_least_offset_distances
+    from vhks.thickness import _lattice_least_offset_distances, crossed_cells
 
     monkeypatch.setattr(thickness, "GRID_CELLS_PER_CELL", grid_cells_per_cell)
     monkeypatch.setattr(thickness, "DENSE_LOOKUP_CELLS", largest_grid)
@@ -117,10 +117,7 @@ def test_the_lattice_depth_search_is_exact_on_a_round_solid(
     radius = np.linalg.norm(grid, axis=1)
     cells = grid[radius <= 8.5]
     fill = np.where(np.linalg.norm(cells, axis=1) > 6.5, rng.uniform(0.05, 1.0, len(cells)), 1.0)
-    crossed = fill < 1.0
-    empty = _empty_neighbours(cells)
-    centres = np.concatenate([cells[crossed], empty])
-    offsets = np.concatenate([fill[crossed], np.zeros(len(empty))]) - 0.5
+    centres, offsets = crossed_cells(cells, fill)
     found = _lattice_least_offset_distances(cells, centres, offsets)
     brute = (np.linalg.norm(cells[:, None] - centres[None], axis=2) + offsets).min(axis=1)
     np.testing.assert_allclose(found, brute, rtol=0, atol=1e-12)

@@ -89,12 +89,31 @@ def cell_depths(voxels: np.ndarray, fill: np.ndarray) -> np.ndarray:
     fill = np.asarray(fill, dtype=np.float64)
     if len(voxels) == 0:
         return np.empty(0)
+    centre_depths = _lattice_least_offset_distances(voxels, *crossed_cells(voxels, fill))
+    return centre_depths + 0.5 * (1.0 - fill)
+
+
+def crossed_cells(voxels: np.ndarray, fill: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The grid points the boundary crosses, and how far from each it lies.
+
+    Parameters
+    ----------
+    voxels : np.ndarray of int64, shape (N, 3)
+        Grid indices of the solid's cells (distinct).
+    fill : np.ndarray, shape (N,)
+        Fraction of each cell inside the solid, in [0, 1].
+
+    Returns
+    -------
+    centres : np.ndarray of int64, shape (M, 3)
+        The cells not full, then the empty face-neighbours of cells.
+    offsets : np.ndarray of float64, shape (M,)
+        Each one's fill less ½ (−½ for an empty neighbour), in cells.
+    """
     crossed = fill < 1.0 - _FULL_TOLERANCE
     empty = _empty_neighbours(voxels)
     centres = np.concatenate([voxels[crossed], empty])
-    offsets = np.concatenate([fill[crossed], np.zeros(len(empty))]) - 0.5
-    centre_depths = _lattice_least_offset_distances(voxels, centres, offsets)
-    return centre_depths + 0.5 * (1.0 - fill)
+    return centres, np.concatenate([fill[crossed], np.zeros(len(empty))]) - 0.5
 
 
 def _empty_neighbours(voxels: np.ndarray) -> np.ndarray:

@@ -236,6 +236,9 @@ class Description:
         Seconds per stage: load, voxelize, operator, spectrum, signature.
     config : DescribeConfig
         Settings used.
+    eigenvectors : np.ndarray, shape (N, k), or None
+        Mass-orthonormal eigenvectors φ_l (Σ_x φ_l(x)² m_x = 1, m_x the cell
+        weights), when ``describe`` was asked to keep them.
     """
 
     voxels: np.ndarray
@@ -254,11 +257,19 @@ class Description:
     solver: str
     timings: dict[str, float]
     config: DescribeConfig
+    eigenvectors: np.ndarray | None = None
 
     @property
     def n_voxels(self) -> int:
         """Number of cells N."""
         return len(self.voxels)
+
+    @property
+    def unit(self) -> TimeUnit:
+        """The unit of ``times``, stretched as the signature was."""
+        if self.time_unit == "voxel^2":
+            return TimeUnit.pitch(self.pitch).stretched(self.time_stretch)
+        return TimeUnit.volume_normalized(self.volume).stretched(self.time_stretch)
 
     @property
     def shapedna(self) -> np.ndarray:
@@ -336,6 +347,7 @@ def describe(
     source: trimesh.Trimesh | str | Path | bytes,
     config: DescribeConfig | None = None,
     file_type: str | None = None,
+    keep_eigenvectors: bool = False,
 ) -> Description:
     """Describe a mesh by its volumetric heat kernel signatures.
 
@@ -347,6 +359,10 @@ def describe(
         Settings; defaults when omitted.
     file_type : str, optional
         Format of ``source`` bytes or override of a path's extension.
+    keep_eigenvectors : bool
+        Keep the eigenvectors on the description (N × k floats; for descriptors
+        built from the heat kernel between cells, such as
+        [`vhks.spatial_bag`][vhks.spatial_bag]).
 
     Returns
     -------
@@ -435,6 +451,7 @@ def describe(
         solver=spectrum.solver,
         timings=timings,
         config=config,
+        eigenvectors=spectrum.eigenvectors if keep_eigenvectors else None,
     )
     return description if scale == 1.0 else _in_mesh_units(description, scale)
 
@@ -452,12 +469,14 @@ def _in_mesh_units(description: Description, scale: float) -> Description:
     config = description.config
     if config.pitch is not None:
         config = replace(config, pitch=config.pitch / scale)
+    vectors = description.eigenvectors  # mass-orthonormal: the masses shrink by scale³
     return replace(
         description,
         origin=description.origin / scale,
         pitch=description.pitch / scale,
         weights=description.weights / scale**3,
         eigenvalues=description.eigenvalues * scale**2,
+        eigenvectors=None if vectors is None else vectors * scale**1.5,
         volume=description.volume / scale**3,
         solid=solid,
         config=config,

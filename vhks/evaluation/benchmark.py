@@ -168,9 +168,10 @@ def compute_features(method: str, query: Query, seed: int, config: DescribeConfi
         }
     else:
         signature_config = _si_config(config) if method == "si-vhks" else config
-        description = describe(mesh, signature_config)
+        description = describe(mesh, signature_config, keep_eigenvectors=method == "vhks")
         out = {"descriptor": description.descriptor, "weights": description.weights}
-        if method == "vhks":  # ShapeDNA comes from the same spectrum
+        if method == "vhks":  # ShapeDNA and the spatial bags come from the same spectrum
+            out |= _spatial_projections(description)
             dna = description.shapedna[:SHAPEDNA_LENGTH]
             out["shapedna"] = np.pad(dna, (0, SHAPEDNA_LENGTH - len(dna)), constant_values=np.nan)
             out["eigenpairs"] = len(description.eigenvalues)
@@ -179,6 +180,26 @@ def compute_features(method: str, query: Query, seed: int, config: DescribeConfi
             out["version"] = FEATURE_VERSION
     out["seconds"] = time.perf_counter() - start
     return out
+
+
+def _spatial_projections(description) -> dict:
+    """The shipped words' projections on the heat modes, for spatially-sensitive bags.
+
+    ``spatial_volume`` and ``spatial_boundary`` (V × k, float32: the cells weighted by
+    volume, or by the boundary as in the boundary bag) and ``mode_rates`` (k: λ_l in
+    the inverse of the descriptor's time unit, so that exp(−rate · t) is the decay at t).
+    """
+    from vhks.spatial_bag import word_projections
+
+    theta = Vocabulary.default().assign(description.descriptor)
+    vectors, weights = description.eigenvectors, description.weights
+    return {
+        "spatial_volume": word_projections(theta, weights, vectors).astype(np.float32),
+        "spatial_boundary": word_projections(
+            theta, bag_weights(weights, "boundary"), vectors
+        ).astype(np.float32),
+        "mode_rates": description.eigenvalues * description.unit.length**2,
+    }
 
 
 def _si_config(config: DescribeConfig) -> DescribeConfig:
@@ -281,9 +302,10 @@ def method_features(
 REQUIRED_KEYS = {"vhks": "d2_inout", "d2": "d1"}
 """A key each cached method's files must hold (older files lack it and are recomputed)."""
 
-FEATURE_VERSION = 3
+FEATURE_VERSION = 4
 """Version of the cached VHKS features' definitions: files of another are recomputed
-(3: the thickness from depths continuous in the fills)."""
+(3: the thickness from depths continuous in the fills; 4: the words' heat-mode
+projections of the spatially-sensitive bags)."""
 
 
 def _complete(path: Path, method: str) -> bool:

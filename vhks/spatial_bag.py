@@ -1,0 +1,122 @@
+"""Spatially-sensitive bags of features (ShapeGoogle's SS-BoF), on the solid.
+
+A bag f = ∫ θ(x) dx counts which words a solid holds, not where they lie. The
+spatially-sensitive bag counts which words lie *near* which, with nearness
+measured by heat diffusion inside the solid:
+
+    F_ij(t) = (1 / V) ∫∫ θ_i(x) K_t(x, y) θ_j(y) dx dy,
+
+θ the soft assignment of [`Vocabulary.assign`][vhks.bof.Vocabulary.assign] and K_t the
+volumetric heat kernel. With mass-orthonormal eigenpairs,
+K_t(x, y) = Σ_l exp(−λ_l t) φ_l(x) φ_l(y), so
+
+    F(t) = (1 / V) Σ_l exp(−λ_l t) p_l p_lᵀ,   p_l = Θᵀ M φ_l  (the word projections),
+
+a V × V matrix built from the k projections alone. It is symmetric, non-negative
+(K_t is positive), and sums to 1 at every t: only the constant modes carry mass,
+Σ_i θ_i = 1, and their projections sum to V. As t grows it tends to the outer
+product of the bag with itself (divided by the total mass, per component), so
+small times carry what a bag cannot.
+
+The projections do not depend on t, so a shape's projections are computed once
+with its spectrum and any time scale or word grouping follows from them. Words
+can be merged into fewer groups (summing their rows of Θ) to keep the V(V + 1)/2
+values of the upper triangle few.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from vhks.bof import _weighted_kmeans
+from vhks.errors import ConfigError
+
+
+def word_projections(
+    theta: np.ndarray, weights: np.ndarray, eigenvectors: np.ndarray
+) -> np.ndarray:
+    """The words' projections on the heat modes, P = Θᵀ M Φ.
+
+    Parameters
+    ----------
+    theta : np.ndarray, shape (N, V)
+        Soft assignment of each cell to the words (rows sum to 1).
+    weights : np.ndarray, shape (N,)
+        Cell weights of the integral (the cell masses, mesh-unit³, or a
+        re-weighting such as the boundary cells').
+    eigenvectors : np.ndarray, shape (N, k)
+        Mass-orthonormal eigenvectors φ_l, 1 / mesh-unit^(3/2).
+
+    Returns
+    -------
+    np.ndarray, shape (V, k)
+        Column l is p_l = Σ_x θ(x) w_x φ_l(x), in mesh-unit^(3/2).
+    """
+    theta = np.asarray(theta, dtype=np.float64)
+    weights = np.asarray(weights, dtype=np.float64)
+    if theta.ndim != 2 or len(theta) != len(weights) or len(eigenvectors) != len(weights):
+        raise ConfigError("theta, weights and eigenvectors must hold one row per cell")
+    return (theta * weights[:, None]).T @ np.asarray(eigenvectors, dtype=np.float64)
+
+
+def spatial_bag(projections: np.ndarray, decays: np.ndarray, groups: np.ndarray | None = None):
+    """The upper triangle of F = Σ_l exp(−λ_l t) p_l p_lᵀ, normalized to sum 1.
+
+    Parameters
+    ----------
+    projections : np.ndarray, shape (V, k)
+        Word projections of [`word_projections`][vhks.spatial_bag.word_projections].
+    decays : np.ndarray, shape (k,)
+        exp(−λ_l t) of each mode at the chosen time (dimensionless).
+    groups : np.ndarray of int, shape (V,), optional
+        Group of each word, 0 … G − 1 (see [`word_groups`][vhks.spatial_bag.word_groups]);
+        every word is its own group when omitted.
+
+    Returns
+    -------
+    np.ndarray of float32, shape (G (G + 1) / 2,)
+        F_ii on the diagonal and F_ij + F_ji off it, row by row: non-negative, sums to 1.
+    """
+    projections = np.asarray(projections, dtype=np.float64)
+    if groups is not None:
+        merged = np.zeros((int(groups.max()) + 1, projections.shape[1]))
+        np.add.at(merged, groups, projections)
+        projections = merged
+    matrix = (projections * np.asarray(decays, dtype=np.float64)[None, :]) @ projections.T
+    # mode truncation and rounding can leave tiny negative entries: F is positive in exact terms
+    matrix = np.maximum((matrix + matrix.T) / 2, 0.0)
+    upper = np.triu_indices(len(matrix))
+    values = np.where(upper[0] == upper[1], 1.0, 2.0) * matrix[upper]
+    total = values.sum()
+    if not total > 0:
+        raise ConfigError("a spatial bag needs projections with mass")
+    return (values / total).astype(np.float32)
+
+
+def word_groups(words: np.ndarray, n_groups: int, seed: int = 0) -> np.ndarray:
+    """Merge words into groups of nearby words by k-means on the words themselves.
+
+    Parameters
+    ----------
+    words : np.ndarray, shape (V, D)
+        Words in the vocabulary's (log) descriptor space.
+    n_groups : int
+        Groups G, 1 ≤ G ≤ V.
+    seed : int
+        Seed of the k-means++ start (the grouping is deterministic given it).
+
+    Returns
+    -------
+    np.ndarray of int, shape (V,)
+        Group of each word, 0 … G − 1, numbered by the groups' first word.
+    """
+    words = np.asarray(words, dtype=np.float64)
+    if not 1 <= n_groups <= len(words):
+        raise ConfigError(f"n_groups must lie in [1, {len(words)}], got {n_groups}")
+    rng = np.random.default_rng(seed)
+    centres, _ = _weighted_kmeans(words, np.ones(len(words)), n_groups, 100, rng)
+    nearest = np.argmin(((words[:, None, :] - centres[None]) ** 2).sum(axis=2), axis=1)
+    _, first = np.unique(nearest, return_index=True)
+    order = np.argsort(np.argsort(first))
+    renumber = dict(zip(np.unique(nearest), order, strict=True))
+    return np.array([renumber[g] for g in nearest], dtype=np.int64)

@@ -7,7 +7,7 @@ It reuses (or fills) the benchmark's descriptor cache under ``OUT/cache``: VHKS
 features (bags, ShapeDNA) and D2/D1 of every shape of
 
 - the *selection* data: TOSCA-5k + Sumner as classes (leave-one-out), their
-  robust-suite queries over five draws of its transformations
+  robust-suite queries over seven draws of its transformations
   ([`SELECTION_SEEDS`][bench_recipes.SELECTION_SEEDS], pooled), and one half of
   SHREC'07 watertight (the shapes of even rank within their class);
 - the *held-out* data: the other half of SHREC'07, all of ``psb_soups``, and two more
@@ -22,11 +22,11 @@ points that meet every robust target (isometry ≥ 99, local scale ≥ 95, every
 other row ≥ 98), the grid's choice is the shortest vector whose score is level
 with the best of them: a gap no larger than its bootstrap standard error (classes
 and null shapes resampled), which the selection data cannot tell from chance. The best
-score without the targets is reported beside it. The grid spans the candidate part
-([`CANDIDATE_PARTS`][vhks.recipe.CANDIDATE_PARTS]); a choice that holds it is reported
-but not shipped. A choice replaces the default only if it scores no lower than it on
-every held-out set and every robust row of the fresh draws; the report says whether this
-run's does. The default (``combined_inout``) is the choice of an earlier run (draws 0 to 2
+score without the targets is reported beside it. A choice that holds a candidate part
+([`CANDIDATE_PARTS`][vhks.recipe.CANDIDATE_PARTS]) is reported but not shipped. A
+choice replaces the default only if it scores no lower than it on every held-out set
+and every robust row of the fresh draws; the report says whether this run's does.
+The default (``combined_inout``) is the choice of an earlier run (draws 0 to 2
 selected, 3 and 4 held out) that met that rule against ``combined_robust``. After the
 choice, the report measures every grid point on the fresh draws, as a ceiling of what
 the weights alone can reach there, and how far each transformation moves a shape against
@@ -75,6 +75,7 @@ from vhks.recipe import (
     get_recipe,
     log_shapedna,
 )
+from vhks.spatial_bag import spatial_part
 from vhks.threads import limit_threads
 
 GRID = {
@@ -84,15 +85,14 @@ GRID = {
     "d1": (0.0, 0.06, 0.125),
     "surface_bag": (1.75, 2.0, 2.25, 2.5),
     "harmonics": (1.5, 1.75, 2.0, 2.25),
-    "thickness": (0.0, 0.1, 0.2, 0.3),
     "d2_inout": (0.1, 0.15, 0.2, 0.25, 0.3),
+    "spatial_bag": (0.0, 0.25, 0.5, 1.0),
 }
 """Weights tried per part, in units of the part's median L1 (the volume bag's is 1).
 
-Finer steps around the default's point of the run before (the recipes report at
-57751b4), spanning its level points' surface bag, harmonics and thickness, with lighter
-D2 and inside/outside D2 than that run's best point meeting the targets (D2 0.125,
-inside/outside D2 0.35, surface bag 2.5), which lies outside this grid."""
+The grid of the run before (the recipes report at 51c2e9e) with the spatial bag in
+place of the thickness, which no choice holding it had carried to fresh draws; a pilot
+on draws 0 and 1 had the spatial bag help the mixed row at ½ and hurt it from 1 on."""
 
 ROBUST_TARGETS = {"isometry": 99.0, "local scale": 95.0}
 """The robust suite's targets at strength ≤ 5 (mAP %) for these rows; every other row's is
@@ -101,14 +101,14 @@ ROBUST_TARGETS = {"isometry": 99.0, "local scale": 95.0}
 OTHER_ROW_TARGET = 98.0
 """The target of every robust row not in [`ROBUST_TARGETS`][bench_recipes.ROBUST_TARGETS]."""
 
-SELECTION_SEEDS = (0, 1, 2, 3, 4)
+SELECTION_SEEDS = (0, 1, 2, 3, 4, 5, 6)
 """Seeds of the draws of the robust suite's transformations the choice is made on, pooled:
-one draw's row of a transformation holds 55 queries, where one miss is 1.8 points. Draws 3
-and 4 were held out of the run before; having been seen, they now join the selection."""
+one draw's row of a transformation holds 55 queries, where one miss is 1.8 points. Draws 5
+and 6 were held out of the run before; having been seen, they now join the selection."""
 
-FRESH_SEEDS = (5, 6)
+FRESH_SEEDS = (7, 8)
 """Seeds of further draws of the robust suite's transformations, pooled and held out of the
-choice (first drawn for the run that moved draws 3 and 4 into the selection)."""
+choice (first drawn for the run that moved draws 5 and 6 into the selection)."""
 
 BOOTSTRAP_ROUNDS = 1000
 """Resamplings of the selection data behind a score gap's standard error."""
@@ -119,6 +119,10 @@ queries in another order differ in the last bits."""
 
 RIGID_GRID = (0.25, 0.5, 1.0, 1.5, 2.0, 3.0, 4.0, 6.0, 8.0)
 """Weights of the shell harmonics tried for ``combined_rigid``, in the same units."""
+
+
+PART_FIELDS = {"surface_bag": "surface", "spatial_bag": "spatial"}
+"""The [`Parts`][bench_recipes.Parts] field of each part whose name differs."""
 
 
 @dataclass
@@ -134,13 +138,14 @@ class Parts:
     harmonics: np.ndarray
     thickness: np.ndarray
     d2_inout: np.ndarray
+    spatial: np.ndarray
     labels: np.ndarray
     seconds: np.ndarray
 
     def vectors(self, recipe: Recipe) -> np.ndarray:
         """The recipe's vectors of the set, shape (n, dim)."""
         names = tuple(PARTS)
-        fields = [getattr(self, "surface" if name == "surface_bag" else name) for name in names]
+        fields = [getattr(self, PART_FIELDS.get(name, name)) for name in names]
         rows = zip(self.volume, self.boundary, *fields, strict=True)
         return np.array(
             [
@@ -184,6 +189,7 @@ def _parts(queries: list[Query], cache: Path, workers: int, seed: int = 0) -> Pa
         np.array([f["harmonics"] for f in features]),
         np.array([f["thickness"] for f in features]),
         np.array([f["d2_inout"] for f in features]),
+        np.array([spatial_part(f["spatial_boundary"], f["mode_rates"]) for f in features]),
         np.array([q.label for q in queries]),
         np.array([float(f["seconds"]) for f in features]),
     )
@@ -321,6 +327,7 @@ def _entered(parts: Parts) -> dict[str, np.ndarray]:
         "harmonics": np.sqrt(parts.harmonics),
         "thickness": np.sqrt(parts.thickness),
         "d2_inout": np.sqrt(parts.d2_inout),
+        "spatial_bag": np.sqrt(parts.spatial),
     }
 
 
@@ -693,7 +700,7 @@ def recipe_cost(paths: list[Path]) -> str:
     for path in paths:
         mesh = load_mesh(path)
         clock = time.perf_counter()
-        description = describe(mesh)
+        description = describe(mesh, keep_eigenvectors=True)
         seconds["describe"].append(time.perf_counter() - clock)
         clock = time.perf_counter()
         describe(mesh, arpack)
@@ -885,6 +892,7 @@ def main(argv: list[str] | None = None) -> int:
         "shell harmonics (Kazhdan et al.)": "harmonics",
         "thickness": "thickness",
         "inside/outside D2 (Ip et al.)": "d2_inout",
+        "spatial bag (ShapeGoogle SS-BoF)": "spatial",
     }
     for name, field in baselines.items():
         cells = " | ".join(

@@ -205,7 +205,7 @@ def _ingest(task: IngestTask) -> IngestResult:
     recipe = get_recipe(recipe_name(task.config))
     started = time.perf_counter()
     mesh = load_mesh_bytes(task.mesh, task.file_type)
-    description = describe(mesh, describe_config)
+    description = describe(mesh, describe_config, keep_eigenvectors=True)
     words = _vocabulary(task.vocabulary)
     # every part is kept, so that any recipe can later be composed without describing again
     parts = global_parts(mesh, description)
@@ -253,7 +253,8 @@ def _pictures(mesh, description) -> tuple[bytes, bytes]:
 def _query(task: QueryTask) -> QueryResult:
     recipe = get_recipe(recipe_name(task.config))
     mesh = load_mesh_bytes(task.data, task.file_type)
-    description = describe(mesh, _describe_config(task.config))
+    keep = "spatial_bag" in recipe.global_parts
+    description = describe(mesh, _describe_config(task.config), keep_eigenvectors=keep)
     words = _vocabulary(task.vocabulary)
     weightings = [description.weights]
     if recipe.needs_boundary:

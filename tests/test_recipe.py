@@ -213,3 +213,22 @@ def test_d1_of_a_long_bar_spreads_from_the_centre_to_its_ends() -> None:
     assert histogram[:below].sum() == pytest.approx(below * width / 2, abs=0.01)
     assert histogram[:below].std() < 0.1 * histogram[:below].mean()
     assert histogram[below + 1 :].sum() == 0
+
+
+def test_spatial_part_from_a_kept_spectrum_matches_the_cached_projections() -> None:
+    from vhks.describe import describe
+    from vhks.evaluation.benchmark import _spatial_projections
+    from vhks.recipe import global_parts
+    from vhks.spatial_bag import spatial_part
+
+    box = trimesh.creation.box((1.0, 0.6, 0.4))
+    description = describe(box, keep_eigenvectors=True)
+    part = global_parts(box, description, ("spatial_bag",))["spatial_bag"]
+    assert part.shape == (GLOBAL_PARTS["spatial_bag"],)
+    assert part.min() >= 0 and part.sum() == pytest.approx(1.0, abs=1e-5)
+    cached = _spatial_projections(description)
+    np.testing.assert_allclose(
+        spatial_part(cached["spatial_boundary"], cached["mode_rates"]), part, atol=1e-6
+    )
+    with pytest.raises(ConfigError, match="eigenvectors"):
+        global_parts(box, describe(box), ("spatial_bag",))

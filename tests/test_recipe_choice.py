@@ -76,7 +76,7 @@ def _parts(volume: list[list[float]], d2: list[list[float]], labels: list[str]) 
     n = len(labels)
     empty = np.zeros((n, 1))
     return br.Parts(
-        np.array(volume), empty, empty, np.array(d2), empty, empty, empty, empty, empty,
+        np.array(volume), empty, empty, np.array(d2), empty, empty, empty, empty, empty, empty,
         np.array(labels), np.zeros(n),
     )  # fmt: skip
 

@@ -19,6 +19,9 @@ a flat L1 index. Parts:
   when a shape bends;
 - ``d2_inout``: D2 split by whether each pair's segment runs inside the solid,
   outside it or both ([`d2_inside_outside`][vhks.shape_distribution.d2_inside_outside]);
+- ``spatial_bag``: which groups of the shipped words lie near which, by heat
+  diffusion between the boundary cells ([`vhks.spatial_bag`][vhks.spatial_bag]; the
+  same words for every collection, like the surface bag's);
 - a candidate part ([`CANDIDATE_PARTS`][vhks.recipe.CANDIDATE_PARTS]), which the
   benchmarks measure but no collection stores: ``thickness``, how deep inside the
   solid its volume lies ([`vhks.thickness`][vhks.thickness]).
@@ -53,6 +56,7 @@ from vhks.shape_distribution import (
     d2_inside_outside,
 )
 from vhks.solid_surface import boundary_hks
+from vhks.spatial_bag import SPATIAL_GROUPS, boundary_projections, spatial_part
 from vhks.thickness import THICKNESS_BINS, thickness_histogram
 
 logger = logging.getLogger(__name__)
@@ -70,6 +74,7 @@ GLOBAL_PARTS: dict[str, int] = {
     "surface_bag": SURFACE_WORDS,
     "harmonics": HARMONICS_LENGTH,
     "d2_inout": 3 * INOUT_BINS,
+    "spatial_bag": SPATIAL_GROUPS * (SPATIAL_GROUPS + 1) // 2,
 }
 """Parts that need no words, with their lengths: computed once per shape and stored."""
 
@@ -90,9 +95,11 @@ class Recipe:
     ----------
     name : str
         The name collections refer to it by.
-    volume_bag, boundary_bag, shapedna, d2, d1, surface_bag, harmonics, thickness, d2_inout : float
+    volume_bag, boundary_bag, shapedna, d2, d1, surface_bag, harmonics : float
         Weight of each part; a part's contribution to the L1 distance is
         multiplied by it.
+    thickness, d2_inout, spatial_bag : float
+        The same, for these parts.
     power : float
         Power applied to the histogram parts (every part but ShapeDNA) before
         weighting: 1 keeps the fractions, ½ takes square roots.
@@ -108,11 +115,13 @@ class Recipe:
     harmonics: float = 0.0
     thickness: float = 0.0
     d2_inout: float = 0.0
+    spatial_bag: float = 0.0
     power: float = 1.0
 
     def __post_init__(self) -> None:
         weights = [self.volume_bag, self.boundary_bag, self.shapedna, self.d2, self.d1]
         weights += [self.surface_bag, self.harmonics, self.thickness, self.d2_inout]
+        weights.append(self.spatial_bag)
         if min(weights) < 0 or self.volume_bag <= 0:
             raise ConfigError("recipe weights must be ≥ 0, with a positive volume bag")
         if not 0 < self.power <= 1:
@@ -261,7 +270,8 @@ def global_parts(
     dict of str to np.ndarray
         ``shapedna``: log λ V^(2/3), shape (40,), dimensionless, padded with its last
         value when the spectrum holds fewer; ``d2`` (64,), ``d1`` (32,), ``surface_bag``
-        (64,), ``harmonics`` (64,), ``thickness`` (32,) and ``d2_inout`` (48,): fractions
+        (64,), ``harmonics`` (64,), ``thickness`` (32,), ``d2_inout`` (48,) and
+        ``spatial_bag`` (136; the description must have kept its eigenvectors): fractions
         summing to 1.
     """
     parts: dict[str, np.ndarray] = {}
@@ -283,6 +293,8 @@ def global_parts(
         parts["d2_inout"] = d2_inside_outside(
             mesh, functools.partial(description.contains, near=True)
         )
+    if "spatial_bag" in names:
+        parts["spatial_bag"] = spatial_part(*boundary_projections(description))
     return parts
 
 

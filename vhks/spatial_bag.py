@@ -26,10 +26,16 @@ values of the upper triangle few.
 
 from __future__ import annotations
 
+import functools
+from typing import TYPE_CHECKING
+
 import numpy as np
 
-from vhks.bof import _weighted_kmeans
+from vhks.bof import Vocabulary, _weighted_kmeans, bag_weights
 from vhks.errors import ConfigError
+
+if TYPE_CHECKING:
+    from vhks.describe import Description
 
 
 def word_projections(
@@ -59,7 +65,9 @@ def word_projections(
     return (theta * weights[:, None]).T @ np.asarray(eigenvectors, dtype=np.float64)
 
 
-def spatial_bag(projections: np.ndarray, decays: np.ndarray, groups: np.ndarray | None = None):
+def spatial_bag(
+    projections: np.ndarray, decays: np.ndarray, groups: np.ndarray | None = None
+) -> np.ndarray:
     """The upper triangle of F = Σ_l exp(−λ_l t) p_l p_lᵀ, normalized to sum 1.
 
     Parameters
@@ -120,3 +128,62 @@ def word_groups(words: np.ndarray, n_groups: int, seed: int = 0) -> np.ndarray:
     order = np.argsort(np.argsort(first))
     renumber = dict(zip(np.unique(nearest), order, strict=True))
     return np.array([renumber[g] for g in nearest], dtype=np.int64)
+
+
+SPATIAL_GROUPS = 16
+"""Groups of the shipped words in the recipe's spatial bag: 136 values."""
+
+SPATIAL_TIME = 128.0
+"""Time of the recipe's spatial bag, in the descriptor's unit ℓ² (the middle of the VHKS
+times: heat spreads over about a tenth of a shape's extent)."""
+
+
+@functools.cache
+def shipped_groups() -> np.ndarray:
+    """Groups of the shipped volume words, shape (V,): the same for every collection."""
+    return word_groups(Vocabulary.default().words_, SPATIAL_GROUPS)
+
+
+def boundary_projections(description: Description) -> tuple[np.ndarray, np.ndarray]:
+    """The shipped words' projections with the boundary cells' weights, and the mode rates.
+
+    Parameters
+    ----------
+    description : Description
+        Described with ``keep_eigenvectors=True``.
+
+    Returns
+    -------
+    projections : np.ndarray, shape (V, k)
+        [`word_projections`][vhks.spatial_bag.word_projections] of the shipped words'
+        assignment, the cells weighted as in the boundary bag.
+    rates : np.ndarray, shape (k,)
+        λ_l in the inverse of the descriptor's time unit: exp(−rate · t) is the decay at t.
+    """
+    if description.eigenvectors is None:
+        raise ConfigError("a spatial bag needs a description that kept its eigenvectors")
+    theta = Vocabulary.default().assign(description.descriptor)
+    weights = bag_weights(description.weights, "boundary")
+    projections = word_projections(theta, weights, description.eigenvectors)
+    return projections, description.eigenvalues * description.unit.length**2
+
+
+def spatial_part(projections: np.ndarray, rates: np.ndarray) -> np.ndarray:
+    """The recipe's spatial bag: the shipped word groups at one time.
+
+    The time is [`SPATIAL_TIME`][vhks.spatial_bag.SPATIAL_TIME], the groups those of
+    [`shipped_groups`][vhks.spatial_bag.shipped_groups].
+
+    Parameters
+    ----------
+    projections : np.ndarray, shape (V, k)
+        Of [`boundary_projections`][vhks.spatial_bag.boundary_projections].
+    rates : np.ndarray, shape (k,)
+        The mode rates beside them.
+
+    Returns
+    -------
+    np.ndarray of float32, shape (136,)
+        Fractions summing to 1.
+    """
+    return spatial_bag(projections, np.exp(-np.asarray(rates) * SPATIAL_TIME), shipped_groups())

@@ -183,23 +183,16 @@ def compute_features(method: str, query: Query, seed: int, config: DescribeConfi
 
 
 def _spatial_projections(description) -> dict:
-    """The shipped words' projections on the heat modes, for spatially-sensitive bags.
+    """The shipped words' boundary projections on the heat modes, for spatial bags.
 
-    ``spatial_volume`` and ``spatial_boundary`` (V × k, float32: the cells weighted by
-    volume, or by the boundary as in the boundary bag) and ``mode_rates`` (k: λ_l in
-    the inverse of the descriptor's time unit, so that exp(−rate · t) is the decay at t).
+    ``spatial_boundary`` (V × k, float32) and ``mode_rates`` (k) of
+    [`boundary_projections`][vhks.spatial_bag.boundary_projections]: any time scale or
+    word grouping of the spatial bag follows from them without describing again.
     """
-    from vhks.spatial_bag import word_projections
+    from vhks.spatial_bag import boundary_projections
 
-    theta = Vocabulary.default().assign(description.descriptor)
-    vectors, weights = description.eigenvectors, description.weights
-    return {
-        "spatial_volume": word_projections(theta, weights, vectors).astype(np.float32),
-        "spatial_boundary": word_projections(
-            theta, bag_weights(weights, "boundary"), vectors
-        ).astype(np.float32),
-        "mode_rates": description.eigenvalues * description.unit.length**2,
-    }
+    projections, rates = boundary_projections(description)
+    return {"spatial_boundary": projections.astype(np.float32), "mode_rates": rates}
 
 
 def _si_config(config: DescribeConfig) -> DescribeConfig:

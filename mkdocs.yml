@@ -58,6 +58,7 @@ nav:
           - vhks.solid_surface: reference/solid_surface.md
           - vhks.harmonics: reference/harmonics.md
           - vhks.thickness: reference/thickness.md
+          - vhks.spatial_bag: reference/spatial_bag.md
           - vhks.shape_distribution: reference/shape_distribution.md
           - vhks.synthetic: reference/synthetic.md
           - vhks.render: reference/render.md

@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import sys
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -109,8 +108,7 @@ def main(argv: list[str] | None = None) -> int:
     for variant, row in rows.items():
         lines.append(f"| {variant} | " + " | ".join(f"{row[n]:.2f}" for n in names) + " |")
     report.add("\n".join(lines))
-    print(report.markdown())
-    print(f"report written to {report.write()}", file=sys.stderr)
+    report.publish()
     return 0
 
 

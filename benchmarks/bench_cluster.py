@@ -315,8 +315,7 @@ def main(argv: list[str] | None = None) -> int:
             *[f"| {count:,} | {seconds:.1f} |" for count, seconds in rebuilds],
         ]
     report.add("\n".join(lines))
-    print(report.markdown())
-    print(f"report written to {report.write()}", file=sys.stderr)
+    report.publish()
     return 0
 
 

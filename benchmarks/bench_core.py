@@ -218,8 +218,7 @@ def main(argv: list[str] | None = None) -> int:
         if chosen:
             lines += accuracy_table(chosen, default)
     report.add("\n".join(lines))
-    print(report.markdown())
-    print(f"report written to {report.write()}", file=sys.stderr)
+    report.publish()
     return 0
 
 

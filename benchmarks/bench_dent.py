@@ -74,8 +74,7 @@ def main(argv: list[str] | None = None) -> int:
             ]
         )
     )
-    print(report.markdown())
-    print(f"report written to {report.write()}", file=sys.stderr)
+    report.publish()
     return 0
 
 

@@ -101,8 +101,7 @@ def main(argv: list[str] | None = None) -> int:
         f"| SQLite `json_extract` query alone (the former filter), in memory | {sqlite_ms:.1f} |",
     ]
     report.add("\n".join(lines))
-    print(report.markdown())
-    print(f"report written to {report.write()}", file=sys.stderr)
+    report.publish()
     return 0
 
 

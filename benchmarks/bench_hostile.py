@@ -342,8 +342,7 @@ def main(argv: list[str] | None = None) -> int:
         f"- afterwards: {figures['after']}",
     ]
     report.add("\n".join(lines))
-    print(report.markdown())
-    print(f"report written to {report.write()}", file=sys.stderr)
+    report.publish()
     return 0
 
 

@@ -92,8 +92,7 @@ def main(argv: list[str] | None = None) -> int:
         iso, cls = np.mean(scores, axis=0)
         lines.append(f"| {'log' if log else 'raw'} | {iso:.3f} | {cls:.3f} |")
     report.add("\n".join(lines))
-    print(report.markdown())
-    print(f"report written to {report.write()}", file=sys.stderr)
+    report.publish()
     return 0
 
 

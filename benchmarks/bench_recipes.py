@@ -44,7 +44,6 @@ import argparse
 import functools
 import itertools
 import os
-import sys
 import time
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -754,19 +753,13 @@ def _cost_only(data: Path, args: argparse.Namespace, argv: list[str] | None) -> 
         f"{len(timed)} TOSCA-5k meshes, one process, one BLAS thread, each step in turn.\n\n"
         + recipe_cost(timed)
     )
-    return _publish(report)
+    report.publish()
+    return 0
 
 
 def _timed_shapes(data: Path, count: int) -> list[Path]:
     """The TOSCA-5k meshes the cost table times."""
     return sorted((data / "tosca_5k").glob("*/*.ply"))[:count]
-
-
-def _publish(report: Report) -> int:
-    """Print the report, write it, and say where."""
-    print(report.markdown())
-    print(f"report written to {report.write()}", file=sys.stderr)
-    return 0
 
 
 def _cell(figures: tuple[float, float]) -> str:
@@ -944,7 +937,8 @@ def main(argv: list[str] | None = None) -> int:
             f"## Cost per shape ({len(timed)} TOSCA-5k meshes, one process)\n\n"
             + recipe_cost(timed)
         )
-    return _publish(report)
+    report.publish()
+    return 0
 
 
 if __name__ == "__main__":

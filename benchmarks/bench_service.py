@@ -246,8 +246,7 @@ def main(argv: list[str] | None = None) -> int:
                 for size in (int(s) for s in args.sizes.split(",") if s):
                     lines += search_latency(size, args.requests, args.clients, dim, threads, codes)
     report.add("\n".join(lines))
-    sys.stdout.write(report.markdown())
-    sys.stdout.write(f"report written to {report.write()}\n")
+    report.publish()
     return 0
 
 

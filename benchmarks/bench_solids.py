@@ -203,8 +203,7 @@ def main(argv: list[str] | None = None) -> int:
         reference = json.loads(Path(args.compare).read_text())
         report.add(f"Bag L1 against `{args.compare}`:")
         report.add(drift(rows, reference))
-    sys.stdout.write(report.markdown())
-    sys.stdout.write(f"report written to {report.write()}\n")
+    report.publish()
     if args.out:
         Path(args.out).write_text(json.dumps(rows))
     return 0

@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import argparse
 import os
-import sys
 import time
 from collections.abc import Callable
 from pathlib import Path
@@ -102,8 +101,7 @@ def main(argv: list[str] | None = None) -> int:
     else:
         report.add(f"(shrec07_watertight and psb_soups missing under {data}: balls only)")
     report.add("\n".join(lines))
-    print(report.markdown())
-    print(f"report written to {report.write()}", file=sys.stderr)
+    report.publish()
     return 0
 
 

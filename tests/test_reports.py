@@ -106,3 +106,17 @@ def test_benchmark_run_writes_its_report(tmp_path, capsys):
     from PIL import Image
 
     assert np.asarray(Image.open(report.parent / "robust-map.png").convert("L")).std() > 10
+
+
+def test_publish_shows_the_page_writes_it_and_says_where(tmp_path):
+    import io
+
+    from vhks.evaluation.report import Report
+
+    report = Report("A title", tmp_path / "deep" / "page.md", ["bench", "--flag"])
+    report.add("| a | b |\n|---|---|")
+    page, notice = io.StringIO(), io.StringIO()
+    path = report.publish(page, notice)
+    assert path == tmp_path / "deep" / "page.md"
+    assert path.read_text() == page.getvalue() == report.markdown()
+    assert notice.getvalue() == f"report written to {path}\n"

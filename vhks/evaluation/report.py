@@ -29,6 +29,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from datetime import UTC, datetime
 from pathlib import Path
+from typing import TextIO
 
 logger = logging.getLogger(__name__)
 
@@ -282,3 +283,23 @@ class Report:
         self.path.write_text(self.markdown())
         logger.info("report written to %s", self.path)
         return self.path
+
+    def publish(self, page: TextIO | None = None, notice: TextIO | None = None) -> Path:
+        """Show the page, write it, and say where: what a benchmark script ends with.
+
+        Parameters
+        ----------
+        page : text stream, optional
+            Where the page goes; standard output by default.
+        notice : text stream, optional
+            Where the line naming the written file goes; standard error by default.
+
+        Returns
+        -------
+        Path
+            The written file.
+        """
+        (page or sys.stdout).write(self.markdown())
+        path = self.write()
+        (notice or sys.stderr).write(f"report written to {path}\n")
+        return path

@@ -16,6 +16,7 @@ import re
 import signal
 import threading
 import time
+from dataclasses import replace
 from functools import singledispatch
 
 import numpy as np
@@ -36,10 +37,12 @@ from service.tasks import (
 )
 from vhks import DescribeConfig, describe
 from vhks.bof import Vocabulary, bag_weights, sample_descriptors
+from vhks.describe import Description
 from vhks.errors import VhksError
 from vhks.mesh import MeshLimits, load_mesh_bytes
-from vhks.recipe import get_recipe, global_parts
+from vhks.recipe import GLOBAL_PARTS, get_recipe, global_parts
 from vhks.render import descriptor_colors, thumbnail_png
+from vhks.spatial_bag import fits_shipped_words
 from vhks.threads import limit_threads
 
 logger = logging.getLogger(__name__)
@@ -205,10 +208,11 @@ def _ingest(task: IngestTask) -> IngestResult:
     recipe = get_recipe(recipe_name(task.config))
     started = time.perf_counter()
     mesh = load_mesh_bytes(task.mesh, task.file_type)
-    description = describe(mesh, describe_config, keep_eigenvectors=True)
+    spatial = fits_shipped_words(describe_config)
+    description = describe(mesh, describe_config, keep_eigenvectors=spatial)
     words = _vocabulary(task.vocabulary)
     # every part is kept, so that any recipe can later be composed without describing again
-    parts = global_parts(mesh, description)
+    parts = _stored_parts(mesh, description)
     boundary_weights = bag_weights(description.weights, "boundary")
     bags = words.encode_weighted(description.descriptor, [description.weights, boundary_weights])
     bag = recipe.vector(*bags, parts)
@@ -235,6 +239,20 @@ def _ingest(task: IngestTask) -> IngestResult:
         boundary_size=len(boundary.weights),
         parts={name: value.astype(float).tolist() for name, value in parts.items()},
     )
+
+
+def _stored_parts(mesh: trimesh.Trimesh, description: Description) -> dict[str, np.ndarray]:
+    """Every word-free part the description allows, its eigenvectors let go first.
+
+    The spatial bag needs the eigenvectors (N × k) and descriptors that fit the shipped
+    words; the other parts need neither, so the eigenvectors are dropped before them.
+    """
+    parts = {}
+    if description.eigenvectors is not None:
+        parts = global_parts(mesh, description, ("spatial_bag",))
+        description = replace(description, eigenvectors=None)
+    rest = tuple(name for name in GLOBAL_PARTS if name != "spatial_bag")
+    return global_parts(mesh, description, rest) | parts
 
 
 def _pictures(mesh, description) -> tuple[bytes, bytes]:

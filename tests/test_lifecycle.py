@@ -273,6 +273,19 @@ def test_the_worker_runs_an_ingest_task_and_reports_a_bad_mesh_by_code() -> None
     assert bad.value.code == "invalid_mesh"
 
 
+def test_an_ingest_of_own_times_stores_every_part_but_the_spatial_bag() -> None:
+    from vhks.synthetic import synthetic_vocabulary
+
+    config = CollectionConfig(target_voxels=600, k_max=40, times=(32.0, 64.0, 128.0))
+    words = synthetic_vocabulary(config=config.describe_config(), count=4, n_words=8)
+    buffer = io.BytesIO()
+    words.save(buffer)
+    box = _stl(trimesh.creation.box((1.0, 2.0, 3.0)))
+    result = run(IngestTask(box, "stl", config.model_dump(), buffer.getvalue(), 64, 60.0))
+    # the shipped words' spatial bag means nothing for descriptors of other times
+    assert set(result.parts) == set(GLOBAL_PARTS) - {"spatial_bag"}
+
+
 def test_every_error_code_has_one_status_and_waited_uploads_keep_theirs() -> None:
     assert ServiceError("shape_not_indexed", "pending").status == 409
     assert ServiceError("timeout", "late").status == 504

@@ -110,3 +110,37 @@ def test_kept_eigenvectors_are_mass_orthonormal_in_mesh_units():
         bags.append(spatial_bag(word_projections(theta, weights, vectors), np.exp(-rates * 64)))
     assert describe(box).eigenvectors is None
     np.testing.assert_allclose(bags[0], bags[1], atol=1e-4)  # in the descriptor's own time unit
+
+
+def test_only_descriptors_like_the_shipped_words_get_the_stored_part():
+    from dataclasses import replace
+
+    from vhks.describe import DescribeConfig
+    from vhks.spatial_bag import boundary_projections, fits_shipped_words
+
+    default = DescribeConfig(target_voxels=800, k_max=30)
+    assert fits_shipped_words(default)
+    others = [
+        replace(default, times=(32.0, 64.0, 128.0)),
+        replace(default, normalization="trace"),
+        replace(default, signature="si-vhks", times=None),
+        replace(default, pitch=0.1),
+    ]
+    assert not any(fits_shipped_words(config) for config in others)
+    box = trimesh.creation.box((1.0, 0.7, 0.5))
+    own = describe(box, others[0], keep_eigenvectors=True)
+    with pytest.raises(ConfigError, match="shipped words"):
+        boundary_projections(own)
+
+
+def test_an_empty_group_still_counts_in_the_length():
+    _, values, vectors = _chain(np.ones(4))
+    theta = np.full((4, 2), 0.5)
+    bag = spatial_bag(
+        word_projections(theta, np.ones(4), vectors), np.ones(len(values)), np.array([0, 0]), 2
+    )
+    np.testing.assert_allclose(bag, [1.0, 0.0, 0.0], atol=1e-7)
+    with pytest.raises(ConfigError):
+        spatial_bag(
+            word_projections(theta, np.ones(4), vectors), np.ones(len(values)), np.array([0, 2]), 2
+        )

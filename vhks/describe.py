@@ -237,8 +237,9 @@ class Description:
     config : DescribeConfig
         Settings used.
     eigenvectors : np.ndarray, shape (N, k), or None
-        Mass-orthonormal eigenvectors φ_l (Σ_x φ_l(x)² m_x = 1, m_x the cell
-        weights), when ``describe`` was asked to keep them.
+        Eigenvectors φ_l of ``eigenvalues``, mass-orthonormal (Σ_x φ_l(x) φ_m(x) m_x
+        = δ_lm, m_x the cell weights), 1 / mesh-unit^(3/2); None unless ``describe`` was
+        asked to keep them.
     """
 
     voxels: np.ndarray

@@ -13,10 +13,12 @@ K_t(x, y) = Σ_l exp(−λ_l t) φ_l(x) φ_l(y), so
     F(t) = (1 / V) Σ_l exp(−λ_l t) p_l p_lᵀ,   p_l = Θᵀ M φ_l  (the word projections),
 
 a V × V matrix built from the k projections alone. It is symmetric, non-negative
-(K_t is positive), and sums to 1 at every t: only the constant modes carry mass,
-Σ_i θ_i = 1, and their projections sum to V. As t grows it tends to the outer
-product of the bag with itself (divided by the total mass, per component), so
-small times carry what a bag cannot.
+(K_t is positive) and, with the cells weighted by their masses, sums to 1 at every t:
+Σ_i θ_i = 1, every mode but the constant ones is orthogonal to constants, and the
+constant mode of a component of volume V_c adds V_c. As t grows it tends to the outer
+product of the bag with itself on a connected solid (with several components, to the
+volume-weighted mean of theirs), so small times carry what a bag cannot. With other
+cell weights (the boundary cells') the total depends on t, and the bag is divided by it.
 
 The projections do not depend on t, so a shape's projections are computed once
 with its spectrum and any time scale or word grouping follows from them. Words
@@ -33,9 +35,10 @@ import numpy as np
 
 from vhks.bof import Vocabulary, _weighted_kmeans, bag_weights
 from vhks.errors import ConfigError
+from vhks.signatures import DEFAULT_TIMES
 
 if TYPE_CHECKING:
-    from vhks.describe import Description
+    from vhks.describe import DescribeConfig, Description
 
 
 def word_projections(
@@ -56,7 +59,8 @@ def word_projections(
     Returns
     -------
     np.ndarray, shape (V, k)
-        Column l is p_l = Σ_x θ(x) w_x φ_l(x), in mesh-unit^(3/2).
+        Column l is p_l = Σ_x θ(x) w_x φ_l(x): the weights' unit × mesh-unit^(−3/2)
+        (mesh-unit^(3/2) for the masses).
     """
     theta = np.asarray(theta, dtype=np.float64)
     weights = np.asarray(weights, dtype=np.float64)
@@ -66,7 +70,10 @@ def word_projections(
 
 
 def spatial_bag(
-    projections: np.ndarray, decays: np.ndarray, groups: np.ndarray | None = None
+    projections: np.ndarray,
+    decays: np.ndarray,
+    groups: np.ndarray | None = None,
+    n_groups: int | None = None,
 ) -> np.ndarray:
     """The upper triangle of F = Σ_l exp(−λ_l t) p_l p_lᵀ, normalized to sum 1.
 
@@ -79,6 +86,8 @@ def spatial_bag(
     groups : np.ndarray of int, shape (V,), optional
         Group of each word, 0 … G − 1 (see [`word_groups`][vhks.spatial_bag.word_groups]);
         every word is its own group when omitted.
+    n_groups : int, optional
+        G; one more than the largest group by default (an empty group then counts).
 
     Returns
     -------
@@ -87,7 +96,10 @@ def spatial_bag(
     """
     projections = np.asarray(projections, dtype=np.float64)
     if groups is not None:
-        merged = np.zeros((int(groups.max()) + 1, projections.shape[1]))
+        count = int(groups.max()) + 1 if n_groups is None else n_groups
+        if groups.min() < 0 or groups.max() >= count:
+            raise ConfigError(f"word groups must lie in [0, {count})")
+        merged = np.zeros((count, projections.shape[1]))
         np.add.at(merged, groups, projections)
         projections = merged
     matrix = (projections * np.asarray(decays, dtype=np.float64)[None, :]) @ projections.T
@@ -116,7 +128,8 @@ def word_groups(words: np.ndarray, n_groups: int, seed: int = 0) -> np.ndarray:
     Returns
     -------
     np.ndarray of int, shape (V,)
-        Group of each word, 0 … G − 1, numbered by the groups' first word.
+        Group of each word, numbered by the groups' first word; fewer than G numbers
+        when some words coincide (k-means leaves a centre without a nearest word).
     """
     words = np.asarray(words, dtype=np.float64)
     if not 1 <= n_groups <= len(words):
@@ -134,8 +147,8 @@ SPATIAL_GROUPS = 16
 """Groups of the shipped words in the recipe's spatial bag: 136 values."""
 
 SPATIAL_TIME = 128.0
-"""Time of the recipe's spatial bag, in the descriptor's unit ℓ² (the middle of the VHKS
-times: heat spreads over about a tenth of a shape's extent)."""
+"""Time of the recipe's spatial bag, in the descriptor's time unit (ℓ², stretched as the
+descriptor's was): the middle of the VHKS times, √t about a quarter of V^(1/3)."""
 
 
 @functools.cache
@@ -162,6 +175,11 @@ def boundary_projections(description: Description) -> tuple[np.ndarray, np.ndarr
     """
     if description.eigenvectors is None:
         raise ConfigError("a spatial bag needs a description that kept its eigenvectors")
+    if not fits_shipped_words(description.config):
+        raise ConfigError(
+            "a spatial bag needs descriptors like the shipped words' (vhks signature, the "
+            "default times, no normalization, volume-normalized units)"
+        )
     theta = Vocabulary.default().assign(description.descriptor)
     weights = bag_weights(description.weights, "boundary")
     projections = word_projections(theta, weights, description.eigenvectors)
@@ -186,4 +204,21 @@ def spatial_part(projections: np.ndarray, rates: np.ndarray) -> np.ndarray:
     np.ndarray of float32, shape (136,)
         Fractions summing to 1.
     """
-    return spatial_bag(projections, np.exp(-np.asarray(rates) * SPATIAL_TIME), shipped_groups())
+    decays = np.exp(-np.asarray(rates) * SPATIAL_TIME)
+    return spatial_bag(projections, decays, shipped_groups(), SPATIAL_GROUPS)
+
+
+def fits_shipped_words(config: DescribeConfig) -> bool:
+    """Whether descriptors of these settings are what the shipped words were fitted to.
+
+    Only those get a spatial bag: its words are the shipped ones whatever a collection's
+    own words are.
+    """
+    times = np.asarray(config.time_scales, dtype=np.float64)
+    return (
+        config.signature == "vhks"
+        and config.normalization == "none"
+        and config.pitch is None
+        and times.shape == (len(DEFAULT_TIMES),)
+        and bool(np.allclose(times, DEFAULT_TIMES, rtol=1e-9, atol=0))
+    )

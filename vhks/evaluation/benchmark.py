@@ -145,6 +145,7 @@ def compute_features(method: str, query: Query, seed: int, config: DescribeConfi
     dict
         ``descriptor`` (N × D) and ``weights`` (N); for ``vhks`` also
         ``shapedna`` (L normalized eigenvalues of the same spectrum, NaN-padded),
+        ``spatial_boundary`` and ``mode_rates`` (of ``_spatial_projections``),
         ``eigenpairs``, ``sheet_fraction`` and the parts of
         [`SOLID_PARTS`][vhks.evaluation.benchmark.SOLID_PARTS]; for ``d2`` the histogram as a
         one-row descriptor; plus ``seconds`` (from the file's bytes on).

@@ -657,6 +657,7 @@ def variants(
         "+ shell harmonics (combined_rigid)": get_recipe("combined_rigid"),
         "combined_robust (the default before)": get_recipe("combined_robust"),
         f"default ({DEFAULT_RECIPE})": get_recipe(DEFAULT_RECIPE),
+        "combined_spatial (for classes)": get_recipe("combined_spatial"),
         "grid's best score (this run)": chosen,
     }
     if targeted is not None:
@@ -666,7 +667,14 @@ def variants(
     return steps
 
 
-COSTED = ("combined", "combined_surface", "combined_rigid", "combined_robust", "combined_inout")
+COSTED = (
+    "combined",
+    "combined_surface",
+    "combined_rigid",
+    "combined_robust",
+    "combined_inout",
+    "combined_spatial",
+)
 """Recipes the cost table times, besides every part (what every ingest computes)."""
 
 EVERY_PART = "every part"

@@ -6,7 +6,7 @@ from typing import Literal
 
 from pydantic import BaseModel, ConfigDict, Field, model_validator
 
-from service.describing import describe_config
+from service.describing import describe_config, recipe_fits
 from vhks import DescribeConfig
 from vhks.describe import NORMALIZATIONS, SIGNATURES
 from vhks.errors import ConfigError
@@ -75,6 +75,9 @@ class CollectionConfig(BaseModel):
                 "the default vocabulary fits signature 'vhks' with the default times and "
                 "normalization 'none' only; use vocabulary 'synthetic' for these settings"
             )
+        refused = recipe_fits(RECIPES[self.recipe], self)
+        if refused is not None:
+            raise ValueError(refused)
         return self
 
     def fits_default_vocabulary(self) -> bool:

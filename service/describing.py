@@ -9,6 +9,8 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 from vhks import DescribeConfig
+from vhks.recipe import Recipe
+from vhks.spatial_bag import fits_shipped_words
 
 
 def describe_config(settings: Mapping) -> DescribeConfig:
@@ -33,3 +35,17 @@ LEGACY_RECIPE = "bag"
 def recipe_name(settings: Mapping) -> str:
     """The recipe a collection's stored config names (``bag`` when it names none)."""
     return settings.get("recipe") or LEGACY_RECIPE
+
+
+def recipe_fits(recipe: Recipe, settings: Mapping) -> str | None:
+    """Why a collection of these settings cannot hold a recipe's vectors, or None if it can.
+
+    The spatial bag is built on the shipped words, so only descriptors like theirs get it.
+    """
+    if "spatial_bag" in recipe.global_parts and not fits_shipped_words(describe_config(settings)):
+        return (
+            f"recipe {recipe.name!r} holds the spatial bag, which needs signature 'vhks', the "
+            "default times and normalization 'none'"
+        )
+    return None
+

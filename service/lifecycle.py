@@ -46,7 +46,7 @@ from service.db.models import (
     utcnow,
 )
 from service.db.session import next_id, reserve_ids, transaction
-from service.describing import recipe_name
+from service.describing import recipe_fits, recipe_name
 from service.errors import ServiceError, not_found
 from service.index import IndexRegistry, ShapeCard
 from service.json_input import check_metadata
@@ -428,6 +428,9 @@ class Lifecycle:
             if indexed is None:
                 raise ServiceError("conflict", "no shape is indexed yet: nothing to fit words to")
             target = target or _known_recipe(recipe_name(collection.config))
+            refused = recipe_fits(target, collection.config)
+            if refused is not None:
+                raise ServiceError("validation_error", refused, {"field": "recipe"})
             redescribe = _unserved(session, collection.id, target)
             ids = reserve_ids(session, Job, len(redescribe) + 1)
             if redescribe:  # described again before the re-index runs (its id is the largest)

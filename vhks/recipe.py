@@ -211,6 +211,19 @@ _COMBINED_INOUT = Recipe(
     power=0.5,
 )
 
+_COMBINED_SPATIAL = Recipe(
+    "combined_spatial",
+    volume_bag=1.0,
+    boundary_bag=0.46966,
+    shapedna=0.01642,
+    d2=0.0805,
+    surface_bag=2.11735,
+    harmonics=1.81633,
+    d2_inout=0.33195,
+    spatial_bag=0.57028,
+    power=0.5,
+)
+
 RECIPES: dict[str, Recipe] = {
     "bag": Recipe("bag"),
     "combined": _COMBINED,
@@ -218,6 +231,7 @@ RECIPES: dict[str, Recipe] = {
     "combined_rigid": replace(_COMBINED_SURFACE, name="combined_rigid", harmonics=RIGID_HARMONICS),
     "combined_robust": _COMBINED_ROBUST,
     "combined_inout": _COMBINED_INOUT,
+    "combined_spatial": _COMBINED_SPATIAL,
 }
 """The recipes a collection can name. ``bag`` is the paper's volume bag alone (the
 vectors of collections made before recipes); ``combined`` adds the boundary bag,
@@ -230,7 +244,11 @@ harmonics (the default of collections made before ``combined_inout``).
 ``combined_inout`` is the default: the volume and boundary bags, the surface bag, the
 shell harmonics and the inside/outside D2, the surface bag and the harmonics weighted
 most; of the weights that meet every target of the robust suite over three draws of its
-transformations and score level with the best of them, the shortest vector."""
+transformations and score level with the best of them, the shortest vector.
+``combined_spatial`` adds ShapeDNA, D2 and the spatial bag to the default's parts, for
+collections where shapes of the same kind matter most: the grid's best score over
+seven draws, which no grid point met every robust target on; it needs the default
+descriptor settings (the spatial bag's words are the shipped ones)."""
 
 DEFAULT_RECIPE = "combined_inout"
 """The recipe of new collections and of the library's default vectors."""

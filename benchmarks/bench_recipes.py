@@ -678,7 +678,12 @@ COSTED = (
 """Recipes the cost table times, besides every part (what every ingest computes)."""
 
 EVERY_PART = "every part"
-"""The cost table's step that computes every part, as an ingest does whatever the recipe."""
+"""The cost table's step that computes every stored part an ingest computes whatever the
+recipe: all of [`GLOBAL_PARTS`][vhks.recipe.GLOBAL_PARTS] but the spatial bag, which only a
+recipe weighing it computes (timed as ``combined_spatial``)."""
+
+INGEST_PARTS = tuple(name for name in GLOBAL_PARTS if name != "spatial_bag")
+"""The parts of [`EVERY_PART`][bench_recipes.EVERY_PART]."""
 
 
 def recipe_cost(paths: list[Path]) -> str:
@@ -688,8 +693,9 @@ def recipe_cost(paths: list[Path]) -> str:
     assignment, both samples, D2, D1 and ShapeDNA's logs. ``combined_surface``: and
     the surface bag. ``combined_rigid``: and the shell harmonics. ``combined_robust`` and
     ``combined_inout``: their parts, with both bags and samples as every ingest keeps
-    them. ``every part``, as an ingest computes it for any recipe: both bags and samples
-    and every stored word-free part. One process, in turn.
+    them; ``combined_spatial`` the same with the spatial bag. ``every part``, as an ingest
+    computes it for any recipe but a spatial one: both bags and samples and the parts of
+    [`INGEST_PARTS`][bench_recipes.INGEST_PARTS]. One process, in turn.
     """
     from vhks.bof import sample_descriptors
     from vhks.describe import describe
@@ -718,7 +724,7 @@ def recipe_cost(paths: list[Path]) -> str:
         sample_descriptors(descriptors, volume, 2048)
         seconds["bag: after it"].append(time.perf_counter() - clock)
         for recipe in (*COSTED, EVERY_PART):
-            names = GLOBAL_PARTS if recipe == EVERY_PART else get_recipe(recipe).global_parts
+            names = INGEST_PARTS if recipe == EVERY_PART else get_recipe(recipe).global_parts
             clock = time.perf_counter()
             boundary = bag_weights(volume, "boundary")
             words.encode_weighted(descriptors, [volume, boundary])

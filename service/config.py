@@ -57,6 +57,9 @@ class CollectionConfig(BaseModel):
         "harmonics, 232 values), "
         "'combined_surface' (bags, ShapeDNA, D2, D1 and the solid's boundary HKS bag), "
         "'combined_rigid' (the same and the solid's shell harmonics, for rigid objects), "
+        "'combined_spatial' (the default's parts with ShapeDNA, D2 and the spatial bag, 544 "
+        "values, for collections where shapes of the same kind matter most; default "
+        "descriptor settings only), "
         "'combined' (without the boundary HKS bag) or 'bag' (the volume bag alone)",
     )
 

@@ -48,4 +48,3 @@ def recipe_fits(recipe: Recipe, settings: Mapping) -> str | None:
             "default times and normalization 'none'"
         )
     return None
-

@@ -443,6 +443,7 @@ class Lifecycle:
                         "state": JobState.QUEUED,
                         "attempts": 0,
                         "created_at": utcnow(),
+                        "options": {"recipe": target.name},
                     }
                     for job_id, shape_id in zip(ids, redescribe, strict=False)
                 ]
@@ -630,10 +631,14 @@ class Lifecycle:
         shape = session.get(Shape, job.shape_id) if job.shape_id is not None else None
         if shape is None:
             return None, None
+        config = collection.config
+        if kind == JobKind.REDESCRIBE and (job.options or {}).get("recipe"):
+            # the parts of the recipe the waiting re-index switches to
+            config = {**config, "recipe": job.options["recipe"]}
         task = IngestTask(
             mesh=b"",  # read after the claim commits
             file_type=shape.format,
-            config=collection.config,
+            config=config,
             vocabulary=collection.vocabulary,
             sample_size=collection.config["sample_size"],
             timeout_s=timeout_s,

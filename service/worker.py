@@ -208,7 +208,8 @@ def _ingest(task: IngestTask) -> IngestResult:
     recipe = get_recipe(recipe_name(task.config))
     started = time.perf_counter()
     mesh = load_mesh_bytes(task.mesh, task.file_type)
-    spatial = fits_shipped_words(describe_config)
+    # the spatial bag costs an ingest about 4 %: only collections whose recipe weighs it pay
+    spatial = "spatial_bag" in recipe.global_parts and fits_shipped_words(describe_config)
     description = describe(mesh, describe_config, keep_eigenvectors=spatial)
     words = _vocabulary(task.vocabulary)
     # every part is kept, so that any recipe can later be composed without describing again
@@ -242,10 +243,11 @@ def _ingest(task: IngestTask) -> IngestResult:
 
 
 def _stored_parts(mesh: trimesh.Trimesh, description: Description) -> dict[str, np.ndarray]:
-    """Every word-free part the description allows, its eigenvectors let go first.
+    """Every word-free part, and the spatial bag if the description kept its eigenvectors.
 
-    The spatial bag needs the eigenvectors (N × k) and descriptors that fit the shipped
-    words; the other parts need neither, so the eigenvectors are dropped before them.
+    The spatial bag needs the eigenvectors (N × k), kept only for a recipe that weighs it
+    (a re-index to one describes the shapes without it again); they are let go before
+    the other parts.
     """
     parts = {}
     if description.eigenvectors is not None:

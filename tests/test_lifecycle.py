@@ -256,7 +256,8 @@ def test_the_worker_runs_an_ingest_task_and_reports_a_bad_mesh_by_code() -> None
     result = run(task)
     recipe = get_recipe(SMALL.recipe)
     assert isinstance(result, IngestResult) and result.dim == recipe.dim(DIM)
-    assert result.recipe == SMALL.recipe and set(result.parts) == set(GLOBAL_PARTS)
+    assert result.recipe == SMALL.recipe
+    assert set(result.parts) == set(GLOBAL_PARTS) - {"spatial_bag"}  # no recipe of it weighs
     # the first part is the weighted square root of the volume bag, which sums to 1
     volume_bag = (result.bag_array()[:DIM] / recipe.volume_bag) ** 2
     assert volume_bag.sum() == pytest.approx(1.0, rel=1e-5)
@@ -273,17 +274,19 @@ def test_the_worker_runs_an_ingest_task_and_reports_a_bad_mesh_by_code() -> None
     assert bad.value.code == "invalid_mesh"
 
 
-def test_an_ingest_of_own_times_stores_every_part_but_the_spatial_bag() -> None:
-    from vhks.synthetic import synthetic_vocabulary
-
-    config = CollectionConfig(target_voxels=600, k_max=40, times=(32.0, 64.0, 128.0))
-    words = synthetic_vocabulary(config=config.describe_config(), count=4, n_words=8)
-    buffer = io.BytesIO()
-    words.save(buffer)
+def test_an_ingest_for_a_spatial_recipe_stores_the_spatial_bag_too() -> None:
+    config = CollectionConfig(target_voxels=600, k_max=40, recipe="combined_spatial")
     box = _stl(trimesh.creation.box((1.0, 2.0, 3.0)))
-    result = run(IngestTask(box, "stl", config.model_dump(), buffer.getvalue(), 64, 60.0))
-    # the shipped words' spatial bag means nothing for descriptors of other times
-    assert set(result.parts) == set(GLOBAL_PARTS) - {"spatial_bag"}
+    task = IngestTask(box, "stl", config.model_dump(), default_vocabulary_bytes(), 64, 60.0)
+    result = run(task)
+    recipe = get_recipe("combined_spatial")
+    assert set(result.parts) == set(GLOBAL_PARTS) and result.dim == recipe.dim(DIM) == 544
+    spatial = np.asarray(result.parts["spatial_bag"])
+    assert spatial.min() >= 0 and spatial.sum() == pytest.approx(1.0, abs=1e-5)
+    # the vector's last part is the weighted square root of the spatial bag
+    np.testing.assert_allclose(
+        result.bag_array()[-len(spatial) :], recipe.spatial_bag * np.sqrt(spatial), rtol=1e-5
+    )
 
 
 def test_every_error_code_has_one_status_and_waited_uploads_keep_theirs() -> None:
@@ -530,6 +533,7 @@ def test_an_ingest_after_another_replica_switched_the_recipe_reloads_this_index(
         ("harmonics", "combined_rigid"),
         ("harmonics", "combined_robust"),
         ("d2_inout", "combined_inout"),
+        ("spatial_bag", "combined_spatial"),
     ],
 )
 def test_shapes_described_before_a_part_existed_are_described_again_for_a_recipe_using_it(
@@ -552,4 +556,8 @@ def test_shapes_described_before_a_part_existed_are_described_again_for_a_recipe
         assert _unserved(session, created.collection.id, get_recipe("combined")) == []
     started = domain.lifecycle.start_reindex("older", recipe)
     assert started.redescribe == 1
-    assert [c.kind for c in domain.claim()] == [JobKind.REDESCRIBE]
+    (redescribe,) = domain.claim()
+    assert redescribe.kind == JobKind.REDESCRIBE
+    # described for the recipe it is described again for (the spatial bag is computed
+    # only for a recipe that weighs it)
+    assert redescribe.task.config["recipe"] == recipe

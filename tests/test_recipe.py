@@ -49,7 +49,7 @@ CANDIDATE = Recipe(
 @pytest.mark.parametrize(
     "recipe",
     [get_recipe(n) for n in ("combined_surface", "combined_rigid", "combined_robust")]
-    + [get_recipe("combined_inout")]
+    + [get_recipe("combined_inout"), get_recipe("combined_spatial")]
     + [replace(CANDIDATE, power=0.5)],
     ids=lambda recipe: recipe.name,
 )
@@ -73,6 +73,7 @@ def test_the_l1_of_two_vectors_is_the_weighted_sum_of_their_parts_l1(recipe: Rec
         + recipe.harmonics * l1(np.sqrt(pa["harmonics"]), np.sqrt(pb["harmonics"]))
         + recipe.thickness * l1(np.sqrt(pa["thickness"]), np.sqrt(pb["thickness"]))
         + recipe.d2_inout * l1(np.sqrt(pa["d2_inout"]), np.sqrt(pb["d2_inout"]))
+        + recipe.spatial_bag * l1(np.sqrt(pa["spatial_bag"]), np.sqrt(pb["spatial_bag"]))
     )
     assert l1(a, b) == pytest.approx(expected, rel=1e-5)
 

@@ -325,6 +325,9 @@ def test_collections_lifecycle_and_errors(client) -> None:
     _error(client.post("/v1/collections", json={"name": "x", "config": {"pitch": 1}}), 422)
     wrong = {"name": "y", "config": {"signature": "si-vhks", "vocabulary": "default"}}
     _error(client.post("/v1/collections", json=wrong), 422)
+    spatial = {"name": "z", "config": {"times": [32.0, 64.0], "recipe": "combined_spatial"}}
+    refused = _error(client.post("/v1/collections", json=spatial), 422, "validation_error")
+    assert "spatial bag" in refused["message"]
     assert client.delete("/v1/collections/life").status_code == 204
     _error(client.get("/v1/collections/life"), 404, "collection_not_found")
     _error(client.delete("/v1/collections/life"), 404, "collection_not_found")
@@ -422,6 +425,11 @@ def test_collection_with_its_own_times_trains_a_synthetic_vocabulary(client, sha
         "/v1/collections/own-times/search", files={"file": ("q.stl", shapes["ball"])}
     )
     assert found.json()["results"][0]["id"] == early.json()["shape"]["id"]
+    # the spatial bag's words are the shipped ones, which descriptors of other times miss
+    spatial = client.post(
+        "/v1/collections/own-times/vocabulary", json={"recipe": "combined_spatial"}
+    )
+    assert "spatial bag" in _error(spatial, 422, "validation_error")["message"]
 
 
 def _png(client, path: str) -> np.ndarray:
@@ -507,3 +515,24 @@ def test_text_no_database_can_store_is_refused_and_long_names_are_cut(client) ->
     ]
     for refused in refusals:
         assert "external_id" in _error(refused, 422, "validation_error")["message"]
+
+
+def test_a_reindex_to_the_spatial_recipe_describes_shapes_again_with_the_spatial_bag(
+    client, shapes
+) -> None:
+    created = client.post("/v1/collections", json={"name": "to-spatial", "config": SMALL})
+    assert created.status_code == 201, created.text
+    url = "/v1/collections/to-spatial"
+    reply = client.post(f"{url}/shapes?wait=true", files={"file": ("box.stl", shapes["box"])})
+    assert reply.status_code == 201, reply.text
+    shape_id = reply.json()["shape"]["id"]
+    assert client.get(f"{url}/shapes/{shape_id}/features").json()["dim"] == DEFAULT_DIM
+    # an ingest for the default recipe leaves the spatial bag out, so the shape is described again
+    started = client.post(f"{url}/vocabulary", json={"recipe": "combined_spatial"})
+    assert started.status_code == 202 and started.json()["redescribe"] == 1, started.text
+    assert _wait_job(client, started.json()["job"]["id"])["state"] == "succeeded"
+    assert client.get(url).json()["config"]["recipe"] == "combined_spatial"
+    features = client.get(f"{url}/shapes/{shape_id}/features").json()
+    assert features["dim"] == 544
+    found = client.post(f"{url}/search", files={"file": ("q.stl", shapes["box"])})
+    assert found.json()["results"][0]["id"] == shape_id

@@ -117,9 +117,9 @@ class Client:
         """Start re-indexing a collection with words fitted to its own shapes: the job.
 
         ``recipe`` switches the collection's descriptor recipe (``combined_inout``,
-        ``combined_robust``, ``combined_surface``, ``combined_rigid``, ``combined`` or
-        ``bag``); shapes whose stored parts cannot serve it are described again first (the
-        job then waits for them).
+        ``combined_spatial``, ``combined_robust``, ``combined_surface``, ``combined_rigid``,
+        ``combined`` or ``bag``); shapes whose stored parts cannot serve it are described
+        again first (the job then waits for them).
         """
         body = {"recipe": recipe} if recipe is not None else None
         path = f"/v1/collections/{_segment(name)}/vocabulary"

@@ -11,7 +11,7 @@ from vhks import DescribeConfig
 from vhks.describe import NORMALIZATIONS, SIGNATURES
 from vhks.errors import ConfigError
 from vhks.recipe import DEFAULT_RECIPE, RECIPES
-from vhks.signatures import DEFAULT_TIMES
+from vhks.spatial_bag import fits_shipped_words
 
 VocabularyKind = Literal["default", "synthetic"]
 RecipeName = Literal[tuple(RECIPES)]
@@ -85,13 +85,7 @@ class CollectionConfig(BaseModel):
 
     def fits_default_vocabulary(self) -> bool:
         """Whether the shipped vocabulary was trained on descriptors like these."""
-        times = tuple(self.times) if self.times is not None else DEFAULT_TIMES
-        return (
-            self.signature == "vhks"
-            and self.normalization == "none"
-            and len(times) == len(DEFAULT_TIMES)
-            and all(abs(a - b) <= 1e-9 * b for a, b in zip(times, DEFAULT_TIMES, strict=True))
-        )
+        return fits_shipped_words(self.describe_config())
 
     def describe_config(self) -> DescribeConfig:
         """The :class:`vhks.DescribeConfig` these settings stand for."""

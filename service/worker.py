@@ -212,7 +212,8 @@ def _ingest(task: IngestTask) -> IngestResult:
     spatial = "spatial_bag" in recipe.global_parts and fits_shipped_words(describe_config)
     description = describe(mesh, describe_config, keep_eigenvectors=spatial)
     words = _vocabulary(task.vocabulary)
-    # every part is kept, so that any recipe can later be composed without describing again
+    # every part but the spatial bag is kept, so that any recipe without it can later be
+    # composed without describing again
     parts = _stored_parts(mesh, description)
     boundary_weights = bag_weights(description.weights, "boundary")
     bags = words.encode_weighted(description.descriptor, [description.weights, boundary_weights])

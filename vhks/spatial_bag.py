@@ -211,8 +211,8 @@ def spatial_part(projections: np.ndarray, rates: np.ndarray) -> np.ndarray:
 def fits_shipped_words(config: DescribeConfig) -> bool:
     """Whether descriptors of these settings are what the shipped words were fitted to.
 
-    Only those get a spatial bag: its words are the shipped ones whatever a collection's
-    own words are.
+    Only those get a spatial bag, whose words are the shipped ones whatever a collection's
+    own words are; a collection of other settings fits its own vocabulary.
     """
     times = np.asarray(config.time_scales, dtype=np.float64)
     return (

@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import hashlib
+import json
+
 import numpy as np
 import pytest
 import trimesh
@@ -126,3 +129,38 @@ def test_unknown_transformation_or_strength():
         transform(make_blob(2), "melt", 1)
     with pytest.raises(ConfigError):
         transform(make_blob(2), "noise", 6)
+
+
+def test_mixed_draws_its_three_transformations_per_shape(monkeypatch):
+    """Shapes of one query set get different triples at one strength and seed."""
+    from vhks.evaluation import transformations
+
+    applied = []
+
+    def recorder(name):
+        return lambda mesh, strength, rng: applied.append(name) or mesh
+
+    for name in TRANSFORMATIONS:
+        if name not in ("mixed", "rotation"):
+            monkeypatch.setitem(transformations.TRANSFORMATIONS, name, recorder(name))
+    triples = set()
+    for shape in range(6):
+        transformations.transform(make_blob(shape + 2), "mixed", 5, seed=0)
+        triples.add(frozenset(applied[-3:]))
+        again = len(applied)
+        transformations.transform(make_blob(shape + 2), "mixed", 5, seed=0)
+        assert applied[again:] == applied[again - 3 : again]  # the same shape, the same triple
+    assert len(applied) == 36 and len(triples) > 1
+
+
+def test_a_new_draw_version_changes_only_its_transformations_cache_keys(tmp_path):
+    from vhks.evaluation.benchmark import Query
+    from vhks.evaluation.transformations import DRAW_VERSIONS
+
+    assert DRAW_VERSIONS["mixed"] >= 1
+    noise = Query("a", tmp_path / "a.ply", "noise", 3)
+    old = hashlib.sha1(json.dumps(["vhks", str(noise.path), "noise", 3, 0]).encode())
+    assert noise.key("vhks", 0) == old.hexdigest()[:16]  # unversioned keys stay as they were
+    mixed = Query("a", tmp_path / "a.ply", "mixed", 3)
+    stale = hashlib.sha1(json.dumps(["vhks", str(mixed.path), "mixed", 3, 0]).encode())
+    assert mixed.key("vhks", 0) != stale.hexdigest()[:16]

@@ -32,7 +32,7 @@ from vhks.bof import BAG_WEIGHTINGS, Vocabulary, bag_weights, l1_distances, samp
 from vhks.describe import DescribeConfig, describe
 from vhks.errors import ConfigError
 from vhks.evaluation.metrics import mean_average_precision
-from vhks.evaluation.transformations import STRENGTHS, TRANSFORMATIONS, transform
+from vhks.evaluation.transformations import DRAW_VERSIONS, STRENGTHS, TRANSFORMATIONS, transform
 from vhks.mesh import load_mesh
 from vhks.recipe import SHAPEDNA_LENGTH
 from vhks.threads import limit_threads, single_threaded_children
@@ -73,7 +73,9 @@ class Query:
 
     def key(self, method: str, seed: int) -> str:
         """Cache key of this shape's descriptors under a method."""
-        text = json.dumps([method, str(self.path), self.transformation, self.strength, seed])
+        fields = [method, str(self.path), self.transformation, self.strength, seed]
+        version = DRAW_VERSIONS.get(self.transformation, 0)
+        text = json.dumps([*fields, version] if version else fields)  # version 0: keys as before
         return hashlib.sha1(text.encode()).hexdigest()[:16]
 
 

@@ -2,14 +2,16 @@
 
 Each transformation takes a mesh and a strength 1 … 5 and returns a new mesh;
 [`transform`][vhks.evaluation.transformations.transform] draws its randomness from a generator
-seeded by (seed, transformation, strength), so a query set is reproducible. Isometry is not
-synthesized: other poses of the same shape come from the data.
+seeded by (seed, transformation, strength), so a query set is reproducible; ``mixed`` draws its
+three transformations per shape as well (see [`mixed`][vhks.evaluation.transformations.mixed]).
+Isometry is not synthesized: other poses of the same shape come from the data.
 
 Lengths are relative to the mesh's bounding-box diagonal d.
 """
 
 from __future__ import annotations
 
+import hashlib
 from collections.abc import Callable
 
 import numpy as np
@@ -151,13 +153,25 @@ def rotation(mesh: trimesh.Trimesh, strength: int, rng: np.random.Generator) -> 
     return _rebuild(trimesh.transform_points(mesh.vertices, turn), mesh.faces)
 
 
+def mesh_digest(mesh: trimesh.Trimesh) -> int:
+    """A 64-bit digest of a mesh's vertices and faces, the same on every platform."""
+    vertices = np.ascontiguousarray(mesh.vertices, dtype="<f8")
+    faces = np.ascontiguousarray(mesh.faces, dtype="<i8")
+    digest = hashlib.blake2b(vertices.tobytes() + faces.tobytes(), digest_size=8).digest()
+    return int.from_bytes(digest, "little")
+
+
 def mixed(mesh: trimesh.Trimesh, strength: int, rng: np.random.Generator) -> trimesh.Trimesh:
     """Three different transformations of the others, in random order, at this strength.
 
-    Rotation, a rigid motion, is left out of the draw: its row measures it alone.
+    Rotation, a rigid motion, is left out of the draw: its row measures it alone. Which
+    three is drawn from ``rng`` together with the mesh's digest: with ``rng`` alone, every
+    shape of a query set would get the same three at a strength, and a set's mixed row
+    would measure one triple per strength whatever its number of shapes.
     """
     names = [name for name in TRANSFORMATIONS if name not in ("mixed", "rotation")]
-    for name in rng.choice(names, size=3, replace=False):
+    choice = np.random.default_rng([int(rng.integers(2**32)), mesh_digest(mesh)])
+    for name in choice.choice(names, size=3, replace=False):
         mesh = TRANSFORMATIONS[str(name)](mesh, strength, rng)
     return mesh
 
@@ -177,6 +191,11 @@ TRANSFORMATIONS = {
 }
 """The synthetic transformations by name: the paper's Table 1 rows but isometry, and a
 rotation (added last, so that the seeds of the others are as they were)."""
+
+DRAW_VERSIONS: dict[str, int] = {"mixed": 1}
+"""Version of each transformation's draw, 0 when absent; raised when the same (mesh, strength,
+seed) starts giving another query, so that caches keyed by it are recomputed (mixed, 1: its
+triple drawn per shape)."""
 
 
 def transform(mesh: trimesh.Trimesh, name: str, strength: int, seed: int = 0) -> trimesh.Trimesh:

@@ -28,8 +28,8 @@ choice replaces the default only if it scores no lower than it on every held-out
 and every robust row of the fresh draws; the report says whether this run's does.
 The default (``combined_inout``) is the choice of an earlier run (draws 0 to 2
 selected, 3 and 4 held out) that met that rule against ``combined_robust``. After the
-choice, the report measures every grid point on the fresh draws, as a ceiling of what
-the weights alone can reach there, and how far each transformation moves a shape against
+choice, the report gives the best rows any grid point reaches on the selection draws and
+on the fresh ones, as a ceiling of what the weights alone can reach there, and how far each transformation moves a shape against
 the distance between null shapes. The weight of the shell harmonics
 in ``combined_rigid`` is chosen on top of ``combined_surface``'s weights, by a
 score for rigid objects: the mean of the SHREC'07 selection half's mAP and of
@@ -427,9 +427,7 @@ def held_out_ceiling(points: list[GridPoint], fresh: tuple[Parts, list[Query]]) 
     """What reweighting can reach on the held-out draws: the best of every grid point.
 
     Each point's robust rows on the fresh draws; no choice is made from them. Returns
-    markdown lines: how many points meet every target there, and for each row the best
-    any point reaches and the best among points that keep isometry ≥ its target (each
-    row's best may come from another point).
+    the markdown lines of [`reach_table`][bench_recipes.reach_table].
     """
     robust_parts, queries = fresh
     nulls, rows = np.array(_nulls(queries)), _row_queries(queries)
@@ -439,11 +437,21 @@ def held_out_ceiling(points: list[GridPoint], fresh: tuple[Parts, list[Query]]) 
         weights = {name: getattr(point.recipe, name) for name in GRID} | {"volume_bag": 1.0}
         precisions = _robust_precisions(_summed(distances, weights), queries, rows)
         tables.append({name: 100 * float(np.mean(p)) for name, p in precisions.items()})
+    return reach_table(tables, "the held-out draws")
+
+
+def reach_table(tables: list[dict[str, float]], where: str) -> list[str]:
+    """Markdown lines of the best robust rows over grid points.
+
+    How many points meet every target, and for each row the best any point reaches and
+    the best among points that keep isometry ≥ its target (each row's best may come from
+    another point). ``tables`` holds each point's rows (mAP %), ``where`` names the draws.
+    """
     meeting = sum(meets_robust_targets(row) for row in tables)
     keeping = [row for row in tables if row["isometry"] >= ROBUST_TARGETS["isometry"]]
     lines = [
-        f"{meeting} of {len(points)} grid points meet every robust target on the held-out "
-        f"draws; {len(keeping)} keep isometry ≥ {ROBUST_TARGETS['isometry']:g}.",
+        f"{meeting} of {len(tables)} grid points meet every robust target on {where}; "
+        f"{len(keeping)} keep isometry ≥ {ROBUST_TARGETS['isometry']:g}.",
         "",
         "| row | target | best of any point | best of a point keeping isometry |",
         "|---|---:|---:|---:|",
@@ -928,6 +936,12 @@ def main(argv: list[str] | None = None) -> int:
         "The same shapes and strengths, each transformation drawn again: no weight was "
         "chosen on these queries (the isometry row, real poses, is the selection's).\n\n"
         + "\n".join([*robust_lines[:2], *fresh_lines])
+    )
+    report.add(
+        "## What reweighting can reach on the selection draws (every grid point)\n\n"
+        "The same table on the draws the choice was made on: how far the grid's weights "
+        "are from the targets on the data they were chosen on.\n\n"
+        + "\n".join(reach_table([point.robust for point in points], "the selection draws"))
     )
     report.add(
         "## What reweighting can reach on the fresh draws (every grid point)\n\n"

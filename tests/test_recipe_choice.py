@@ -126,6 +126,19 @@ def test_the_held_out_ceiling_takes_each_row_at_its_best_over_the_points() -> No
     assert rows["isometry"] == "| isometry | 99 | 100.00 | 100.00 |"
 
 
+def test_the_reach_table_counts_points_meeting_every_target_and_keeping_isometry() -> None:
+    meets = dict.fromkeys(("isometry", "local scale", "mixed"), 100.0)
+    low_mixed = meets | {"mixed": 97.0}
+    no_isometry = meets | {"isometry": 90.0, "mixed": 99.5}
+    lines = br.reach_table([meets, low_mixed, no_isometry], "the selection draws")
+    assert lines[0] == (
+        "1 of 3 grid points meet every robust target on the selection draws; 2 keep isometry ≥ 99."
+    )
+    rows = {line.split(" | ")[0][2:]: line for line in lines[4:]}
+    assert rows["mixed"] == "| mixed | 98 | 100.00 | 100.00 |"
+    assert br.reach_table([low_mixed, no_isometry], "x")[4:][2] == "| mixed | 98 | 99.50 | 97.00 |"
+
+
 @pytest.mark.filterwarnings("ignore:Mean of empty slice", "ignore:invalid value encountered")
 def test_the_twin_gap_table_measures_each_row_against_the_nearest_other_null() -> None:
     lines = br.twin_gaps(_robust_set(), Recipe("v"))

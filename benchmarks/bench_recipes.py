@@ -28,10 +28,11 @@ choice replaces the default only if it scores no lower than it on every held-out
 and every robust row of the fresh draws; the report says whether this run's does.
 The default (``combined_inout``) is the choice of an earlier run (draws 0 to 2
 selected, 3 and 4 held out) that met that rule against ``combined_robust``. After the
-choice, the report gives the best rows any grid point reaches on the selection draws and
-on the fresh ones, as a ceiling of what the weights alone can reach there, and how far each transformation moves a shape against
-the distance between null shapes. The weight of the shell harmonics
-in ``combined_rigid`` is chosen on top of ``combined_surface``'s weights, by a
+choice, the report gives the best rows any grid point reaches on the selection draws
+and on the fresh ones, as a ceiling of what the weights alone can reach there, and how
+far each transformation moves a shape against the distance between null shapes. The
+weight of the shell harmonics in ``combined_rigid`` is chosen on top of
+``combined_surface``'s weights, by a
 score for rigid objects: the mean of the SHREC'07 selection half's mAP and of
 the robust rows other than isometry (a bent shape is another rigid object).
 Then every variant and the chosen weights are reported on all sets in the same

@@ -151,6 +151,22 @@ def test_mixed_draws_its_three_transformations_per_shape(monkeypatch):
         transformations.transform(make_blob(shape + 2), "mixed", 5, seed=0)
         assert applied[again:] == applied[again - 3 : again]  # the same shape, the same triple
     assert len(applied) == 36 and len(triples) > 1
+    for seed in range(1, 4):  # the draw's generator takes part too
+        transformations.transform(make_blob(2), "mixed", 5, seed=seed)
+    assert len({frozenset(applied[i : i + 3]) for i in (0, 36, 39, 42)}) > 1
+    assert transformations.mixed_draw(make_blob(2), 5, seed=3) == tuple(applied[-3:])
+
+
+def test_the_mesh_digest_is_pinned():
+    """The digest behind the benchmark cache's mixed queries; a change needs a new draw version."""
+    from vhks.evaluation.transformations import mesh_digest
+
+    box = trimesh.creation.box()
+    assert mesh_digest(box) == 7675785017327825989
+    assert mesh_digest(box.copy()) == mesh_digest(box)
+    moved = box.copy()
+    moved.vertices[0] += 1e-12
+    assert mesh_digest(moved) != mesh_digest(box)
 
 
 def test_a_new_draw_version_changes_only_its_transformations_cache_keys(tmp_path):

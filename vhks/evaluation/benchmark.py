@@ -72,7 +72,11 @@ class Query:
     strength: int
 
     def key(self, method: str, seed: int) -> str:
-        """Cache key of this shape's descriptors under a method."""
+        """Cache key of this shape's descriptors under a method.
+
+        A transformation whose draw has a version in
+        [`DRAW_VERSIONS`][vhks.evaluation.transformations.DRAW_VERSIONS] adds it to the key.
+        """
         fields = [method, str(self.path), self.transformation, self.strength, seed]
         version = DRAW_VERSIONS.get(self.transformation, 0)
         text = json.dumps([*fields, version] if version else fields)  # version 0: keys as before

@@ -154,7 +154,19 @@ def rotation(mesh: trimesh.Trimesh, strength: int, rng: np.random.Generator) -> 
 
 
 def mesh_digest(mesh: trimesh.Trimesh) -> int:
-    """A 64-bit digest of a mesh's vertices and faces, the same on every platform."""
+    """A digest of a mesh's vertices and faces, the same on every platform.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+        V vertices (V × 3) and F faces (F × 3).
+
+    Returns
+    -------
+    int
+        64 bits of BLAKE2b over the vertices as little-endian float64, then the faces
+        as little-endian int64.
+    """
     vertices = np.ascontiguousarray(mesh.vertices, dtype="<f8")
     faces = np.ascontiguousarray(mesh.faces, dtype="<i8")
     digest = hashlib.blake2b(vertices.tobytes() + faces.tobytes(), digest_size=8).digest()
@@ -169,11 +181,40 @@ def mixed(mesh: trimesh.Trimesh, strength: int, rng: np.random.Generator) -> tri
     shape of a query set would get the same three at a strength, and a set's mixed row
     would measure one triple per strength whatever its number of shapes.
     """
+    for name in _mixed_names(mesh, rng):
+        mesh = TRANSFORMATIONS[name](mesh, strength, rng)
+    return mesh
+
+
+def _mixed_names(mesh: trimesh.Trimesh, rng: np.random.Generator) -> tuple[str, ...]:
     names = [name for name in TRANSFORMATIONS if name not in ("mixed", "rotation")]
     choice = np.random.default_rng([int(rng.integers(2**32)), mesh_digest(mesh)])
-    for name in choice.choice(names, size=3, replace=False):
-        mesh = TRANSFORMATIONS[str(name)](mesh, strength, rng)
-    return mesh
+    return tuple(str(name) for name in choice.choice(names, size=3, replace=False))
+
+
+def mixed_draw(mesh: trimesh.Trimesh, strength: int, seed: int = 0) -> tuple[str, ...]:
+    """The three transformations ``transform(mesh, "mixed", strength, seed)`` applies.
+
+    Parameters
+    ----------
+    mesh : trimesh.Trimesh
+        The null shape.
+    strength : int
+        1 (mild) … 5 (strong).
+    seed : int
+        The query set's seed.
+
+    Returns
+    -------
+    tuple of str
+        Three keys of [`TRANSFORMATIONS`][vhks.evaluation.transformations.TRANSFORMATIONS],
+        in the order they are applied.
+    """
+    return _mixed_names(mesh, _generator("mixed", strength, seed))
+
+
+def _generator(name: str, strength: int, seed: int) -> np.random.Generator:
+    return np.random.default_rng([seed, list(TRANSFORMATIONS).index(name), strength])
 
 
 TRANSFORMATIONS: dict[str, Callable[[trimesh.Trimesh, int, np.random.Generator], trimesh.Trimesh]]
@@ -210,7 +251,8 @@ def transform(mesh: trimesh.Trimesh, name: str, strength: int, seed: int = 0) ->
     strength : int
         1 (mild) … 5 (strong).
     seed : int
-        Together with ``name`` and ``strength``, seeds the randomness.
+        Together with ``name`` and ``strength``, seeds the randomness (``mixed`` draws
+        which three transformations it applies with the mesh's digest as well).
 
     Returns
     -------
@@ -222,6 +264,4 @@ def transform(mesh: trimesh.Trimesh, name: str, strength: int, seed: int = 0) ->
         raise ConfigError(f"unknown transformation {name!r}; choose one of {known}")
     if strength not in STRENGTHS:
         raise ConfigError(f"strength must be one of 1-5, got {strength}")
-    index = list(TRANSFORMATIONS).index(name)
-    rng = np.random.default_rng([seed, index, strength])
-    return TRANSFORMATIONS[name](mesh.copy(), strength, rng)
+    return TRANSFORMATIONS[name](mesh.copy(), strength, _generator(name, strength, seed))

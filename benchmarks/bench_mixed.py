@@ -1,0 +1,281 @@
+"""Where the robust suite's mixed row fails, and what was tried against it.
+
+Run ``python benchmarks/bench_mixed.py [--data DIR] [--out DIR] [--k-max K]``. It reads (or
+fills) the descriptor cache of [`bench_recipes`][bench_recipes] under ``OUT/cache`` and
+reports, for the default recipe and ``combined_spatial``:
+
+- the mixed row (mAP % at strength ≤ 5) of each of the nine draws, 0–6 (the recipes'
+  selection) and 7–8 (held out), and over all of them;
+- the default's misses: the query, its three transformations
+  ([`mixed_draw`][vhks.evaluation.transformations.mixed_draw]) and the shape ranked first;
+  how often each transformation is in a missed query;
+- each part alone among TOSCA's three people (David, Michael, Victoria), where most misses
+  are: how often a person's mixed query ranks its own null shape first of the three;
+- variants of the default (a heavier inside/outside D2, a smaller power): the mixed row on
+  the selection and fresh draws, isometry, SHREC'07;
+- with ``--k-max K``, the null shapes and mixed queries described again with ``k_max = K``
+  (cache ``OUT/cache-kK``): the default's mixed row over the nine draws at K and at the
+  shipped cap, and how many queries stop at the shipped cap.
+
+Asserts nothing.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+from collections import Counter
+from dataclasses import replace
+from pathlib import Path
+
+import bench_recipes as br
+import numpy as np
+
+from vhks import load_mesh
+from vhks.describe import DescribeConfig
+from vhks.evaluation.benchmark import Query, class_shapes, collect_queries, method_features
+from vhks.evaluation.report import Report, add_report_option, script_argv
+from vhks.evaluation.transformations import TRANSFORMATIONS, mixed_draw
+from vhks.recipe import DEFAULT_RECIPE, Recipe, get_recipe
+from vhks.threads import limit_threads
+
+SEEDS = (*br.SELECTION_SEEDS, *br.FRESH_SEEDS)
+"""The draws of the transformations measured: the recipes' selection, then its fresh ones."""
+
+PEOPLE = ("tosca_5k/david", "tosca_5k/michael", "tosca_5k/victoria")
+"""The near twins behind most misses."""
+
+VARIANTS = {
+    "inside/outside D2 × 2": {"d2_inout": 0.5},
+    "inside/outside D2 × 4": {"d2_inout": 1.0},
+    "inside/outside D2 × 6": {"d2_inout": 1.5},
+    "power 0.4": {"power": 0.4},
+    "power ⅓": {"power": 1 / 3},
+}
+"""Changes to the default recipe measured (its inside/outside D2 weighs 0.249, its power ½)."""
+
+
+def mixed_ranks(
+    nulls: np.ndarray, queries: np.ndarray, own: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Rank of each query's own null by L1, and the null ranked first.
+
+    Parameters
+    ----------
+    nulls : np.ndarray, shape (n_nulls, dim)
+    queries : np.ndarray, shape (n, dim)
+    own : np.ndarray, shape (n,)
+        Row of each query's own null in ``nulls``.
+
+    Returns
+    -------
+    rank : np.ndarray, shape (n,)
+        How many nulls lie strictly nearer than the own one (0: found first).
+    first : np.ndarray, shape (n,)
+        Row of the nearest null.
+    """
+    distances = np.abs(queries[:, None, :].astype(np.float64) - nulls[None]).sum(axis=2)
+    mine = distances[np.arange(len(queries)), own]
+    return (distances < mine[:, None]).sum(axis=1), distances.argmin(axis=1)
+
+
+def _row_map(ranks: np.ndarray) -> float:
+    """mAP % of a row with one relevant shape per query: the mean of 1 / (rank + 1)."""
+    return 100 * float(np.mean(1 / (ranks + 1)))
+
+
+def per_draw_table(
+    null_parts: br.Parts, drawn: list[br.Parts], own: np.ndarray, recipes: list[Recipe]
+) -> list[str]:
+    """Markdown rows: each recipe's mixed row per draw, then pooled."""
+    head = " | ".join(f"draw {s}" for s in SEEDS)
+    lines = [
+        f"| recipe | {head} | 0–6 | 7–8 | all nine | misses |",
+        "|---|" + "---:|" * (len(SEEDS) + 4),
+    ]
+    for recipe in recipes:
+        nulls = null_parts.vectors(recipe)
+        ranks = [mixed_ranks(nulls, parts.vectors(recipe), own)[0] for parts in drawn]
+        cells = " | ".join(f"{_row_map(r):.1f}" for r in ranks)
+        selection, fresh = len(br.SELECTION_SEEDS), len(SEEDS)
+        lines.append(
+            f"| `{recipe.name}` | {cells} | {_row_map(np.concatenate(ranks[:selection])):.2f} "
+            f"| {_row_map(np.concatenate(ranks[selection:fresh])):.2f} "
+            f"| {_row_map(np.concatenate(ranks)):.2f} | {sum(int((r > 0).sum()) for r in ranks)} |"
+        )
+    return lines
+
+
+def misses(
+    null_parts: br.Parts,
+    drawn: list[br.Parts],
+    queries: list[Query],
+    null_labels: list[str],
+    recipe: Recipe,
+) -> tuple[list[str], str]:
+    """The recipe's missed mixed queries as markdown rows, and how often each
+    transformation is in a missed query against in any query."""
+    own = np.array([null_labels.index(q.label) for q in queries])
+    meshes = {q.path: load_mesh(q.path) for q in queries}
+    lines = [
+        "| draw | query | strength | its transformations | ranked first |",
+        "|---:|---|---:|---|---|",
+    ]
+    missed, drawn_names = Counter(), Counter()
+    nulls = null_parts.vectors(recipe)
+    for seed, parts in zip(SEEDS, drawn, strict=True):
+        ranks, first = mixed_ranks(nulls, parts.vectors(recipe), own)
+        for query, rank, nearest in zip(queries, ranks, first, strict=True):
+            names = mixed_draw(meshes[query.path], query.strength, seed)
+            drawn_names.update(names)
+            if rank > 0:
+                missed.update(names)
+                lines.append(
+                    f"| {seed} | {query.label} | {query.strength} | {', '.join(names)} "
+                    f"| {null_labels[nearest]} |"
+                )
+    shares = ", ".join(
+        f"{name} {missed[name]} of {drawn_names[name]}"
+        for name in TRANSFORMATIONS
+        if name in drawn_names
+    )
+    return lines, shares
+
+
+def people_alone(
+    null_parts: br.Parts, drawn: list[br.Parts], own: np.ndarray, null_labels: list[str]
+) -> list[str]:
+    """Markdown rows: per part alone, the people's mixed queries ranked first among them."""
+    people = np.array([null_labels.index(label) for label in PEOPLE])
+    theirs = np.isin(own, people)
+    lines = [
+        f"{int(theirs.sum()) * len(drawn)} mixed queries of the three people over "
+        f"{len(drawn)} draws.",
+        "",
+        "| part (as a recipe of power ½ enters it) | own null first of the three, % "
+        "| median L1 to it over that to the nearer other |",
+        "|---|---:|---:|",
+    ]
+    null_vectors = br._entered(null_parts)
+    for name, nulls in null_vectors.items():
+        if name == "thickness":
+            continue
+        queries = np.concatenate([br._entered(parts)[name] for parts in drawn])
+        targets = np.tile(own, len(drawn))
+        chosen = np.tile(theirs, len(drawn))
+        distances = np.abs(queries[chosen][:, None, :] - nulls[people][None]).sum(axis=2)
+        mine = distances[people[None] == targets[chosen][:, None]]
+        others = np.where(people[None] == targets[chosen][:, None], np.inf, distances).min(axis=1)
+        lines.append(
+            f"| {name} | {100 * float(np.mean(mine < others)):.1f} "
+            f"| {float(np.median(mine / others)):.3f} |"
+        )
+    return lines
+
+
+def variants_table(default: Recipe, selection: tuple, fresh: tuple, shrec: br.Parts) -> list[str]:
+    """Markdown rows: the default and its variants on the robust rows and SHREC'07."""
+    lines = [
+        "| recipe | mixed, draws 0–6 | mixed, draws 7–8 | isometry | local scale "
+        "| SHREC'07 mAP / NN |",
+        "|---|---:|---:|---:|---:|---:|",
+    ]
+    recipes = {f"`{default.name}`": default}
+    recipes |= {name: replace(default, **change) for name, change in VARIANTS.items()}
+    for name, recipe in recipes.items():
+        chosen, held_out = br.robust_rows(*selection, recipe), br.robust_rows(*fresh, recipe)
+        classes = br.class_map(shrec, recipe)
+        lines.append(
+            f"| {name} | {chosen['mixed']:.2f} | {held_out['mixed']:.2f} "
+            f"| {chosen['isometry']:.2f} | {chosen['local scale']:.2f} "
+            f"| {classes[0]:.1f} / {classes[1]:.1f} |"
+        )
+    return lines
+
+
+def more_eigenpairs(
+    queries: list[Query], nulls: list[Query], cache: Path, k_max: int, workers: int
+) -> list[str]:
+    """Markdown lines: the default's nine-draw mixed row with ``k_max`` and the shipped cap."""
+    shipped = DescribeConfig().k_max
+    recipe = get_recipe(DEFAULT_RECIPE)
+    labels = [q.label for q in nulls]
+    own = np.array([labels.index(q.label) for q in queries])
+    lines = [
+        "| eigenpair cap | mixed, all nine draws | queries at the shipped cap |",
+        "|---:|---:|---:|",
+    ]
+    for k, folder in ((shipped, cache), (k_max, cache.with_name(f"cache-k{k_max}"))):
+        config = DescribeConfig(k_max=k)
+        method_features("combined", nulls, folder, 0, config, workers=workers)
+        ranks, capped = [], 0
+        null_vectors = br._parts(nulls, folder, workers).vectors(recipe)
+        for seed in SEEDS:
+            features = method_features("combined", queries, folder, seed, config, workers=workers)
+            capped += sum(int(f["eigenpairs"]) >= shipped for f in features)
+            vectors = br._parts(queries, folder, workers, seed).vectors(recipe)
+            ranks.append(mixed_ranks(null_vectors, vectors, own)[0])
+        lines.append(f"| {k} | {_row_map(np.concatenate(ranks)):.2f} | {capped} |")
+    return lines
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--data", default=os.environ.get("VHKS_DATA", "../shared/data/meshes"))
+    parser.add_argument("--out", default="benchmarks/results/retrieval")
+    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--k-max", type=int, default=0, help="also describe at this eigenpair cap")
+    add_report_option(parser, "mixed")
+    args = parser.parse_args(argv)
+    data, cache = Path(args.data), Path(args.out) / "cache"
+    limit_threads()
+    everything = collect_queries(data)
+    shrec_folder = data / "shrec07_watertight"
+    if not everything or not shrec_folder.is_dir():
+        print(f"(TOSCA/Sumner or shrec07_watertight missing under {data}: skipped)")
+        return 0
+    report = Report("Where the mixed row fails", args.report, script_argv(argv))
+    nulls = [q for q in everything if q.transformation == "null"]
+    queries = [q for q in everything if q.transformation == "mixed"]
+    labels = [q.label for q in nulls]
+    own = np.array([labels.index(q.label) for q in queries])
+    null_parts = br._parts(nulls, cache, args.workers)
+    drawn = [br._parts(queries, cache, args.workers, seed) for seed in SEEDS]
+    default = get_recipe(DEFAULT_RECIPE)
+    report.add(
+        f"{len(queries)} mixed queries of {len(nulls)} null shapes per draw, draws "
+        f"{', '.join(map(str, SEEDS))}; each query draws its own three transformations. "
+        f"Descriptor cache `{cache}`.\n\n"
+        "## The mixed row per draw, mAP % at strength ≤ 5\n\n"
+        + "\n".join(
+            per_draw_table(null_parts, drawn, own, [default, get_recipe("combined_spatial")])
+        )
+    )
+    rows, shares = misses(null_parts, drawn, queries, labels, default)
+    report.add(
+        f"## The default's misses over the nine draws\n\n{len(rows) - 2} queries rank another "
+        "shape first.\n\n" + "\n".join(rows) + "\n\nA transformation in a missed query, "
+        f"against in any mixed query: {shares}."
+    )
+    report.add(
+        "## Each part alone among the three people\n\n"
+        + "\n".join(people_alone(null_parts, drawn, own, labels))
+    )
+    selection = br._draws(everything, cache, args.workers, br.SELECTION_SEEDS)
+    fresh = br._draws(everything, cache, args.workers, br.FRESH_SEEDS)
+    shrec = br._parts(class_shapes(shrec_folder), cache, args.workers)
+    report.add(
+        "## Variants of the default\n\nRobust rows of draws 0–6 but the held-out mixed one; "
+        "SHREC'07 as a whole.\n\n" + "\n".join(variants_table(default, selection, fresh, shrec))
+    )
+    if args.k_max:
+        report.add(
+            "## More eigenpairs\n\nThe null shapes and the mixed queries described again.\n\n"
+            + "\n".join(more_eigenpairs(queries, nulls, cache, args.k_max, args.workers))
+        )
+    report.publish()
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -11,8 +11,8 @@ reports, for the default recipe and ``combined_spatial``:
   how often each transformation is in a missed query;
 - each part alone among TOSCA's three people (David, Michael, Victoria), where most misses
   are: how often a person's mixed query ranks its own null shape first of the three;
-- variants of the default (a heavier inside/outside D2, a smaller power): the mixed row on
-  the selection and fresh draws, isometry, SHREC'07;
+- variants of the default (a heavier inside/outside D2, a smaller power, the thickness):
+  the mixed row on the selection and fresh draws, isometry, SHREC'07;
 - with ``--k-max K``, the null shapes and mixed queries described again with ``k_max = K``
   (cache ``OUT/cache-kK``): the default's mixed row over the nine draws at K and at the
   shipped cap, and how many queries stop at the shipped cap.
@@ -51,8 +51,11 @@ VARIANTS = {
     "inside/outside D2 × 6": {"d2_inout": 1.5},
     "power 0.4": {"power": 0.4},
     "power ⅓": {"power": 1 / 3},
+    "thickness 0.25": {"thickness": 0.25},
+    "thickness 1": {"thickness": 1.0},
 }
-"""Changes to the default recipe measured (its inside/outside D2 weighs 0.249, its power ½)."""
+"""Changes to the default recipe measured (its inside/outside D2 weighs 0.249, its power ½;
+it holds no thickness, the candidate part)."""
 
 
 def mixed_ranks(

@@ -113,12 +113,13 @@ def misses(
     null_parts: br.Parts,
     drawn: list[br.Parts],
     queries: list[Query],
+    own: np.ndarray,
     null_labels: list[str],
     recipe: Recipe,
 ) -> tuple[list[str], str]:
     """The recipe's missed mixed queries as markdown rows, and how often each
-    transformation is in a missed query against in any query."""
-    own = np.array([null_labels.index(q.label) for q in queries])
+    transformation is in a missed query against in any query (``own``: each query's null
+    row, as in [`mixed_ranks`][bench_mixed.mixed_ranks])."""
     meshes = {q.path: load_mesh(q.path) for q in queries}
     lines = [
         "| draw | query | strength | its transformations | ranked first |",
@@ -210,13 +211,13 @@ def more_eigenpairs(
     ]
     for k, folder in ((shipped, cache), (k_max, cache.with_name(f"cache-k{k_max}"))):
         config = DescribeConfig(k_max=k)
-        method_features("combined", nulls, folder, 0, config, workers=workers)
         ranks, capped = [], 0
-        null_vectors = br._parts(nulls, folder, workers).vectors(recipe)
+        null_features = method_features("combined", nulls, folder, 0, config, workers=workers)
+        null_vectors = br.parts_of(null_features, nulls).vectors(recipe)
         for seed in SEEDS:
             features = method_features("combined", queries, folder, seed, config, workers=workers)
             capped += sum(int(f["eigenpairs"]) >= shipped for f in features)
-            vectors = br._parts(queries, folder, workers, seed).vectors(recipe)
+            vectors = br.parts_of(features, queries).vectors(recipe)
             ranks.append(mixed_ranks(null_vectors, vectors, own)[0])
         lines.append(f"| {k} | {_row_map(np.concatenate(ranks)):.2f} | {capped} |")
     return lines
@@ -254,7 +255,7 @@ def main(argv: list[str] | None = None) -> int:
             per_draw_table(null_parts, drawn, own, [default, get_recipe("combined_spatial")])
         )
     )
-    rows, shares = misses(null_parts, drawn, queries, labels, default)
+    rows, shares = misses(null_parts, drawn, queries, own, labels, default)
     report.add(
         f"## The default's misses over the nine draws\n\n{len(rows) - 2} queries rank another "
         "shape first.\n\n" + "\n".join(rows) + "\n\nA transformation in a missed query, "

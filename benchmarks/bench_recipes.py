@@ -177,6 +177,11 @@ def _draws(
 
 def _parts(queries: list[Query], cache: Path, workers: int, seed: int = 0) -> Parts:
     features = method_features("combined", queries, cache, seed, workers=workers)
+    return parts_of(features, queries)
+
+
+def parts_of(features: list[dict], queries: list[Query]) -> Parts:
+    """The parts of shapes from their cached ``combined`` features, in order."""
     words = Vocabulary.default()
     bags = np.array([volume_and_boundary_bags(words, f) for f in features])
     return Parts(

@@ -13,6 +13,12 @@ reports, for the default recipe and ``combined_spatial``:
   are: how often a person's mixed query ranks its own null shape first of the three;
 - variants of the default (a heavier inside/outside D2, a smaller power, the thickness):
   the mixed row on the selection and fresh draws, isometry, SHREC'07;
+- the finer shell harmonics (12 degrees, the candidate part ``harmonics_fine``) in place
+  of the default's 8: a grid over the default's parts with them
+  ([`FINE_GRID`][bench_mixed.FINE_GRID]) scored on the recipes' selection data as the
+  recipes benchmark scores its grid, the best rows its points reach on the selection and
+  fresh draws, and per weight of the spatial bag the point with the best selection mixed
+  row among those meeting the isometry and local-scale targets there, on every set;
 - with ``--k-max K``, the null shapes and mixed queries described again with ``k_max = K``
   (cache ``OUT/cache-kK``): the default's mixed row over the nine draws at K and at the
   shipped cap, and how many queries stop at the shipped cap.
@@ -177,6 +183,87 @@ def people_alone(
     return lines
 
 
+FINE_GRID = {
+    "boundary_bag": (0.375, 0.5, 0.625),
+    "shapedna": (0.0, 0.03),
+    "surface_bag": (1.75, 2.0, 2.25, 2.5),
+    "harmonics_fine": (1.5, 1.75, 2.0, 2.25, 2.5),
+    "d2_inout": (0.2, 0.3, 0.4, 0.5, 0.6),
+    "spatial_bag": (0.0, 0.25, 0.5),
+}
+"""Weights tried with the 12-degree shell harmonics, in the recipes grid's median-L1 units
+(the 8-degree harmonics, D2 and D1 weigh 0): around the default's point (boundary ½,
+surface 2, harmonics 2, inside/outside D2 0.15), the inside/outside D2 heavier, as a pilot
+on the same data had the finer harmonics keep isometry with it."""
+
+
+def finer_harmonics(
+    selection: dict[str, br.Parts],
+    robust: tuple,
+    fresh: tuple,
+    held_out: dict[str, br.Parts],
+    default: Recipe,
+) -> list[str]:
+    """Markdown lines: what the recipes grid reaches with the 12-degree harmonics.
+
+    Parameters
+    ----------
+    selection : dict of str to Parts
+        The recipes' selection sets (TOSCA + Sumner classes first, SHREC'07 half A).
+    robust, fresh : (Parts, list of Query)
+        The selection draws and the fresh draws of the robust suite.
+    held_out : dict of str to Parts
+        The held-out sets (SHREC'07 half B, psb_soups).
+    default : Recipe
+        The recipe compared with.
+    """
+    points = br.grid(selection, robust, FINE_GRID)
+    lines = [f"{len(points)} grid points.", ""]
+    lines += br.reach_table([point.robust for point in points], "the selection draws")
+    lines += ["", *br.held_out_ceiling(points, fresh, FINE_GRID), ""]
+    targets = {"isometry": br.ROBUST_TARGETS["isometry"], "local scale": 95.0}
+    keeping = [
+        p for p in points if all(p.robust[r] >= t - br.TIE_TOLERANCE for r, t in targets.items())
+    ]
+    picks = {f"`{default.name}`": default}
+    column = list(FINE_GRID).index("spatial_bag")
+    for spatial in FINE_GRID["spatial_bag"]:
+        same = [p for p in keeping if p.values[column] == spatial]
+        if same:
+            best = max(same, key=lambda p: (p.robust["mixed"], p.score))
+            picks[", ".join(f"{v:g}" for v in best.values)] = best.recipe
+    lines += [
+        "",
+        "Per spatial-bag weight, the point with the best selection mixed row among those "
+        "with isometry ≥ 99 and local scale ≥ 95 there (weights in the order "
+        + ", ".join(FINE_GRID)
+        + "):",
+        "",
+        "| recipe | dim | selection: isometry / local scale / mixed / lowest other "
+        "| fresh: isometry / local scale / mixed / lowest other | fresh targets met "
+        "| T+S classes | SHREC'07 A | SHREC'07 B | psb_soups | lower than the default on |",
+        "|---|---:|---|---|---|---|---|---|---|---|",
+    ]
+    sets = {**selection, **held_out}
+    for name, recipe in picks.items():
+        cells = [_rows_cell(br.robust_rows(*draws, recipe)) for draws in (robust, fresh)]
+        maps = " | ".join("{:.1f} / {:.1f}".format(*br.class_map(p, recipe)) for p in sets.values())
+        lower = br.lower_figures(recipe, default, held_out, fresh)
+        met = br.meets_robust_targets(br.robust_rows(*fresh, recipe))
+        lines.append(
+            f"| {name} | {recipe.dim(br.DEFAULT_WORDS)} | {cells[0]} | {cells[1]} "
+            f"| {'yes' if met else 'no'} | {maps} | {', '.join(lower) or 'nothing'} |"
+        )
+    return lines
+
+
+def _rows_cell(rows: dict[str, float]) -> str:
+    """Isometry, local scale, mixed and the lowest other robust row, as one table cell."""
+    named = ("isometry", "local scale", "mixed")
+    others = min(v for name, v in rows.items() if name not in named)
+    return " / ".join(f"{v:.2f}" for v in (*(rows[name] for name in named), others))
+
+
 def variants_table(default: Recipe, selection: tuple, fresh: tuple, shrec: br.Parts) -> list[str]:
     """Markdown rows: the default and its variants on the robust rows and SHREC'07."""
     lines = [
@@ -271,6 +358,24 @@ def main(argv: list[str] | None = None) -> int:
     report.add(
         "## Variants of the default\n\nRobust rows of draws 0–6 but the held-out mixed one; "
         "SHREC'07 as a whole.\n\n" + "\n".join(variants_table(default, selection, fresh, shrec))
+    )
+    classes = br._parts(br._class_queries(data), cache, args.workers)
+    soups = br._parts(class_shapes(data / "psb_soups"), cache, args.workers)
+    half_a, half_b = br._halves(shrec.labels)
+    report.add(
+        "## Finer shell harmonics\n\n"
+        "The default's parts with the shell harmonics at 12 degrees in place of 8, "
+        "reweighted by a grid scored on the recipes' selection data (TOSCA + Sumner "
+        "classes, SHREC'07 half A, draws 0–6), as the recipes benchmark scores its own.\n\n"
+        + "\n".join(
+            finer_harmonics(
+                {"tosca + sumner classes": classes, "shrec07 half A": shrec.subset(half_a)},
+                selection,
+                fresh,
+                {"SHREC'07 B": shrec.subset(half_b), "psb_soups": soups},
+                default,
+            )
+        )
     )
     if args.k_max:
         report.add(

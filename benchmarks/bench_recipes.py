@@ -54,6 +54,7 @@ import numpy as np
 from vhks.bof import Vocabulary, bag_weights
 from vhks.describe import DescribeConfig
 from vhks.evaluation.benchmark import (
+    CELLS,
     ISOMETRY_COLLECTIONS,
     TRANSFORMATIONS,
     Query,
@@ -139,6 +140,7 @@ class Parts:
     thickness: np.ndarray
     d2_inout: np.ndarray
     spatial: np.ndarray
+    harmonics_fine: np.ndarray
     labels: np.ndarray
     seconds: np.ndarray
 
@@ -177,11 +179,12 @@ def _draws(
 
 def _parts(queries: list[Query], cache: Path, workers: int, seed: int = 0) -> Parts:
     features = method_features("combined", queries, cache, seed, workers=workers)
-    return parts_of(features, queries)
+    cells = method_features(CELLS, queries, cache, seed, workers=workers)
+    return parts_of([f | c for f, c in zip(features, cells, strict=True)], queries)
 
 
 def parts_of(features: list[dict], queries: list[Query]) -> Parts:
-    """The parts of shapes from their cached ``combined`` features, in order."""
+    """The parts of shapes from their cached ``combined`` and ``cells`` features, in order."""
     words = Vocabulary.default()
     bags = np.array([volume_and_boundary_bags(words, f) for f in features])
     return Parts(
@@ -195,6 +198,7 @@ def parts_of(features: list[dict], queries: list[Query]) -> Parts:
         np.array([f["thickness"] for f in features]),
         np.array([f["d2_inout"] for f in features]),
         np.array([spatial_part(f["spatial_boundary"], f["mode_rates"]) for f in features]),
+        np.array([f["harmonics_fine"] for f in features]),
         np.array([q.label for q in queries]),
         np.array([float(f["seconds"]) for f in features]),
     )
@@ -333,6 +337,7 @@ def _entered(parts: Parts) -> dict[str, np.ndarray]:
         "thickness": np.sqrt(parts.thickness),
         "d2_inout": np.sqrt(parts.d2_inout),
         "spatial_bag": np.sqrt(parts.spatial),
+        "harmonics_fine": np.sqrt(parts.harmonics_fine),
     }
 
 
@@ -384,8 +389,12 @@ class GridPoint:
         return float(np.mean([*self.maps, np.mean(list(self.robust.values()))]))
 
 
-def grid(selection: dict[str, Parts], robust: tuple[Parts, list[Query]]) -> list[GridPoint]:
-    """Every point of [`GRID`][bench_recipes.GRID], best score first (grid order among ties).
+def grid(
+    selection: dict[str, Parts],
+    robust: tuple[Parts, list[Query]],
+    axes: dict[str, tuple[float, ...]] = GRID,
+) -> list[GridPoint]:
+    """Every point of a grid, best score first (grid order among ties).
 
     A point's distances are the weighted sums of the parts' L1 distances (float64),
     which is what L1 between the recipe's vectors is, up to their float32 rounding.
@@ -397,6 +406,9 @@ def grid(selection: dict[str, Parts], robust: tuple[Parts, list[Query]]) -> list
         L1 per part sets the units).
     robust : (Parts, list of Query)
         The robust suite's shapes and their queries.
+    axes : dict of str to tuple of float
+        The weights tried per part, in median-L1 units; [`GRID`][bench_recipes.GRID] by
+        default. A part not named weighs 0.
 
     Returns
     -------
@@ -413,10 +425,10 @@ def grid(selection: dict[str, Parts], robust: tuple[Parts, list[Query]]) -> list
     clusters = [parts.labels for parts in selection.values()]
     clusters += [query_labels[chosen] for chosen in rows.values()]
     points = []
-    for values in itertools.product(*GRID.values()):
+    for values in itertools.product(*axes.values()):
         weights = {
             name: value * scale["volume_bag"] / scale[name]
-            for name, value in zip(GRID, values, strict=True)
+            for name, value in zip(axes, values, strict=True)
         }
         recipe = Recipe("grid", volume_bag=1.0, power=0.5, **weights)
         weights["volume_bag"] = 1.0
@@ -429,18 +441,23 @@ def grid(selection: dict[str, Parts], robust: tuple[Parts, list[Query]]) -> list
     return sorted(points, key=lambda point: -point.score)
 
 
-def held_out_ceiling(points: list[GridPoint], fresh: tuple[Parts, list[Query]]) -> list[str]:
+def held_out_ceiling(
+    points: list[GridPoint],
+    fresh: tuple[Parts, list[Query]],
+    axes: dict[str, tuple[float, ...]] = GRID,
+) -> list[str]:
     """What reweighting can reach on the held-out draws: the best of every grid point.
 
-    Each point's robust rows on the fresh draws; no choice is made from them. Returns
-    the markdown lines of [`reach_table`][bench_recipes.reach_table].
+    Each point's robust rows on the fresh draws; no choice is made from them. ``axes``
+    are the grid's parts and weights. Returns the markdown lines of
+    [`reach_table`][bench_recipes.reach_table].
     """
     robust_parts, queries = fresh
     nulls, rows = np.array(_nulls(queries)), _row_queries(queries)
     distances = {name: _l1(v, nulls) for name, v in _entered(robust_parts).items()}
     tables = []
     for point in points:
-        weights = {name: getattr(point.recipe, name) for name in GRID} | {"volume_bag": 1.0}
+        weights = {name: getattr(point.recipe, name) for name in axes} | {"volume_bag": 1.0}
         precisions = _robust_precisions(_summed(distances, weights), queries, rows)
         tables.append({name: 100 * float(np.mean(p)) for name, p in precisions.items()})
     return reach_table(tables, "the held-out draws")
@@ -481,12 +498,31 @@ def ships(choice: Recipe, default: Recipe, held_out: dict[str, Parts], fresh: tu
     """
     if any(getattr(choice, name) > 0 for name in CANDIDATE_PARTS):
         return False
-    for parts in held_out.values():
+    return not lower_figures(choice, default, held_out, fresh)
+
+
+def lower_figures(
+    choice: Recipe, default: Recipe, held_out: dict[str, Parts], fresh: tuple
+) -> list[str]:
+    """The held-out figures where ``choice`` scores lower than ``default``, by name.
+
+    The figures of [`ships`][bench_recipes.ships]: each held-out set's mAP and
+    nearest-neighbour rate, and each robust row of the fresh draws (a row without queries
+    is skipped), equal to within [`TIE_TOLERANCE`][bench_recipes.TIE_TOLERANCE].
+    """
+    lower = []
+    for name, parts in held_out.items():
         pairs = zip(class_map(parts, choice), class_map(parts, default), strict=True)
-        if any(new < old - TIE_TOLERANCE for new, old in pairs):
-            return False
+        for figure, (new, old) in zip(("mAP", "NN"), pairs, strict=True):
+            if new < old - TIE_TOLERANCE:
+                lower.append(f"{name} {figure}")
     new, old = robust_rows(*fresh, choice), robust_rows(*fresh, default)
-    return all(np.isnan(old[name]) or new[name] >= old[name] - TIE_TOLERANCE for name in new)
+    lower += [
+        f"fresh {row}"
+        for row in new
+        if not np.isnan(old[row]) and new[row] < old[row] - TIE_TOLERANCE
+    ]
+    return lower
 
 
 def twin_gaps(robust: tuple[Parts, list[Query]], recipe: Recipe) -> list[str]:
@@ -600,12 +636,12 @@ def level_table(level: list[tuple[GridPoint, float]]) -> list[str]:
     return lines
 
 
-def grid_table(points: list[GridPoint]) -> list[str]:
+def grid_table(points: list[GridPoint], axes: dict[str, tuple[float, ...]] = GRID) -> list[str]:
     """Markdown rows of grid points: score, weights, the selection's mAPs, robust rows."""
     lines = [
-        "| score | " + " | ".join(GRID) + " | T+S classes | SHREC'07 half A | isometry "
+        "| score | " + " | ".join(axes) + " | T+S classes | SHREC'07 half A | isometry "
         "| local scale | noise | mixed | rotation | robust mean |",
-        "|---:|" + "---:|" * (len(GRID) + 8),
+        "|---:|" + "---:|" * (len(axes) + 8),
     ]
     for point in points:
         cells = " | ".join(f"{v:g}" for v in point.values)
@@ -912,6 +948,7 @@ def main(argv: list[str] | None = None) -> int:
         "surface bag": "surface",
         "shell harmonics (Kazhdan et al.)": "harmonics",
         "thickness": "thickness",
+        "shell harmonics, 12 degrees": "harmonics_fine",
         "inside/outside D2 (Ip et al.)": "d2_inout",
         "spatial bag (ShapeGoogle SS-BoF)": "spatial",
     }

@@ -20,3 +20,8 @@ def test_mixed_ranks_count_the_nulls_nearer_than_the_own_one() -> None:
     np.testing.assert_array_equal(rank, [0, 0, 2])
     np.testing.assert_array_equal(first, [0, 1, 1])
     assert bm._row_map(rank) == 100 * (1 + 1 + 1 / 3) / 3
+
+
+def test_a_rows_cell_names_the_three_rows_and_the_lowest_other() -> None:
+    rows = {"isometry": 99.4, "noise": 98.5, "local scale": 96.0, "mixed": 95.7, "holes": 99.0}
+    assert bm._rows_cell(rows) == "99.40 / 96.00 / 95.70 / 98.50"

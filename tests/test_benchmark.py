@@ -199,3 +199,18 @@ def test_d2_is_a_scale_free_distribution_that_tells_shapes_apart():
     other_sample = d2_histogram(blob, seed=1)
     bar = d2_histogram(trimesh.creation.box(extents=(6.0, 1.0, 1.0)))
     assert np.abs(bar - histogram).sum() > 4 * np.abs(other_sample - histogram).sum()
+
+
+def test_the_cells_cache_holds_the_fine_harmonics_of_the_described_cells(data, tmp_path):
+    from vhks.describe import describe
+    from vhks.evaluation.benchmark import CELLS, ensure_features, load_features
+    from vhks.harmonics import FINE_DEGREES, FINE_HARMONICS_LENGTH, shell_harmonics
+
+    nulls = [q for q in collect_queries(data, ["noise"]) if q.transformation == "null"]
+    paths = ensure_features(CELLS, nulls, tmp_path, config=FAST)
+    assert all(path.parent.name == CELLS for path in paths)
+    for query, features in zip(nulls, load_features(paths), strict=True):
+        description = describe(query.path, FAST)
+        expected = shell_harmonics(description.voxels, description.weights, FINE_DEGREES)
+        assert features["harmonics_fine"].shape == (FINE_HARMONICS_LENGTH,)
+        np.testing.assert_allclose(features["harmonics_fine"], expected, atol=1e-14)

@@ -5,7 +5,16 @@ import pytest
 import trimesh
 from scipy.spatial.transform import Rotation
 
-from vhks.harmonics import DEGREES, HARMONICS_LENGTH, SHELL_REACH, SHELLS, shell_harmonics
+from vhks.errors import ConfigError
+from vhks.harmonics import (
+    DEGREES,
+    FINE_DEGREES,
+    FINE_HARMONICS_LENGTH,
+    HARMONICS_LENGTH,
+    SHELL_REACH,
+    SHELLS,
+    shell_harmonics,
+)
 
 
 def _cloud(seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
@@ -34,17 +43,35 @@ def test_rigid_motions_reflections_and_scale_leave_the_harmonics_unchanged() -> 
     assert np.abs(other - reference).sum() > 0.05
 
 
-def test_two_antipodal_masses_give_the_addition_theorems_energies() -> None:
+def test_more_degrees_keep_the_lower_ones_and_their_invariances() -> None:
+    centers, mass = _cloud()
+    fine = shell_harmonics(centers, mass, FINE_DEGREES)
+    assert fine.shape == (FINE_HARMONICS_LENGTH,) and fine.sum() == pytest.approx(1.0)
+    # each degree's energy does not depend on how many degrees are kept: only the sum
+    # the amplitudes are divided by does
+    lower = fine.reshape(SHELLS, FINE_DEGREES)[:, :DEGREES]
+    np.testing.assert_allclose(
+        (lower / lower.sum()).ravel(), shell_harmonics(centers, mass), atol=1e-12
+    )
+    assert fine.reshape(SHELLS, FINE_DEGREES)[:, DEGREES:].sum() > 0.05
+    moved = 0.3 * centers @ Rotation.random(random_state=4).as_matrix().T - [1.0, 2.0, 3.0]
+    np.testing.assert_allclose(shell_harmonics(moved, mass, FINE_DEGREES), fine, atol=1e-12)
+    with pytest.raises(ConfigError, match="at least one degree"):
+        shell_harmonics(centers, mass, 0)
+
+
+@pytest.mark.parametrize("kept", [DEGREES, FINE_DEGREES])
+def test_two_antipodal_masses_give_the_addition_theorems_energies(kept: int) -> None:
     # Σ_m |Σ_i w_i Y_lm(x_i)|² = Σ_ij w_i w_j (2l+1)/4π P_l(x_i·x_j): for two halves at
     # opposite poles (2l+1)/4π for even l and 0 for odd l, at RMS radius 1
-    amplitudes = shell_harmonics(np.array([[0, 0, 1.0], [0, 0, -1.0]]), np.ones(2))
-    grid = amplitudes.reshape(SHELLS, DEGREES)
+    amplitudes = shell_harmonics(np.array([[0, 0, 1.0], [0, 0, -1.0]]), np.ones(2), kept)
+    grid = amplitudes.reshape(SHELLS, kept)
     position = 1.0 / SHELL_REACH * SHELLS - 0.5
     inner = int(position)
     outer_share = position - inner
-    degrees = np.arange(DEGREES)
+    degrees = np.arange(kept)
     energy = np.where(degrees % 2 == 0, (2 * degrees + 1) / (4 * np.pi), 0.0)
-    expected = np.zeros((SHELLS, DEGREES))
+    expected = np.zeros((SHELLS, kept))
     expected[inner] = (1 - outer_share) * np.sqrt(energy)
     expected[inner + 1] = outer_share * np.sqrt(energy)
     np.testing.assert_allclose(grid, expected / expected.sum(), atol=1e-12)
@@ -59,6 +86,10 @@ def test_a_ball_of_cubic_cells_has_no_energy_in_degrees_its_symmetry_forbids() -
     grid = shell_harmonics(cells, np.ones(len(cells))).reshape(SHELLS, DEGREES)
     assert np.all(grid[:, [1, 2, 3, 5, 7]] < 1e-9)
     assert grid[:, 0].sum() > 0.5 and grid[:, 4].max() > 1e-4
+    # the cube's even invariants go on at 8 and 10; odd degrees stay empty
+    fine = shell_harmonics(cells, np.ones(len(cells)), FINE_DEGREES).reshape(SHELLS, -1)
+    assert np.all(fine[:, [1, 2, 3, 5, 7, 9, 11]] < 1e-9)
+    assert fine[:, 8].max() > 1e-4 and fine[:, 10].max() > 1e-4
 
 
 def test_the_harmonics_of_a_described_solid_tell_a_plate_from_a_rod() -> None:
@@ -114,3 +145,21 @@ def test_a_cloud_far_from_the_origin_or_tiny_keeps_its_harmonics() -> None:
     reference = shell_harmonics(centers, mass)
     for moved in (centers + 1e9, centers * 1e-200, centers * 1e150):
         np.testing.assert_allclose(shell_harmonics(moved, mass), reference, atol=1e-6)
+
+
+def test_solid_of_gives_the_cells_describe_gives() -> None:
+    from vhks.describe import describe, solid_of
+    from vhks.mesh import unit_scale
+
+    # a mesh too small to run on as given: describe scales it by a power of two
+    mesh = trimesh.creation.box((2e-5, 1e-5, 6e-6))
+    assert unit_scale(mesh) != 1.0
+    description, solid = describe(mesh), solid_of(mesh)
+    np.testing.assert_array_equal(solid.voxels, description.voxels)
+    ratio = description.weights / solid.mass
+    np.testing.assert_allclose(ratio, ratio[0], rtol=1e-12)
+    np.testing.assert_allclose(
+        shell_harmonics(solid.voxels, solid.mass),
+        shell_harmonics(description.voxels, description.weights),
+        atol=1e-14,
+    )

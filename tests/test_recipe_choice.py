@@ -77,7 +77,7 @@ def _parts(volume: list[list[float]], d2: list[list[float]], labels: list[str]) 
     empty = np.zeros((n, 1))
     return br.Parts(
         np.array(volume), empty, empty, np.array(d2), empty, empty, empty, empty, empty, empty,
-        np.array(labels), np.zeros(n),
+        empty, np.array(labels), np.zeros(n),
     )  # fmt: skip
 
 
@@ -107,6 +107,10 @@ def test_a_choice_ships_only_if_no_held_out_set_or_row_falls() -> None:
     assert br.ships(volume_only, volume_only, held_out, fresh)
     # a candidate part keeps a choice out, however it scores
     assert not br.ships(Recipe("t", thickness=1e-6), volume_only, held_out, fresh)
+    assert not br.ships(Recipe("f", harmonics_fine=1e-6), volume_only, held_out, fresh)
+    # the figures it falls on, by name
+    assert br.lower_figures(with_d2, volume_only, held_out, fresh) == ["fresh noise"]
+    assert br.lower_figures(volume_only, with_d2, held_out, fresh) == []
 
 
 @pytest.mark.filterwarnings("ignore:Mean of empty slice", "ignore:invalid value encountered")
@@ -147,3 +151,18 @@ def test_the_twin_gap_table_measures_each_row_against_the_nearest_other_null() -
     rows = {line.split(" | ")[0][2:]: line for line in lines[4:]}
     assert rows["noise"] == "| noise | 0.400 | 0.20 |"
     assert rows["isometry"] == "| isometry | 0.200 | 0.10 |"
+
+
+@pytest.mark.filterwarnings("ignore:Mean of empty slice", "ignore:invalid value encountered")
+def test_a_grid_over_named_axes_weighs_only_those_parts() -> None:
+    robust = _robust_set()
+    classes = _parts(
+        [[1, 0], [0.9, 0.1], [0, 1], [0.1, 0.9]], [[1, 0], [0, 1], [1, 0], [0, 1]], list("xxyy")
+    )
+    points = br.grid({"tosca + sumner classes": classes}, robust, {"d2": (0.0, 1.0)})
+    by_weight = {point.values: point for point in points}
+    assert set(by_weight) == {(0.0,), (1.0,)}
+    assert by_weight[(0.0,)].recipe.d2 == 0 and by_weight[(1.0,)].recipe.d2 > 0
+    assert by_weight[(1.0,)].recipe.harmonics == 0 and by_weight[(1.0,)].recipe.volume_bag == 1
+    # D2 ranks the noisy copy of a behind b, as in the shipping rule's example
+    assert by_weight[(1.0,)].robust["noise"] < by_weight[(0.0,)].robust["noise"] == 100

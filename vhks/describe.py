@@ -387,26 +387,9 @@ def describe(
         timings[stage] = now - clock
         clock = now
 
-    if isinstance(source, trimesh.Trimesh):
-        mesh_io.validate_mesh(source, config.limits)
-        surface = source
-    else:
-        surface = mesh_io.load_mesh(source, file_type, config.limits)
-    scale = mesh_io.unit_scale(surface)
-    if scale != 1.0:
-        surface = trimesh.Trimesh(surface.vertices * scale, surface.faces, process=False)
-        if config.pitch is not None:
-            config = replace(config, pitch=config.pitch * scale)
+    surface, scale, config = _unit_surface(source, file_type, config)
     lap("load")
-    solid = voxelize(
-        surface,
-        pitch=config.pitch,
-        target_voxels=config.target_voxels,
-        supersampling=config.supersampling,
-        min_component_fraction=config.min_component_fraction,
-        min_compactness=config.min_compactness,
-        sheets=config.sheets,
-    )
+    solid = _voxelize(surface, config)
     lap("voxelize")
     laplacian = neumann_laplacian(solid)
     lap("operator")
@@ -455,6 +438,59 @@ def describe(
         eigenvectors=spectrum.eigenvectors if keep_eigenvectors else None,
     )
     return description if scale == 1.0 else _in_mesh_units(description, scale)
+
+
+def solid_of(
+    source: str | Path | bytes | trimesh.Trimesh,
+    config: DescribeConfig | None = None,
+    file_type: str | None = None,
+) -> Solid:
+    """The solid [`describe`][vhks.describe.describe] voxelizes, without its spectrum.
+
+    For parts of a shape that need its cells alone: the cells are the same as the
+    description's, the coordinates those of the mesh scaled as ``describe`` scales it
+    (lengths and volumes may differ from the mesh's by that factor).
+
+    Parameters
+    ----------
+    source, config, file_type
+        As for [`describe`][vhks.describe.describe].
+
+    Returns
+    -------
+    Solid
+    """
+    surface, _, config = _unit_surface(source, file_type, config or DescribeConfig())
+    return _voxelize(surface, config)
+
+
+def _unit_surface(
+    source: str | Path | bytes | trimesh.Trimesh, file_type: str | None, config: DescribeConfig
+) -> tuple[trimesh.Trimesh, float, DescribeConfig]:
+    """The checked surface in the units describe works in, the scale, and the config in them."""
+    if isinstance(source, trimesh.Trimesh):
+        mesh_io.validate_mesh(source, config.limits)
+        surface = source
+    else:
+        surface = mesh_io.load_mesh(source, file_type, config.limits)
+    scale = mesh_io.unit_scale(surface)
+    if scale != 1.0:
+        surface = trimesh.Trimesh(surface.vertices * scale, surface.faces, process=False)
+        if config.pitch is not None:
+            config = replace(config, pitch=config.pitch * scale)
+    return surface, scale, config
+
+
+def _voxelize(surface: trimesh.Trimesh, config: DescribeConfig) -> Solid:
+    return voxelize(
+        surface,
+        pitch=config.pitch,
+        target_voxels=config.target_voxels,
+        supersampling=config.supersampling,
+        min_component_fraction=config.min_component_fraction,
+        min_compactness=config.min_compactness,
+        sheets=config.sheets,
+    )
 
 
 def _in_mesh_units(description: Description, scale: float) -> Description:

@@ -22,7 +22,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.special import sph_harm_y
 
-from vhks.errors import MeshError
+from vhks.errors import ConfigError, MeshError
 
 SHELLS = 8
 """Radial shells."""
@@ -40,8 +40,15 @@ the middle of the first shell."""
 HARMONICS_LENGTH = SHELLS * DEGREES
 """Values of the descriptor."""
 
+FINE_DEGREES = 12
+"""Degrees per shell of the finer descriptor, the recipes' candidate part ``harmonics_fine``:
+the same shells with four more degrees, which resolve finer detail in angle."""
 
-def shell_harmonics(centers: np.ndarray, mass: np.ndarray) -> np.ndarray:
+FINE_HARMONICS_LENGTH = SHELLS * FINE_DEGREES
+"""Values of the finer descriptor."""
+
+
+def shell_harmonics(centers: np.ndarray, mass: np.ndarray, degrees: int = DEGREES) -> np.ndarray:
     """The shell-harmonic amplitudes of a solid, as fractions.
 
     Parameters
@@ -50,10 +57,12 @@ def shell_harmonics(centers: np.ndarray, mass: np.ndarray) -> np.ndarray:
         Cell centres (any length unit: the radii are normalized).
     mass : np.ndarray, shape (N,)
         Volume of the solid in each cell (any unit; non-negative, with a positive sum).
+    degrees : int
+        Degrees per shell, l = 0 … degrees − 1 (at least 1).
 
     Returns
     -------
-    np.ndarray of float64, shape (HARMONICS_LENGTH,)
+    np.ndarray of float64, shape (SHELLS * degrees,)
         √(Σ_m |a_lm|²) per shell (outer index) and degree (inner index), divided by
         their sum: dimensionless, summing to 1.
 
@@ -62,7 +71,11 @@ def shell_harmonics(centers: np.ndarray, mass: np.ndarray) -> np.ndarray:
     MeshError
         If a mass is negative, their sum is not positive and finite, or a centre is not
         finite.
+    ConfigError
+        If ``degrees`` is below 1.
     """
+    if degrees < 1:
+        raise ConfigError(f"shell harmonics need at least one degree, got {degrees}")
     share = np.asarray(mass, dtype=np.float64)
     points = np.asarray(centers, dtype=np.float64)
     total = share.sum()
@@ -90,8 +103,8 @@ def shell_harmonics(centers: np.ndarray, mass: np.ndarray) -> np.ndarray:
     inner = np.floor(position).astype(np.int64)
     outer = np.minimum(inner + 1, SHELLS - 1)
     to_outer = position - inner
-    energies = np.zeros((SHELLS, DEGREES))
-    for degree in range(DEGREES):
+    energies = np.zeros((SHELLS, degrees))
+    for degree in range(degrees):
         for order in range(degree + 1):
             weight = share if degree == 0 else share * directional
             harmonic = weight * sph_harm_y(degree, order, polar, azimuth)

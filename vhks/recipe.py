@@ -22,9 +22,11 @@ a flat L1 index. Parts:
 - ``spatial_bag``: which groups of the shipped words lie near which, by heat
   diffusion between the boundary cells ([`vhks.spatial_bag`][vhks.spatial_bag]; the
   same words for every collection, like the surface bag's);
-- a candidate part ([`CANDIDATE_PARTS`][vhks.recipe.CANDIDATE_PARTS]), which the
+- candidate parts ([`CANDIDATE_PARTS`][vhks.recipe.CANDIDATE_PARTS]), which the
   benchmarks measure but no collection stores: ``thickness``, how deep inside the
-  solid its volume lies ([`vhks.thickness`][vhks.thickness]).
+  solid its volume lies ([`vhks.thickness`][vhks.thickness]), and ``harmonics_fine``,
+  the shell harmonics with more degrees
+  ([`FINE_DEGREES`][vhks.harmonics.FINE_DEGREES]).
 
 Histogram parts (every part but ShapeDNA) enter as
 square roots when ``power`` is ½: L1 between square roots weighs a change in a
@@ -46,7 +48,12 @@ import trimesh
 from vhks.bof import Vocabulary
 from vhks.describe import Description
 from vhks.errors import ConfigError, MeshError
-from vhks.harmonics import HARMONICS_LENGTH, shell_harmonics
+from vhks.harmonics import (
+    FINE_DEGREES,
+    FINE_HARMONICS_LENGTH,
+    HARMONICS_LENGTH,
+    shell_harmonics,
+)
 from vhks.shape_distribution import (
     D1_BINS,
     D2_BINS,
@@ -78,7 +85,10 @@ GLOBAL_PARTS: dict[str, int] = {
 }
 """Parts that need no words, with their lengths: computed once per shape and stored."""
 
-CANDIDATE_PARTS: dict[str, int] = {"thickness": THICKNESS_BINS}
+CANDIDATE_PARTS: dict[str, int] = {
+    "thickness": THICKNESS_BINS,
+    "harmonics_fine": FINE_HARMONICS_LENGTH,
+}
 """Word-free parts the benchmarks measure, with their lengths. An ingest does not compute
 them and no recipe a collection can name uses them until a choice made with them holds
 on data it was not made on (see the recipes benchmark)."""
@@ -98,7 +108,7 @@ class Recipe:
     volume_bag, boundary_bag, shapedna, d2, d1, surface_bag, harmonics : float
         Weight of each part; a part's contribution to the L1 distance is
         multiplied by it.
-    thickness, d2_inout, spatial_bag : float
+    thickness, d2_inout, spatial_bag, harmonics_fine : float
         The same, for these parts.
     power : float
         Power applied to the histogram parts (every part but ShapeDNA) before
@@ -116,12 +126,13 @@ class Recipe:
     thickness: float = 0.0
     d2_inout: float = 0.0
     spatial_bag: float = 0.0
+    harmonics_fine: float = 0.0
     power: float = 1.0
 
     def __post_init__(self) -> None:
         weights = [self.volume_bag, self.boundary_bag, self.shapedna, self.d2, self.d1]
         weights += [self.surface_bag, self.harmonics, self.thickness, self.d2_inout]
-        weights.append(self.spatial_bag)
+        weights += [self.spatial_bag, self.harmonics_fine]
         if min(weights) < 0 or self.volume_bag <= 0:
             raise ConfigError("recipe weights must be ≥ 0, with a positive volume bag")
         if not 0 < self.power <= 1:
@@ -288,7 +299,8 @@ def global_parts(
     dict of str to np.ndarray
         ``shapedna``: log λ V^(2/3), shape (40,), dimensionless, padded with its last
         value when the spectrum holds fewer; ``d2`` (64,), ``d1`` (32,), ``surface_bag``
-        (64,), ``harmonics`` (64,), ``thickness`` (32,), ``d2_inout`` (48,) and
+        (64,), ``harmonics`` (64,), ``harmonics_fine`` (96,), ``thickness`` (32,),
+        ``d2_inout`` (48,) and
         ``spatial_bag`` (136; the description must have kept its eigenvectors): fractions
         summing to 1.
     """
@@ -303,6 +315,10 @@ def global_parts(
         parts["surface_bag"] = surface_bag(description)
     if "harmonics" in names:
         parts["harmonics"] = shell_harmonics(description.voxels, description.weights)
+    if "harmonics_fine" in names:
+        parts["harmonics_fine"] = shell_harmonics(
+            description.voxels, description.weights, FINE_DEGREES
+        )
     if "thickness" in names:
         parts["thickness"] = thickness_histogram(
             description.voxels, description.weights, description.pitch

@@ -142,6 +142,14 @@ def _shape_mesh(query: Query, seed: int):
 SOLID_PARTS = ("surface_bag", "harmonics", "thickness", "d2_inout")
 """Word-free parts cached with each shape's VHKS features: those that need its solid."""
 
+CELL_PARTS = ("harmonics_fine",)
+"""Candidate parts cached apart, under the method ``"cells"``: those that need the solid's
+cells alone, so that adding one voxelizes the cached shapes again without their spectra."""
+
+CELLS = "cells"
+"""The cached method of [`CELL_PARTS`][vhks.evaluation.benchmark.CELL_PARTS] (not evaluated
+by itself: recipes read its parts)."""
+
 
 def compute_features(method: str, query: Query, seed: int, config: DescribeConfig) -> dict:
     """Local descriptors (or a global vector) of one benchmark shape.
@@ -154,17 +162,22 @@ def compute_features(method: str, query: Query, seed: int, config: DescribeConfi
         ``spatial_boundary`` and ``mode_rates`` (of ``_spatial_projections``),
         ``eigenpairs``, ``sheet_fraction`` and the parts of
         [`SOLID_PARTS`][vhks.evaluation.benchmark.SOLID_PARTS]; for ``d2`` the histogram as a
-        one-row descriptor; plus ``seconds`` (from the file's bytes on).
+        one-row descriptor; for ``cells`` the parts of
+        [`CELL_PARTS`][vhks.evaluation.benchmark.CELL_PARTS]; plus ``seconds`` (from the
+        file's bytes on).
     """
     import time
 
+    from vhks.describe import solid_of
     from vhks.recipe import global_parts
     from vhks.shape_distribution import d1_histogram, d2_histogram
     from vhks.surface import surface_hks
 
     start = time.perf_counter()
     mesh = _shape_mesh(query, seed)
-    if method == "hks":
+    if method == CELLS:
+        out = _cell_parts(solid_of(mesh, config))
+    elif method == "hks":
         surface = surface_hks(mesh)
         out = {"descriptor": surface.descriptor, "weights": surface.weights}
     elif method == "d2":  # D1 rides along for the recipes that use it
@@ -187,6 +200,13 @@ def compute_features(method: str, query: Query, seed: int, config: DescribeConfi
             out["version"] = FEATURE_VERSION
     out["seconds"] = time.perf_counter() - start
     return out
+
+
+def _cell_parts(solid) -> dict:
+    """The parts of [`CELL_PARTS`][vhks.evaluation.benchmark.CELL_PARTS] of a solid."""
+    from vhks.harmonics import FINE_DEGREES, shell_harmonics
+
+    return {"harmonics_fine": shell_harmonics(solid.voxels, solid.mass, FINE_DEGREES)}
 
 
 def _spatial_projections(description) -> dict:
@@ -229,7 +249,8 @@ def ensure_features(
     Parameters
     ----------
     method : str
-        One of [`METHODS`][vhks.evaluation.benchmark.METHODS].
+        One of [`METHODS`][vhks.evaluation.benchmark.METHODS] but ``combined``, or
+        [`CELLS`][vhks.evaluation.benchmark.CELLS].
     queries : list of Query
         Shapes to describe.
     cache : Path
@@ -248,7 +269,7 @@ def ensure_features(
     list of Path
         The cache file of each query, in order.
     """
-    if method not in METHODS or method == "combined":
+    if method not in (*METHODS, CELLS) or method == "combined":
         raise ConfigError(f"unknown cached method {method!r}; choose one of {', '.join(METHODS)}")
     config = config or DescribeConfig()
     computed = cached_method(method)
@@ -299,7 +320,7 @@ def method_features(
     ]
 
 
-REQUIRED_KEYS = {"vhks": "d2_inout", "d2": "d1"}
+REQUIRED_KEYS = {"vhks": "d2_inout", "d2": "d1", CELLS: CELL_PARTS[-1]}
 """A key each cached method's files must hold (older files lack it and are recomputed)."""
 
 FEATURE_VERSION = 4

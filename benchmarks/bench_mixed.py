@@ -39,7 +39,13 @@ import numpy as np
 
 from vhks import load_mesh
 from vhks.describe import DescribeConfig
-from vhks.evaluation.benchmark import Query, class_shapes, collect_queries, method_features
+from vhks.evaluation.benchmark import (
+    CELLS,
+    Query,
+    class_shapes,
+    collect_queries,
+    method_features,
+)
 from vhks.evaluation.report import Report, add_report_option, script_argv
 from vhks.evaluation.transformations import TRANSFORMATIONS, mixed_draw
 from vhks.recipe import DEFAULT_RECIPE, Recipe, get_recipe
@@ -299,15 +305,25 @@ def more_eigenpairs(
     for k, folder in ((shipped, cache), (k_max, cache.with_name(f"cache-k{k_max}"))):
         config = DescribeConfig(k_max=k)
         ranks, capped = [], 0
-        null_features = method_features("combined", nulls, folder, 0, config, workers=workers)
+        null_features = _capped_features(nulls, folder, cache, 0, config, workers)
         null_vectors = br.parts_of(null_features, nulls).vectors(recipe)
         for seed in SEEDS:
-            features = method_features("combined", queries, folder, seed, config, workers=workers)
+            features = _capped_features(queries, folder, cache, seed, config, workers)
             capped += sum(int(f["eigenpairs"]) >= shipped for f in features)
             vectors = br.parts_of(features, queries).vectors(recipe)
             ranks.append(mixed_ranks(null_vectors, vectors, own)[0])
         lines.append(f"| {k} | {_row_map(np.concatenate(ranks)):.2f} | {capped} |")
     return lines
+
+
+def _capped_features(
+    queries: list[Query], folder: Path, cache: Path, seed: int, config: DescribeConfig, workers: int
+) -> list[dict]:
+    """The ``combined`` features at a cap from ``folder``, with the cell parts of ``cache``
+    (the cells do not depend on the eigenpairs)."""
+    features = method_features("combined", queries, folder, seed, config, workers=workers)
+    cells = method_features(CELLS, queries, cache, seed, workers=workers)
+    return [f | c for f, c in zip(features, cells, strict=True)]
 
 
 def main(argv: list[str] | None = None) -> int:

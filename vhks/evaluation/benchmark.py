@@ -29,13 +29,14 @@ from pathlib import Path
 import numpy as np
 
 from vhks.bof import BAG_WEIGHTINGS, Vocabulary, bag_weights, l1_distances, sample_descriptors
-from vhks.describe import DescribeConfig, describe
+from vhks.describe import DescribeConfig, describe, solid_of
 from vhks.errors import ConfigError
 from vhks.evaluation.metrics import mean_average_precision
 from vhks.evaluation.transformations import DRAW_VERSIONS, STRENGTHS, TRANSFORMATIONS, transform
 from vhks.mesh import load_mesh
 from vhks.recipe import SHAPEDNA_LENGTH
 from vhks.threads import limit_threads, single_threaded_children
+from vhks.voxelize import Solid
 
 logger = logging.getLogger(__name__)
 
@@ -168,7 +169,6 @@ def compute_features(method: str, query: Query, seed: int, config: DescribeConfi
     """
     import time
 
-    from vhks.describe import solid_of
     from vhks.recipe import global_parts
     from vhks.shape_distribution import d1_histogram, d2_histogram
     from vhks.surface import surface_hks
@@ -202,7 +202,7 @@ def compute_features(method: str, query: Query, seed: int, config: DescribeConfi
     return out
 
 
-def _cell_parts(solid) -> dict:
+def _cell_parts(solid: Solid) -> dict:
     """The parts of [`CELL_PARTS`][vhks.evaluation.benchmark.CELL_PARTS] of a solid."""
     from vhks.harmonics import FINE_DEGREES, shell_harmonics
 

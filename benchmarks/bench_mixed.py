@@ -14,11 +14,12 @@ reports, for the default recipe and ``combined_spatial``:
 - variants of the default (a heavier inside/outside D2, a smaller power, the thickness):
   the mixed row on the selection and fresh draws, isometry, SHREC'07;
 - the finer shell harmonics (12 degrees, the candidate part ``harmonics_fine``) in place
-  of the default's 8: a grid over the default's parts with them
-  ([`FINE_GRID`][bench_mixed.FINE_GRID]) scored on the recipes' selection data as the
+  of the default's 8: a grid over the default's parts with them, ShapeDNA and the spatial
+  bag ([`FINE_GRID`][bench_mixed.FINE_GRID]) scored on the recipes' selection data as the
   recipes benchmark scores its grid, the best rows its points reach on the selection and
   fresh draws, and per weight of the spatial bag the point with the best selection mixed
-  row among those meeting the isometry and local-scale targets there, on every set;
+  row among those meeting the isometry and local-scale targets there (ties broken by the
+  score), on every set;
 - with ``--k-max K``, the null shapes and mixed queries described again with ``k_max = K``
   (cache ``OUT/cache-kK``): the default's mixed row over the nine draws at K and at the
   shipped cap, and how many queries stop at the shipped cap.
@@ -226,8 +227,8 @@ def finer_harmonics(
     points = br.grid(selection, robust, FINE_GRID)
     lines = [f"{len(points)} grid points.", ""]
     lines += br.reach_table([point.robust for point in points], "the selection draws")
-    lines += ["", *br.held_out_ceiling(points, fresh, FINE_GRID), ""]
-    targets = {"isometry": br.ROBUST_TARGETS["isometry"], "local scale": 95.0}
+    lines += ["", *br.held_out_ceiling(points, fresh)]
+    targets = br.ROBUST_TARGETS
     keeping = [
         p for p in points if all(p.robust[r] >= t - br.TIE_TOLERANCE for r, t in targets.items())
     ]
@@ -241,7 +242,9 @@ def finer_harmonics(
     lines += [
         "",
         "Per spatial-bag weight, the point with the best selection mixed row among those "
-        "with isometry ≥ 99 and local scale ≥ 95 there (weights in the order "
+        "with "
+        + " and ".join(f"{row} ≥ {target:g}" for row, target in targets.items())
+        + " there, ties broken by the score (weights in the order "
         + ", ".join(FINE_GRID)
         + "):",
         "",
@@ -266,7 +269,7 @@ def finer_harmonics(
 def _rows_cell(rows: dict[str, float]) -> str:
     """Isometry, local scale, mixed and the lowest other robust row, as one table cell."""
     named = ("isometry", "local scale", "mixed")
-    others = min(v for name, v in rows.items() if name not in named)
+    others = np.nanmin([v for name, v in rows.items() if name not in named])
     return " / ".join(f"{v:.2f}" for v in (*(rows[name] for name in named), others))
 
 
@@ -322,8 +325,7 @@ def _capped_features(
     """The ``combined`` features at a cap from ``folder``, with the cell parts of ``cache``
     (the cells do not depend on the eigenpairs)."""
     features = method_features("combined", queries, folder, seed, config, workers=workers)
-    cells = method_features(CELLS, queries, cache, seed, workers=workers)
-    return [f | c for f, c in zip(features, cells, strict=True)]
+    return br.with_cells(features, method_features(CELLS, queries, cache, seed, workers=workers))
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -337,9 +339,9 @@ def main(argv: list[str] | None = None) -> int:
     data, cache = Path(args.data), Path(args.out) / "cache"
     limit_threads()
     everything = collect_queries(data)
-    shrec_folder = data / "shrec07_watertight"
-    if not everything or not shrec_folder.is_dir():
-        print(f"(TOSCA/Sumner or shrec07_watertight missing under {data}: skipped)")
+    shrec_folder, soups_folder = data / "shrec07_watertight", data / "psb_soups"
+    if not everything or not shrec_folder.is_dir() or not soups_folder.is_dir():
+        print(f"(TOSCA/Sumner, shrec07_watertight or psb_soups missing under {data}: skipped)")
         return 0
     report = Report("Where the mixed row fails", args.report, script_argv(argv))
     nulls = [q for q in everything if q.transformation == "null"]
@@ -368,25 +370,27 @@ def main(argv: list[str] | None = None) -> int:
         "## Each part alone among the three people\n\n"
         + "\n".join(people_alone(null_parts, drawn, own, labels))
     )
-    selection = br._draws(everything, cache, args.workers, br.SELECTION_SEEDS)
+    selection_draws = br._draws(everything, cache, args.workers, br.SELECTION_SEEDS)
     fresh = br._draws(everything, cache, args.workers, br.FRESH_SEEDS)
     shrec = br._parts(class_shapes(shrec_folder), cache, args.workers)
     report.add(
         "## Variants of the default\n\nRobust rows of draws 0–6 but the held-out mixed one; "
-        "SHREC'07 as a whole.\n\n" + "\n".join(variants_table(default, selection, fresh, shrec))
+        "SHREC'07 as a whole.\n\n"
+        + "\n".join(variants_table(default, selection_draws, fresh, shrec))
     )
     classes = br._parts(br._class_queries(data), cache, args.workers)
-    soups = br._parts(class_shapes(data / "psb_soups"), cache, args.workers)
+    soups = br._parts(class_shapes(soups_folder), cache, args.workers)
     half_a, half_b = br._halves(shrec.labels)
     report.add(
         "## Finer shell harmonics\n\n"
-        "The default's parts with the shell harmonics at 12 degrees in place of 8, "
-        "reweighted by a grid scored on the recipes' selection data (TOSCA + Sumner "
-        "classes, SHREC'07 half A, draws 0–6), as the recipes benchmark scores its own.\n\n"
+        "The default's parts with the shell harmonics at 12 degrees in place of 8, ShapeDNA "
+        "and the spatial bag, reweighted by a grid scored on the recipes' selection data "
+        "(TOSCA + Sumner classes, SHREC'07 half A, draws 0–6), as the recipes benchmark "
+        "scores its own.\n\n"
         + "\n".join(
             finer_harmonics(
                 {"tosca + sumner classes": classes, "shrec07 half A": shrec.subset(half_a)},
-                selection,
+                selection_draws,
                 fresh,
                 {"SHREC'07 B": shrec.subset(half_b), "psb_soups": soups},
                 default,

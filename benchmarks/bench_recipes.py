@@ -4,7 +4,8 @@ Run ``python benchmarks/bench_recipes.py [--data DIR] [--out DIR] [--report FILE
 ``--cost-only`` measures the cost table alone (describe with either eigen-solver, then
 each recipe's work), reported to ``docs/results/recipe-cost.md``.
 It reuses (or fills) the benchmark's descriptor cache under ``OUT/cache``: VHKS
-features (bags, ShapeDNA) and D2/D1 of every shape of
+features (bags, ShapeDNA), D2/D1 and the cell parts (the candidate finer harmonics, from
+the solid alone) of every shape of
 
 - the *selection* data: TOSCA-5k + Sumner as classes (leave-one-out), their
   robust-suite queries over seven draws of its transformations
@@ -54,6 +55,7 @@ import numpy as np
 from vhks.bof import Vocabulary, bag_weights
 from vhks.describe import DescribeConfig
 from vhks.evaluation.benchmark import (
+    CELL_PARTS,
     CELLS,
     ISOMETRY_COLLECTIONS,
     TRANSFORMATIONS,
@@ -180,11 +182,32 @@ def _draws(
 def _parts(queries: list[Query], cache: Path, workers: int, seed: int = 0) -> Parts:
     features = method_features("combined", queries, cache, seed, workers=workers)
     cells = method_features(CELLS, queries, cache, seed, workers=workers)
-    return parts_of([f | c for f, c in zip(features, cells, strict=True)], queries)
+    return parts_of(with_cells(features, cells), queries)
+
+
+def with_cells(features: list[dict], cells: list[dict]) -> list[dict]:
+    """Each shape's ``combined`` features with its cell parts
+    ([`CELL_PARTS`][vhks.evaluation.benchmark.CELL_PARTS]; the timing stays describe's)."""
+    return [
+        f | {name: c[name] for name in CELL_PARTS} for f, c in zip(features, cells, strict=True)
+    ]
 
 
 def parts_of(features: list[dict], queries: list[Query]) -> Parts:
-    """The parts of shapes from their cached ``combined`` and ``cells`` features, in order."""
+    """The parts of shapes from their cached features.
+
+    Parameters
+    ----------
+    features : list of dict
+        Each shape's ``combined`` features with its cell parts (see
+        [`with_cells`][bench_recipes.with_cells]).
+    queries : list of Query
+        The shapes, in the same order (their labels).
+
+    Returns
+    -------
+    Parts
+    """
     words = Vocabulary.default()
     bags = np.array([volume_and_boundary_bags(words, f) for f in features])
     return Parts(
@@ -354,7 +377,8 @@ class GridPoint:
     Attributes
     ----------
     values : tuple of float
-        The point's weights, one per [`GRID`][bench_recipes.GRID] part, in median-L1 units.
+        The point's weights, one per axis of its grid (by default
+        [`GRID`][bench_recipes.GRID]), in median-L1 units.
     recipe : Recipe
         The recipe of those weights.
     precisions : list of np.ndarray, shape (n_i,)
@@ -441,15 +465,11 @@ def grid(
     return sorted(points, key=lambda point: -point.score)
 
 
-def held_out_ceiling(
-    points: list[GridPoint],
-    fresh: tuple[Parts, list[Query]],
-    axes: dict[str, tuple[float, ...]] = GRID,
-) -> list[str]:
+def held_out_ceiling(points: list[GridPoint], fresh: tuple[Parts, list[Query]]) -> list[str]:
     """What reweighting can reach on the held-out draws: the best of every grid point.
 
-    Each point's robust rows on the fresh draws; no choice is made from them. ``axes``
-    are the grid's parts and weights. Returns the markdown lines of
+    Each point's robust rows on the fresh draws (its recipe's weight of every part); no
+    choice is made from them. Returns the markdown lines of
     [`reach_table`][bench_recipes.reach_table].
     """
     robust_parts, queries = fresh
@@ -457,7 +477,7 @@ def held_out_ceiling(
     distances = {name: _l1(v, nulls) for name, v in _entered(robust_parts).items()}
     tables = []
     for point in points:
-        weights = {name: getattr(point.recipe, name) for name in axes} | {"volume_bag": 1.0}
+        weights = {name: getattr(point.recipe, name) for name in distances}
         precisions = _robust_precisions(_summed(distances, weights), queries, rows)
         tables.append({name: 100 * float(np.mean(p)) for name, p in precisions.items()})
     return reach_table(tables, "the held-out draws")
@@ -514,13 +534,14 @@ def lower_figures(
     for name, parts in held_out.items():
         pairs = zip(class_map(parts, choice), class_map(parts, default), strict=True)
         for figure, (new, old) in zip(("mAP", "NN"), pairs, strict=True):
-            if new < old - TIE_TOLERANCE:
+            if not new >= old - TIE_TOLERANCE:
                 lower.append(f"{name} {figure}")
     new, old = robust_rows(*fresh, choice), robust_rows(*fresh, default)
+    # a row the choice leaves without a figure (NaN) where the default has one counts as lower
     lower += [
         f"fresh {row}"
         for row in new
-        if not np.isnan(old[row]) and new[row] < old[row] - TIE_TOLERANCE
+        if not np.isnan(old[row]) and not new[row] >= old[row] - TIE_TOLERANCE
     ]
     return lower
 
@@ -636,12 +657,12 @@ def level_table(level: list[tuple[GridPoint, float]]) -> list[str]:
     return lines
 
 
-def grid_table(points: list[GridPoint], axes: dict[str, tuple[float, ...]] = GRID) -> list[str]:
+def grid_table(points: list[GridPoint]) -> list[str]:
     """Markdown rows of grid points: score, weights, the selection's mAPs, robust rows."""
     lines = [
-        "| score | " + " | ".join(axes) + " | T+S classes | SHREC'07 half A | isometry "
+        "| score | " + " | ".join(GRID) + " | T+S classes | SHREC'07 half A | isometry "
         "| local scale | noise | mixed | rotation | robust mean |",
-        "|---:|" + "---:|" * (len(axes) + 8),
+        "|---:|" + "---:|" * (len(GRID) + 8),
     ]
     for point in points:
         cells = " | ".join(f"{v:g}" for v in point.values)

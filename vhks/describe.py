@@ -447,18 +447,31 @@ def solid_of(
 ) -> Solid:
     """The solid [`describe`][vhks.describe.describe] voxelizes, without its spectrum.
 
-    For parts of a shape that need its cells alone: the cells are the same as the
-    description's, the coordinates those of the mesh scaled as ``describe`` scales it
-    (lengths and volumes may differ from the mesh's by that factor).
+    For parts of a shape that need its cells alone. The solid is voxelized from the mesh
+    multiplied by s = [`unit_scale`][vhks.mesh.unit_scale] (a power of two, 1 for most
+    meshes), as ``describe`` does: its cell indices are the description's, its origin and
+    pitch s times the description's and its masses s³ times the description's weights.
 
     Parameters
     ----------
-    source, config, file_type
+    source : trimesh.Trimesh, str, Path or bytes
+        As for [`describe`][vhks.describe.describe].
+    config : DescribeConfig, optional
+        Settings; defaults when omitted.
+    file_type : str, optional
         As for [`describe`][vhks.describe.describe].
 
     Returns
     -------
     Solid
+        The cells (indices, masses in the scaled units³) and their summary.
+
+    Raises
+    ------
+    MeshError
+        For an unusable mesh (see [`vhks.mesh.load_mesh`][vhks.mesh.load_mesh]).
+    ConfigError
+        For settings that cannot be applied to this mesh.
     """
     surface, _, config = _unit_surface(source, file_type, config or DescribeConfig())
     return _voxelize(surface, config)

@@ -158,14 +158,15 @@ def compute_features(method: str, query: Query, seed: int, config: DescribeConfi
     Returns
     -------
     dict
-        ``descriptor`` (N × D) and ``weights`` (N); for ``vhks`` also
+        ``seconds`` (from the file's bytes on) and, by method: for ``cells`` only the
+        parts of [`CELL_PARTS`][vhks.evaluation.benchmark.CELL_PARTS] and ``version``
+        ([`CELLS_VERSION`][vhks.evaluation.benchmark.CELLS_VERSION]); for every other
+        method ``descriptor`` (N × D) and ``weights`` (N), and for ``vhks`` also
         ``shapedna`` (L normalized eigenvalues of the same spectrum, NaN-padded),
         ``spatial_boundary`` and ``mode_rates`` (of ``_spatial_projections``),
-        ``eigenpairs``, ``sheet_fraction`` and the parts of
+        ``eigenpairs``, ``sheet_fraction``, ``version`` and the parts of
         [`SOLID_PARTS`][vhks.evaluation.benchmark.SOLID_PARTS]; for ``d2`` the histogram as a
-        one-row descriptor; for ``cells`` the parts of
-        [`CELL_PARTS`][vhks.evaluation.benchmark.CELL_PARTS]; plus ``seconds`` (from the
-        file's bytes on).
+        one-row descriptor.
     """
     import time
 
@@ -176,7 +177,7 @@ def compute_features(method: str, query: Query, seed: int, config: DescribeConfi
     start = time.perf_counter()
     mesh = _shape_mesh(query, seed)
     if method == CELLS:
-        out = _cell_parts(solid_of(mesh, config))
+        out = _cell_parts(solid_of(mesh, config)) | {"version": CELLS_VERSION}
     elif method == "hks":
         surface = surface_hks(mesh)
         out = {"descriptor": surface.descriptor, "weights": surface.weights}
@@ -269,8 +270,9 @@ def ensure_features(
     list of Path
         The cache file of each query, in order.
     """
-    if method not in (*METHODS, CELLS) or method == "combined":
-        raise ConfigError(f"unknown cached method {method!r}; choose one of {', '.join(METHODS)}")
+    cached = (*(m for m in METHODS if m != "combined"), CELLS)
+    if method not in cached:
+        raise ConfigError(f"unknown cached method {method!r}; choose one of {', '.join(cached)}")
     config = config or DescribeConfig()
     computed = cached_method(method)
     folder = cache / computed
@@ -328,6 +330,13 @@ FEATURE_VERSION = 4
 (3: the thickness from depths continuous in the fills; 4: the words' heat-mode
 projections of the spatially-sensitive bags)."""
 
+CELLS_VERSION = 1
+"""Version of the cached cell parts' definitions (raise it with the parts or the solid
+they are computed from, as [`FEATURE_VERSION`][vhks.evaluation.benchmark.FEATURE_VERSION]
+for a change of the solid): files of another are recomputed."""
+
+_VERSIONS = {"vhks": FEATURE_VERSION, CELLS: CELLS_VERSION}
+
 
 def _complete(path: Path, method: str) -> bool:
     if not path.exists():
@@ -335,8 +344,8 @@ def _complete(path: Path, method: str) -> bool:
     if method not in REQUIRED_KEYS:
         return True
     with np.load(path) as stored:
-        if method == "vhks" and (
-            "version" not in stored.files or stored["version"] != FEATURE_VERSION
+        if method in _VERSIONS and (
+            "version" not in stored.files or stored["version"] != _VERSIONS[method]
         ):
             return False
         return REQUIRED_KEYS[method] in stored.files

@@ -214,3 +214,22 @@ def test_the_cells_cache_holds_the_fine_harmonics_of_the_described_cells(data, t
         expected = shell_harmonics(description.voxels, description.weights, FINE_DEGREES)
         assert features["harmonics_fine"].shape == (FINE_HARMONICS_LENGTH,)
         np.testing.assert_allclose(features["harmonics_fine"], expected, atol=1e-14)
+
+
+def test_cell_files_of_another_version_are_computed_again(data, tmp_path):
+    from vhks.evaluation.benchmark import CELLS, CELLS_VERSION, ensure_features, load_features
+
+    null = [q for q in collect_queries(data, ["noise"]) if q.transformation == "null"][:1]
+    (path,) = ensure_features(CELLS, null, tmp_path, config=FAST)
+    (computed,) = load_features([path])
+    assert computed["version"] == CELLS_VERSION
+    stale = np.zeros_like(computed["harmonics_fine"])
+    for version in ({}, {"version": np.asarray(CELLS_VERSION - 1)}):
+        np.savez(path, harmonics_fine=stale, seconds=np.asarray(0.0), **version)
+        ensure_features(CELLS, null, tmp_path, config=FAST)
+        (again,) = load_features([path])
+        np.testing.assert_array_equal(again["harmonics_fine"], computed["harmonics_fine"])
+    # a file of this version is kept as it is
+    np.savez(path, harmonics_fine=stale, seconds=np.asarray(0.0), version=CELLS_VERSION)
+    ensure_features(CELLS, null, tmp_path, config=FAST)
+    np.testing.assert_array_equal(load_features([path])[0]["harmonics_fine"], stale)

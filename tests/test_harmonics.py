@@ -153,11 +153,14 @@ def test_solid_of_gives_the_cells_describe_gives() -> None:
 
     # a mesh too small to run on as given: describe scales it by a power of two
     mesh = trimesh.creation.box((2e-5, 1e-5, 6e-6))
-    assert unit_scale(mesh) != 1.0
+    scale = unit_scale(mesh)
+    assert scale != 1.0
     description, solid = describe(mesh), solid_of(mesh)
     np.testing.assert_array_equal(solid.voxels, description.voxels)
-    ratio = description.weights / solid.mass
-    np.testing.assert_allclose(ratio, ratio[0], rtol=1e-12)
+    # the solid's lengths are the mesh's times the scale, its masses the scale cubed
+    assert solid.pitch == pytest.approx(scale * description.pitch, rel=1e-12)
+    np.testing.assert_allclose(solid.origin, scale * description.origin, rtol=1e-12)
+    np.testing.assert_allclose(solid.mass, scale**3 * description.weights, rtol=1e-12)
     np.testing.assert_allclose(
         shell_harmonics(solid.voxels, solid.mass),
         shell_harmonics(description.voxels, description.weights),

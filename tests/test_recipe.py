@@ -9,6 +9,7 @@ import pytest
 import trimesh
 
 from vhks.errors import ConfigError
+from vhks.harmonics import FINE_DEGREES, shell_harmonics
 from vhks.recipe import (
     CANDIDATE_PARTS,
     DEFAULT_DIM,
@@ -41,9 +42,15 @@ def test_the_bag_recipe_is_the_volume_bag_itself() -> None:
 
 
 CANDIDATE = Recipe(
-    "candidate", boundary_bag=0.2, surface_bag=1.8, harmonics=1.8, thickness=0.8, d2_inout=0.25
+    "candidate",
+    boundary_bag=0.2,
+    surface_bag=1.8,
+    harmonics=1.8,
+    thickness=0.8,
+    d2_inout=0.25,
+    harmonics_fine=0.6,
 )
-"""A recipe with the candidate part, as the benchmarks weigh it."""
+"""A recipe with both candidate parts, as the benchmarks weigh them."""
 
 
 @pytest.mark.parametrize(
@@ -74,6 +81,7 @@ def test_the_l1_of_two_vectors_is_the_weighted_sum_of_their_parts_l1(recipe: Rec
         + recipe.thickness * l1(np.sqrt(pa["thickness"]), np.sqrt(pb["thickness"]))
         + recipe.d2_inout * l1(np.sqrt(pa["d2_inout"]), np.sqrt(pb["d2_inout"]))
         + recipe.spatial_bag * l1(np.sqrt(pa["spatial_bag"]), np.sqrt(pb["spatial_bag"]))
+        + recipe.harmonics_fine * l1(np.sqrt(pa["harmonics_fine"]), np.sqrt(pb["harmonics_fine"]))
     )
     assert l1(a, b) == pytest.approx(expected, rel=1e-5)
 
@@ -104,11 +112,18 @@ def test_the_robust_recipe_keeps_its_vectors_for_the_collections_made_with_it() 
 def test_candidate_parts_are_weighed_after_the_stored_ones_and_used_by_no_named_recipe() -> None:
     assert not set(CANDIDATE_PARTS) & set(GLOBAL_PARTS)
     assert all(not set(r.global_parts) & set(CANDIDATE_PARTS) for r in RECIPES.values())
-    assert CANDIDATE.global_parts == ("surface_bag", "harmonics", "d2_inout", "thickness")
-    assert CANDIDATE.dim(64) == 2 * 64 + 64 + 64 + 48 + 32
+    assert CANDIDATE.global_parts == (
+        "surface_bag", "harmonics", "d2_inout", "thickness", "harmonics_fine"
+    )  # fmt: skip
+    assert CANDIDATE.dim(64) == 2 * 64 + 64 + 64 + 48 + 32 + 96
     volume, boundary, parts = _shape(np.random.default_rng(5))
     vector = CANDIDATE.vector(volume, boundary, parts)
-    np.testing.assert_allclose(vector[-32:], CANDIDATE.thickness * parts["thickness"], rtol=1e-6)
+    np.testing.assert_allclose(
+        vector[-128:-96], CANDIDATE.thickness * parts["thickness"], rtol=1e-6
+    )
+    np.testing.assert_allclose(
+        vector[-96:], CANDIDATE.harmonics_fine * parts["harmonics_fine"], rtol=1e-6
+    )
 
 
 def test_a_recipe_refuses_missing_parts_and_bad_weights() -> None:
@@ -179,7 +194,13 @@ def test_the_solid_parts_of_a_box_see_its_inside_and_its_depths() -> None:
     probes = np.array([[0.0, 0.0, 0.0], [0.9, 0.4, -0.4], [1.3, 0.0, 0.0], [0.0, 0.0, 0.7]])
     np.testing.assert_array_equal(description.contains(probes), [True, True, False, False])
     parts = global_parts(box, description, ("thickness", "d2_inout", "harmonics_fine"))
+    assert set(parts) == {"thickness", "d2_inout", "harmonics_fine"}
+    np.testing.assert_array_equal(
+        parts["harmonics_fine"],
+        shell_harmonics(description.voxels, description.weights, FINE_DEGREES),
+    )
     assert parts["harmonics_fine"].shape == (CANDIDATE_PARTS["harmonics_fine"],)
+    assert parts["harmonics_fine"].sum() == pytest.approx(1.0)
     assert parts["thickness"].shape == (CANDIDATE_PARTS["thickness"],)
     assert parts["thickness"].sum() == pytest.approx(1.0)
     inside, outside, mixed = parts["d2_inout"].reshape(3, -1).sum(axis=1)

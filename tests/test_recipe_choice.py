@@ -12,7 +12,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "benchmarks"))
 
 import bench_recipes as br
 
-from vhks.recipe import Recipe
+from vhks.recipe import PARTS, Recipe
 
 ROWS = ("isometry", "local scale", "noise")
 CLASSES = np.repeat(np.arange(10), 6)
@@ -111,6 +111,16 @@ def test_a_choice_ships_only_if_no_held_out_set_or_row_falls() -> None:
     # the figures it falls on, by name
     assert br.lower_figures(with_d2, volume_only, held_out, fresh) == ["fresh noise"]
     assert br.lower_figures(volume_only, with_d2, held_out, fresh) == []
+    # on a set whose D2 pairs each shape with the other class, D2 sends both figures down
+    crossed = _parts(
+        [[1, 0], [0.9, 0.1], [0, 1], [0.1, 0.9]], [[1, 0], [0, 1], [0, 1], [1, 0]], list("xxyy")
+    )
+    two_sets = held_out | {"crossed": crossed}
+    assert br.lower_figures(with_d2, volume_only, two_sets, fresh) == [
+        "crossed mAP",
+        "crossed NN",
+        "fresh noise",
+    ]
 
 
 @pytest.mark.filterwarnings("ignore:Mean of empty slice", "ignore:invalid value encountered")
@@ -163,6 +173,8 @@ def test_a_grid_over_named_axes_weighs_only_those_parts() -> None:
     by_weight = {point.values: point for point in points}
     assert set(by_weight) == {(0.0,), (1.0,)}
     assert by_weight[(0.0,)].recipe.d2 == 0 and by_weight[(1.0,)].recipe.d2 > 0
-    assert by_weight[(1.0,)].recipe.harmonics == 0 and by_weight[(1.0,)].recipe.volume_bag == 1
+    weighed = by_weight[(1.0,)].recipe
+    assert weighed.volume_bag == 1
+    assert all(getattr(weighed, name) == 0 for name in ("boundary_bag", *PARTS) if name != "d2")
     # D2 ranks the noisy copy of a behind b, as in the shipping rule's example
     assert by_weight[(1.0,)].robust["noise"] < by_weight[(0.0,)].robust["noise"] == 100

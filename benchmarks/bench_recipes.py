@@ -20,13 +20,16 @@ weight in units of that part's median L1 on the TOSCA + Sumner classes: the
 score is the mean of three mAPs — TOSCA + Sumner classes, SHREC'07 selection
 half, and the robust suite (mean over its rows at strength ≤ 5). Among the grid
 points that meet every robust target (isometry ≥ 99, local scale ≥ 95, every
-other row ≥ 98), the grid's choice is the shortest vector whose score is level
-with the best of them: a gap no larger than its bootstrap standard error (classes
-and null shapes resampled), which the selection data cannot tell from chance. The best
-score without the targets is reported beside it. A choice that holds a candidate part
-([`CANDIDATE_PARTS`][vhks.recipe.CANDIDATE_PARTS]) is reported but not shipped. A
-choice replaces the default only if it scores no lower than it on every held-out set
-and every robust row of the fresh draws; the report says whether this run's does.
+other row ≥ 98) or, when none does, those that meet the first two and are no lower than
+the default on any robust row of the selection draws
+([`eligible_points`][bench_recipes.eligible_points]), the grid's choice is the shortest
+vector whose score is level with the best of them: a gap no larger than its bootstrap
+standard error (classes and null shapes resampled), which the selection data cannot
+tell from chance. The best score without the targets is reported beside it. A choice
+that holds a candidate part ([`CANDIDATE_PARTS`][vhks.recipe.CANDIDATE_PARTS]) is
+reported but not shipped. A choice replaces the default only if it scores no lower
+than it on every held-out set and every robust row of the fresh draws; the report says
+whether this run's does, and which figures keep it out.
 The default (``combined_inout``) is the choice of an earlier run (draws 0 to 2
 selected, 3 and 4 held out) that met that rule against ``combined_robust``. After the
 choice, the report gives the best rows any grid point reaches on the selection draws
@@ -83,19 +86,23 @@ from vhks.threads import limit_threads
 
 GRID = {
     "boundary_bag": (0.375, 0.5, 0.625),
-    "shapedna": (0.0, 0.03, 0.06),
+    "shapedna": (0.0, 0.03),
     "d2": (0.0, 0.03),
-    "d1": (0.0, 0.06, 0.125),
-    "surface_bag": (1.75, 2.0, 2.25, 2.5),
-    "harmonics": (1.5, 1.75, 2.0, 2.25),
-    "d2_inout": (0.1, 0.15, 0.2, 0.25, 0.3),
-    "spatial_bag": (0.0, 0.25, 0.5, 1.0),
+    "d1": (0.0, 0.06),
+    "surface_bag": (1.75, 2.0, 2.25),
+    "harmonics": (0.0, 1.5, 2.0),
+    "harmonics_fine": (0.0, 1.5, 2.0),
+    "d2_inout": (0.15, 0.25, 0.4, 0.5),
+    "spatial_bag": (0.0, 0.25, 0.5),
 }
 """Weights tried per part, in units of the part's median L1 (the volume bag's is 1).
 
-The grid of the run before (the recipes report at 51c2e9e) with the spatial bag in
-place of the thickness, which no choice holding it had carried to fresh draws; a pilot
-on draws 0 and 1 had the spatial bag help the mixed row at ½ and hurt it from 1 on."""
+The grid of the run before (the recipes report at 431bb6b) with the shell harmonics at
+12 degrees beside (or in place of) the 8-degree ones: the mixed report's grid of the
+finer harmonics had its best points hold them at 1.5–2, the inside/outside D2 at 0.4–0.5
+and the spatial bag at ½ or less. The default's point (boundary ½, surface 2,
+harmonics 2, inside/outside D2 0.15) is on it; the axes the run before never chose
+above their lowest weights (ShapeDNA, D2, D1, the spatial bag above ½) are thinner."""
 
 ROBUST_TARGETS = {"isometry": 99.0, "local scale": 95.0}
 """The robust suite's targets at strength ≤ 5 (mAP %) for these rows; every other row's is
@@ -521,6 +528,29 @@ def ships(choice: Recipe, default: Recipe, held_out: dict[str, Parts], fresh: tu
     return not lower_figures(choice, default, held_out, fresh)
 
 
+def verdict_text(choice: Recipe, default: Recipe, held_out: dict[str, Parts], fresh: tuple) -> str:
+    """What the shipping rule ([`ships`][bench_recipes.ships]) says of a choice, and why."""
+    if _same_weights(choice, default):
+        return "the default itself (its weights to within their stored digits)"
+    lower = lower_figures(choice, default, held_out, fresh)
+    if lower:
+        return "it does not ship, and the default stays: it is lower on " + ", ".join(lower)
+    held = [name for name in CANDIDATE_PARTS if getattr(choice, name) > 0]
+    if held:
+        return (
+            "it is lower on no held-out figure, but holds the candidate part "
+            + ", ".join(f"`{name}`" for name in held)
+            + ": it can replace the default once collections store that part"
+        )
+    return "it is lower on no held-out figure: it replaces the default"
+
+
+def _same_weights(a: Recipe, b: Recipe, tolerance: float = 1e-4) -> bool:
+    """Whether two recipes weigh every part alike (the default's weights are rounded)."""
+    names = ("volume_bag", "boundary_bag", *PARTS, "power")
+    return all(abs(getattr(a, name) - getattr(b, name)) <= tolerance for name in names)
+
+
 def lower_figures(
     choice: Recipe, default: Recipe, held_out: dict[str, Parts], fresh: tuple
 ) -> list[str]:
@@ -537,13 +567,7 @@ def lower_figures(
             if not new >= old - TIE_TOLERANCE:
                 lower.append(f"{name} {figure}")
     new, old = robust_rows(*fresh, choice), robust_rows(*fresh, default)
-    # a row the choice leaves without a figure (NaN) where the default has one counts as lower
-    lower += [
-        f"fresh {row}"
-        for row in new
-        if not np.isnan(old[row]) and not new[row] >= old[row] - TIE_TOLERANCE
-    ]
-    return lower
+    return lower + [f"fresh {row}" for row in _lower_rows(new, old)]
 
 
 def twin_gaps(robust: tuple[Parts, list[Query]], recipe: Recipe) -> list[str]:
@@ -613,6 +637,54 @@ def _cluster_means(values: np.ndarray, labels: np.ndarray, rng: np.random.Genera
     sums = np.bincount(group, weights=values)
     draws = rng.integers(0, len(counts), size=(BOOTSTRAP_ROUNDS, len(counts)))
     return sums[draws].sum(axis=1) / counts[draws].sum(axis=1)
+
+
+def eligible_points(
+    points: list[GridPoint], default_rows: dict[str, float]
+) -> tuple[list[GridPoint], str]:
+    """The grid points the choice is made among, and the rule that admitted them.
+
+    Those that meet every robust target on the selection draws
+    ([`meets_robust_targets`][bench_recipes.meets_robust_targets]). When none does, those
+    that meet the targets of [`ROBUST_TARGETS`][bench_recipes.ROBUST_TARGETS] and score
+    no lower than the default on any robust row there: a choice may then raise a row
+    short of its target, never trade one row for another.
+
+    Parameters
+    ----------
+    points : list of GridPoint
+        The grid, best score first.
+    default_rows : dict of str to float
+        The default's robust rows on the selection draws (mAP %; a NaN row is skipped).
+
+    Returns
+    -------
+    eligible : list of GridPoint
+        The admitted points, best score first (empty when none is).
+    rule : str
+        The rule that admitted them, as the report states it.
+    """
+    meeting = [point for point in points if meets_robust_targets(point.robust)]
+    if meeting:
+        return meeting, "meet every robust target"
+    level = [
+        point
+        for point in points
+        if all(point.robust[row] >= t - TIE_TOLERANCE for row, t in ROBUST_TARGETS.items())
+        and not _lower_rows(point.robust, default_rows)
+    ]
+    targets = " and ".join(f"{row} ≥ {t:g}" for row, t in ROBUST_TARGETS.items())
+    return level, f"meet {targets} and are no lower than the default on any robust row"
+
+
+def _lower_rows(rows: dict[str, float], reference: dict[str, float]) -> list[str]:
+    """The robust rows lower than the reference's; a row without a figure (NaN) where the
+    reference has one counts as lower, one the reference lacks is skipped."""
+    return [
+        row
+        for row, value in reference.items()
+        if not np.isnan(value) and not rows[row] >= value - TIE_TOLERANCE
+    ]
 
 
 def choose_default(meeting: list[GridPoint]) -> tuple[GridPoint, list[tuple[GridPoint, float]]]:
@@ -713,8 +785,9 @@ def variants(
 ) -> dict[str, Recipe]:
     """The recipes compared: the paper's bag, each step of the recipes, this run's choices.
 
-    ``targeted`` holds the best score meeting the robust targets and the choice among
-    those level with it (None when no grid point meets them).
+    ``targeted`` holds the best score among the eligible points
+    ([`eligible_points`][bench_recipes.eligible_points]) and the choice among those level
+    with it (None when no grid point is eligible).
     """
     surface = get_recipe("combined_surface")
     steps = {
@@ -732,7 +805,7 @@ def variants(
         "grid's best score (this run)": chosen,
     }
     if targeted is not None:
-        steps["grid's best score meeting the robust targets (this run)"] = targeted[0]
+        steps["grid's best score among the eligible points (this run)"] = targeted[0]
         steps["grid's choice: the shortest level with it (this run)"] = targeted[1]
     steps["grid's rigid best (this run)"] = rigid
     return steps
@@ -889,12 +962,14 @@ def main(argv: list[str] | None = None) -> int:
     points = grid(selection, robust)
     chosen = replace(points[0].recipe, name="grid's best")
     meeting = [point for point in points if meets_robust_targets(point.robust)]
+    default = get_recipe(DEFAULT_RECIPE)
+    eligible, rule = eligible_points(points, robust_rows(*robust, default))
     targeted, level = None, []
-    if meeting:
-        point, level = choose_default(meeting)
+    if eligible:
+        point, level = choose_default(eligible)
         targeted = (
-            replace(meeting[0].recipe, name="grid's best meeting the targets"),
-            replace(point.recipe, name="grid's choice meeting the targets"),
+            replace(eligible[0].recipe, name="grid's best eligible"),
+            replace(point.recipe, name="grid's choice"),
         )
     report.add(
         f"Selection: {len(classes.labels)} TOSCA + Sumner shapes in "
@@ -917,6 +992,12 @@ def main(argv: list[str] | None = None) -> int:
         f"{len(meeting)} of {len(points)} points meet them.\n\n"
         + "\n".join(grid_table(meeting[:10]))
     )
+    if not meeting:
+        report.add(
+            f"## Grid points the choice is made among (top 10 of the score)\n\n"
+            f"No point meets every target: the choice is made among the {len(eligible)} "
+            f"points that {rule} on the selection draws.\n\n" + "\n".join(grid_table(eligible[:10]))
+        )
     if level:
         report.add(
             "## Level with the best of them (score gap ≤ its bootstrap standard error)\n\n"
@@ -927,7 +1008,7 @@ def main(argv: list[str] | None = None) -> int:
         )
     picks = {
         "best score": chosen,
-        **({"choice meeting the targets": targeted[1]} if targeted is not None else {}),
+        **({"choice": targeted[1]} if targeted is not None else {}),
     }
     for label, recipe in picks.items():
         weights = {n: round(getattr(recipe, n), 5) for n in GRID}
@@ -982,12 +1063,11 @@ def main(argv: list[str] | None = None) -> int:
     report.add("## Class retrieval, leave-one-out\n\n" + "\n".join(lines))
     if targeted is not None:
         held_out = {"SHREC'07 B": sets["SHREC'07 B (held out)"], "psb_soups": soups_parts}
-        verdict = ships(targeted[1], get_recipe(DEFAULT_RECIPE), held_out, fresh)
         report.add(
             f"Shipping rule: the grid's choice replaces the default (`{DEFAULT_RECIPE}`) only "
             "if it scores no lower on every held-out set (mAP and nearest neighbour) and "
-            f"every robust row of the fresh draws. This run's choice: "
-            f"{'it does' if verdict else 'it does not, and the default stays'}."
+            "every robust row of the fresh draws, and holds no candidate part. This run's "
+            f"choice: {verdict_text(targeted[1], default, held_out, fresh)}."
         )
     report.add(
         f"## Robust suite, mAP % at strength ≤ 5 (draws {', '.join(map(str, SELECTION_SEEDS))}"

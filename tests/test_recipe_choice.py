@@ -32,6 +32,54 @@ def test_the_robust_targets_are_the_issue_rows() -> None:
     assert not br.meets_robust_targets({"isometry": 100.0, "noise": 97.9})
 
 
+def _rows_point(name: str, score_ap: float, **rows: float) -> br.GridPoint:
+    precisions = {row: np.full(len(NULLS), value / 100) for row, value in rows.items()}
+    clusters = [CLASSES, *[NULLS] * len(rows)]
+    ap = np.full(len(CLASSES), score_ap)
+    return br.GridPoint((0.0,), Recipe(name), [ap], precisions, clusters)
+
+
+def test_without_a_point_meeting_every_target_the_choice_keeps_every_row_of_the_default() -> None:
+    default_rows = {"isometry": 99.5, "local scale": 96.0, "mixed": 95.0}
+    better = _rows_point("better", 0.8, isometry=99.5, **{"local scale": 96.5, "mixed": 97.0})
+    trades = _rows_point("trades", 0.9, isometry=100.0, **{"local scale": 95.5, "mixed": 97.5})
+    no_iso = _rows_point("no_iso", 0.9, isometry=98.0, **{"local scale": 99.0, "mixed": 99.0})
+    points = [trades, no_iso, better]
+    eligible, rule = br.eligible_points(points, default_rows)
+    # the trade of local scale for mixed is out, and so is a point short of isometry
+    assert eligible == [better]
+    assert rule == (
+        "meet isometry ≥ 99 and local scale ≥ 95 and are no lower than the default on any "
+        "robust row"
+    )
+    # once a point meets every target, the targets alone admit
+    meets = _rows_point("meets", 0.5, isometry=99.0, **{"local scale": 95.0, "mixed": 98.0})
+    assert br.eligible_points([*points, meets], default_rows) == (
+        [meets],
+        "meet every robust target",
+    )
+
+
+@pytest.mark.filterwarnings("ignore:Mean of empty slice", "ignore:invalid value encountered")
+def test_the_verdict_names_what_keeps_a_choice_out() -> None:
+    fresh = _robust_set()
+    classes = _parts([[1, 0], [0.9, 0.1], [0, 1], [0.1, 0.9]], [[0, 1]] * 4, ["x", "x", "y", "y"])
+    held_out = {"classes": classes}
+    volume_only = Recipe("v")
+    assert br.verdict_text(Recipe("v2", d2=5e-5), volume_only, held_out, fresh).startswith(
+        "the default itself"
+    )
+    assert br.verdict_text(Recipe("d", d2=4.0), volume_only, held_out, fresh) == (
+        "it does not ship, and the default stays: it is lower on fresh noise"
+    )
+    assert "candidate part `harmonics_fine`" in br.verdict_text(
+        Recipe("f", harmonics_fine=1.0), volume_only, held_out, fresh
+    )
+    assert br.verdict_text(Recipe("b", boundary_bag=1.0), volume_only, held_out, fresh) == (
+        "it is lower on no held-out figure: it replaces the default"
+    )
+
+
 def test_identical_points_have_no_gap_and_no_error() -> None:
     ap = np.random.default_rng(0).random(len(CLASSES))
     a, b = _point("a", ap, 1.0), _point("b", ap.copy(), 1.0)

@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 import trimesh
 from scipy.spatial.transform import Rotation
+from scipy.special import sph_harm_y
 
 from vhks.errors import ConfigError
 from vhks.harmonics import (
@@ -13,6 +14,7 @@ from vhks.harmonics import (
     HARMONICS_LENGTH,
     SHELL_REACH,
     SHELLS,
+    associated_legendre,
     shell_harmonics,
 )
 
@@ -28,6 +30,24 @@ def _cloud(seed: int = 0) -> tuple[np.ndarray, np.ndarray]:
         ]
     )
     return centers, rng.random(len(centers)) + 0.5
+
+
+def test_the_recurrence_gives_scipys_spherical_harmonics_and_they_are_orthonormal() -> None:
+    rng = np.random.default_rng(4)
+    cosine = np.r_[-1.0, 1.0, 0.0, rng.uniform(-1, 1, 200)]
+    polar, azimuth = np.arccos(cosine), rng.uniform(-np.pi, np.pi, len(cosine))
+    orders = associated_legendre(cosine, FINE_DEGREES)
+    assert [o.shape for o in orders] == [(len(cosine), FINE_DEGREES - m) for m in range(12)]
+    for order, legendre in enumerate(orders):
+        for degree in range(order, FINE_DEGREES):
+            expected = sph_harm_y(degree, order, polar, azimuth)
+            ours = legendre[:, degree - order] * np.exp(1j * order * azimuth)
+            np.testing.assert_allclose(ours, expected, atol=1e-12)
+    # Gauss–Legendre in cos θ integrates P̄_l^m P̄_k^m exactly: 2π ∫ P̄_l^m P̄_k^m = δ_lk
+    nodes, weights = np.polynomial.legendre.leggauss(FINE_DEGREES + 1)
+    for legendre in associated_legendre(nodes, FINE_DEGREES):
+        gram = 2 * np.pi * legendre.T @ (weights[:, None] * legendre)
+        np.testing.assert_allclose(gram, np.eye(len(gram)), atol=1e-12)
 
 
 def test_rigid_motions_reflections_and_scale_leave_the_harmonics_unchanged() -> None:

@@ -20,7 +20,6 @@ changes when a shape bends: a recipe for collections of rigid objects uses it.
 from __future__ import annotations
 
 import numpy as np
-from scipy.special import sph_harm_y
 
 from vhks.errors import ConfigError, MeshError
 
@@ -97,28 +96,73 @@ def shell_harmonics(centers: np.ndarray, mass: np.ndarray, degrees: int = DEGREE
     # a cell's direction fades in linearly up to the first shell's middle: next to the
     # centroid a tiny shift turns it anywhere, and the result must move continuously
     directional = np.minimum(1.0, scaled / CENTRE_RADIUS)
-    polar = np.arccos(np.clip(offsets[:, 2] / np.maximum(radii, 1e-300), -1.0, 1.0))
+    cosine = np.clip(offsets[:, 2] / np.maximum(radii, 1e-300), -1.0, 1.0)
     azimuth = np.arctan2(offsets[:, 1], offsets[:, 0])
     position = np.clip(scaled / SHELL_REACH * SHELLS - 0.5, 0.0, SHELLS - 1)
-    inner = np.floor(position).astype(np.int64)
-    outer = np.minimum(inner + 1, SHELLS - 1)
-    to_outer = position - inner
+    shells = _shell_shares(position)
     energies = np.zeros((SHELLS, degrees))
-    for degree in range(degrees):
-        for order in range(degree + 1):
-            weight = share if degree == 0 else share * directional
-            harmonic = weight * sph_harm_y(degree, order, polar, azimuth)
-            coefficients = _per_shell(harmonic * (1 - to_outer), inner) + _per_shell(
-                harmonic * to_outer, outer
-            )
-            # a real function's a_l,−m is the conjugate of a_l,m: count m > 0 twice
-            energies[:, degree] += (1 if order == 0 else 2) * np.abs(coefficients) ** 2
+    directed = share * directional
+    for order, legendre in enumerate(associated_legendre(cosine, degrees)):
+        weighted = legendre * directed[:, None]
+        if order == 0:
+            weighted[:, 0] = share * legendre[:, 0]
+            energies += (shells @ weighted) ** 2
+            continue
+        # a real function's a_l,−m is the conjugate of a_l,m: count m > 0 twice
+        real = shells @ (weighted * np.cos(order * azimuth)[:, None])
+        imaginary = shells @ (weighted * np.sin(order * azimuth)[:, None])
+        energies[:, order:] += 2 * (real**2 + imaginary**2)
     amplitudes = np.sqrt(energies).ravel()
     return amplitudes / amplitudes.sum()
 
 
-def _per_shell(values: np.ndarray, shells: np.ndarray) -> np.ndarray:
-    """Sums of complex values per shell, shape (SHELLS,)."""
-    real = np.bincount(shells, weights=values.real, minlength=SHELLS)
-    imaginary = np.bincount(shells, weights=values.imag, minlength=SHELLS)
-    return real + 1j * imaginary
+def associated_legendre(cosine: np.ndarray, degrees: int) -> list[np.ndarray]:
+    """The orthonormal associated Legendre functions, order by order.
+
+    P̄_l^m(cos θ) e^(imφ) is the spherical harmonic Y_l^m(θ, φ) (orthonormal on the
+    sphere, with the Condon–Shortley phase, as ``scipy.special.sph_harm_y``), from the
+    stable three-term recurrences in l at fixed m: every degree and order of a cell for
+    a few vector operations, where evaluating each harmonic anew costs a special-function
+    call per pair.
+
+    Parameters
+    ----------
+    cosine : np.ndarray, shape (N,)
+        cos θ of each point, in [−1, 1].
+    degrees : int
+        Degrees l = 0 … degrees − 1.
+
+    Returns
+    -------
+    list of np.ndarray, shape (N, degrees − m)
+        Entry m holds P̄_l^m for l = m … degrees − 1, one column per degree.
+    """
+    x = np.asarray(cosine, dtype=np.float64)
+    sine = np.sqrt(np.maximum(0.0, 1.0 - x * x))
+    diagonal = np.full_like(x, np.sqrt(1 / (4 * np.pi)))
+    orders = []
+    for m in range(degrees):
+        if m > 0:
+            diagonal = -np.sqrt((2 * m + 1) / (2 * m)) * sine * diagonal
+        columns = [diagonal]
+        if m + 1 < degrees:
+            columns.append(np.sqrt(2 * m + 3) * x * diagonal)
+        for degree in range(m + 2, degrees):
+            raise_by = np.sqrt((4 * degree**2 - 1) / (degree**2 - m**2))
+            lower = np.sqrt(((degree - 1) ** 2 - m**2) / (4 * (degree - 1) ** 2 - 1))
+            columns.append(raise_by * (x * columns[-1] - lower * columns[-2]))
+        orders.append(np.stack(columns, axis=1))
+    return orders
+
+
+def _shell_shares(position: np.ndarray) -> np.ndarray:
+    """Each cell's share in each shell, shape (SHELLS, N): linear between its two nearest
+    (``position`` in shell units, in [0, SHELLS − 1])."""
+    inner = np.floor(position).astype(np.int64)
+    outer = np.minimum(inner + 1, SHELLS - 1)
+    to_outer = position - inner
+    cells = np.arange(len(position))
+    shares = np.zeros((SHELLS, len(position)))
+    np.add.at(shares, (inner, cells), 1 - to_outer)
+    np.add.at(shares, (outer, cells), to_outer)
+    return shares

@@ -10,7 +10,7 @@ from service.describing import describe_config, recipe_fits
 from vhks import DescribeConfig
 from vhks.describe import NORMALIZATIONS, SIGNATURES
 from vhks.errors import ConfigError
-from vhks.recipe import DEFAULT_RECIPE, RECIPES
+from vhks.recipe import DEFAULT_RECIPE, FALLBACK_RECIPE, RECIPES
 from vhks.spatial_bag import fits_shipped_words
 
 VocabularyKind = Literal["default", "synthetic"]
@@ -27,7 +27,9 @@ class CollectionConfig(BaseModel):
     default descriptor settings only) or ``"synthetic"`` (words trained at
     creation on shapes vhks builds itself, with this collection's settings).
     Omitted, it is ``"default"`` when the settings allow it, else ``"synthetic"``.
-    ``recipe`` names how a shape's vector is made; a re-index may change it.
+    ``recipe`` names how a shape's vector is made; a re-index may change it. Omitted, it
+    is the default recipe when the settings fit the shipped words (its spatial bag is
+    built on them), else [`FALLBACK_RECIPE`][vhks.recipe.FALLBACK_RECIPE].
     Collections stored before recipes name none and keep ``"bag"``.
     """
 
@@ -50,9 +52,12 @@ class CollectionConfig(BaseModel):
     recipe: RecipeName = Field(
         DEFAULT_RECIPE,
         description="how a shape's parts make its one vector (vhks.recipe): "
-        "'combined_inout' (the volume and boundary bags, the solid's boundary HKS bag, its "
-        "shell harmonics and the inside/outside D2, 304 values, weighted to hold under the "
-        "robust suite's transformations), "
+        "'combined_inout_spatial' (the default: the volume and boundary bags, the solid's "
+        "boundary HKS bag, its shell harmonics, the inside/outside D2 and the spatial bag, "
+        "440 values, weighted to hold under the robust suite's transformations; default "
+        "descriptor settings only, and the default of other settings is "
+        "'combined_inout'), "
+        "'combined_inout' (the same but the spatial bag, 304 values), "
         "'combined_robust' (the volume bag, ShapeDNA, the boundary HKS bag and the shell "
         "harmonics, 232 values), "
         "'combined_surface' (bags, ShapeDNA, D2, D1 and the solid's boundary HKS bag), "
@@ -78,6 +83,8 @@ class CollectionConfig(BaseModel):
                 "the default vocabulary fits signature 'vhks' with the default times and "
                 "normalization 'none' only; use vocabulary 'synthetic' for these settings"
             )
+        if "recipe" not in self.model_fields_set and not fits_default:
+            self.recipe = FALLBACK_RECIPE
         refused = recipe_fits(RECIPES[self.recipe], self)
         if refused is not None:
             raise ValueError(refused)

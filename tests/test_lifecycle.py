@@ -257,7 +257,12 @@ def test_the_worker_runs_an_ingest_task_and_reports_a_bad_mesh_by_code() -> None
     recipe = get_recipe(SMALL.recipe)
     assert isinstance(result, IngestResult) and result.dim == recipe.dim(DIM)
     assert result.recipe == SMALL.recipe
-    assert set(result.parts) == set(GLOBAL_PARTS) - {"spatial_bag"}  # no recipe of it weighs
+    # the default recipe weighs the spatial bag, so this ingest kept its eigenvectors for it
+    assert "spatial_bag" in recipe.global_parts and set(result.parts) == set(GLOBAL_PARTS)
+    # a recipe without it leaves it out
+    inout = SMALL.model_copy(update={"recipe": "combined_inout"}).model_dump()
+    lean = run(IngestTask(box, "stl", inout, default_vocabulary_bytes(), 64, 60.0))
+    assert set(lean.parts) == set(GLOBAL_PARTS) - {"spatial_bag"}
     # the first part is the weighted square root of the volume bag, which sums to 1
     volume_bag = (result.bag_array()[:DIM] / recipe.volume_bag) ** 2
     assert volume_bag.sum() == pytest.approx(1.0, rel=1e-5)

@@ -14,6 +14,7 @@ from vhks.recipe import (
     CANDIDATE_PARTS,
     DEFAULT_DIM,
     DEFAULT_RECIPE,
+    FALLBACK_RECIPE,
     GLOBAL_PARTS,
     PARTS,
     RECIPES,
@@ -56,7 +57,7 @@ CANDIDATE = Recipe(
 @pytest.mark.parametrize(
     "recipe",
     [get_recipe(n) for n in ("combined_surface", "combined_rigid", "combined_robust")]
-    + [get_recipe("combined_inout"), get_recipe("combined_spatial")]
+    + [get_recipe(n) for n in ("combined_inout", "combined_spatial", "combined_inout_spatial")]
     + [replace(CANDIDATE, power=0.5)],
     ids=lambda recipe: recipe.name,
 )
@@ -86,17 +87,24 @@ def test_the_l1_of_two_vectors_is_the_weighted_sum_of_their_parts_l1(recipe: Rec
     assert l1(a, b) == pytest.approx(expected, rel=1e-5)
 
 
-def test_the_default_recipe_is_both_bags_the_surface_bag_harmonics_and_inout_d2() -> None:
+def test_the_default_recipe_is_both_bags_surface_bag_harmonics_inout_d2_and_spatial_bag() -> None:
     default = get_recipe(DEFAULT_RECIPE)
     assert default.needs_boundary
-    assert default.global_parts == ("surface_bag", "harmonics", "d2_inout")
-    assert DEFAULT_DIM == default.dim(64) == 64 + 64 + 64 + 64 + 48
+    assert default.global_parts == ("surface_bag", "harmonics", "d2_inout", "spatial_bag")
+    assert DEFAULT_DIM == default.dim(64) == 64 + 64 + 64 + 64 + 48 + 136
     volume, boundary, parts = _shape(np.random.default_rng(5))
     vector = default.vector(volume, boundary, parts)
     np.testing.assert_allclose(vector[:64], np.sqrt(volume), rtol=1e-6)
     np.testing.assert_allclose(
-        vector[-48:], default.d2_inout * np.sqrt(parts["d2_inout"]), rtol=1e-6
+        vector[-184:-136], default.d2_inout * np.sqrt(parts["d2_inout"]), rtol=1e-6
     )
+    np.testing.assert_allclose(
+        vector[-136:], default.spatial_bag * np.sqrt(parts["spatial_bag"]), rtol=1e-6
+    )
+    # the fallback for other descriptor settings is the same but the spatial bag
+    fallback = get_recipe(FALLBACK_RECIPE)
+    assert fallback.global_parts == ("surface_bag", "harmonics", "d2_inout")
+    assert fallback.dim(64) == DEFAULT_DIM - 136
 
 
 def test_the_robust_recipe_keeps_its_vectors_for_the_collections_made_with_it() -> None:

@@ -13,7 +13,7 @@ import zipfile
 import numpy as np
 import pytest
 
-from vhks.recipe import DEFAULT_DIM
+from vhks.recipe import DEFAULT_DIM, DEFAULT_RECIPE, FALLBACK_RECIPE, get_recipe
 
 from live_server import mesh_bytes, sample_shapes
 
@@ -408,6 +408,12 @@ def test_collection_with_its_own_times_trains_a_synthetic_vocabulary(client, sha
     assert created.status_code == 201, created.text
     assert created.json()["state"] == "preparing"
     assert created.json()["config"]["vocabulary"] == "synthetic"
+    # the default recipe's spatial bag needs the shipped words: these settings get the
+    # default's parts without it, unless they name a recipe
+    assert created.json()["config"]["recipe"] == FALLBACK_RECIPE != DEFAULT_RECIPE
+    named = {"name": "own-times-default", "config": config | {"recipe": DEFAULT_RECIPE}}
+    refused = client.post("/v1/collections", json=named)
+    assert "spatial bag" in _error(refused, 422, "validation_error")["message"]
     early = client.post(
         "/v1/collections/own-times/shapes", files={"file": ("ball.stl", shapes["ball"])}
     )
@@ -520,14 +526,16 @@ def test_text_no_database_can_store_is_refused_and_long_names_are_cut(client) ->
 def test_a_reindex_to_the_spatial_recipe_describes_shapes_again_with_the_spatial_bag(
     client, shapes
 ) -> None:
-    created = client.post("/v1/collections", json={"name": "to-spatial", "config": SMALL})
+    config = SMALL | {"recipe": FALLBACK_RECIPE}
+    created = client.post("/v1/collections", json={"name": "to-spatial", "config": config})
     assert created.status_code == 201, created.text
     url = "/v1/collections/to-spatial"
     reply = client.post(f"{url}/shapes?wait=true", files={"file": ("box.stl", shapes["box"])})
     assert reply.status_code == 201, reply.text
     shape_id = reply.json()["shape"]["id"]
-    assert client.get(f"{url}/shapes/{shape_id}/features").json()["dim"] == DEFAULT_DIM
-    # an ingest for the default recipe leaves the spatial bag out, so the shape is described again
+    lean = get_recipe(FALLBACK_RECIPE)
+    assert client.get(f"{url}/shapes/{shape_id}/features").json()["dim"] == lean.dim(64)
+    # an ingest for a recipe without the spatial bag leaves it out: described again
     started = client.post(f"{url}/vocabulary", json={"recipe": "combined_spatial"})
     assert started.status_code == 202 and started.json()["redescribe"] == 1, started.text
     assert _wait_job(client, started.json()["job"]["id"])["state"] == "succeeded"

@@ -116,9 +116,10 @@ class Client:
     def reindex(self, name: str, recipe: str | None = None) -> dict:
         """Start re-indexing a collection with words fitted to its own shapes: the job.
 
-        ``recipe`` switches the collection's descriptor recipe (``combined_inout``,
-        ``combined_spatial``, ``combined_robust``, ``combined_surface``, ``combined_rigid``,
-        ``combined`` or ``bag``); shapes whose stored parts cannot serve it are described
+        ``recipe`` switches the collection's descriptor recipe
+        (``combined_inout_spatial``, ``combined_inout``, ``combined_spatial``,
+        ``combined_robust``, ``combined_surface``, ``combined_rigid``, ``combined`` or
+        ``bag``); shapes whose stored parts cannot serve it are described
         again first (the job then waits for them).
         """
         body = {"recipe": recipe} if recipe is not None else None

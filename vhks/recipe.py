@@ -235,6 +235,17 @@ _COMBINED_SPATIAL = Recipe(
     power=0.5,
 )
 
+_COMBINED_INOUT_SPATIAL = Recipe(
+    "combined_inout_spatial",
+    volume_bag=1.0,
+    boundary_bag=0.58707,
+    surface_bag=2.41983,
+    harmonics=2.42178,
+    d2_inout=0.41494,
+    spatial_bag=0.28514,
+    power=0.5,
+)
+
 RECIPES: dict[str, Recipe] = {
     "bag": Recipe("bag"),
     "combined": _COMBINED,
@@ -243,6 +254,7 @@ RECIPES: dict[str, Recipe] = {
     "combined_robust": _COMBINED_ROBUST,
     "combined_inout": _COMBINED_INOUT,
     "combined_spatial": _COMBINED_SPATIAL,
+    "combined_inout_spatial": _COMBINED_INOUT_SPATIAL,
 }
 """The recipes a collection can name. ``bag`` is the paper's volume bag alone (the
 vectors of collections made before recipes); ``combined`` adds the boundary bag,
@@ -252,17 +264,27 @@ before ``combined_robust``); ``combined_rigid`` adds the shell harmonics to that
 collections of rigid objects (parts, products, assets), where a bent shape is another
 shape; ``combined_robust`` holds the volume bag, ShapeDNA, the surface bag and the shell
 harmonics (the default of collections made before ``combined_inout``).
-``combined_inout`` is the default: the volume and boundary bags, the surface bag, the
-shell harmonics and the inside/outside D2, the surface bag and the harmonics weighted
-most; of the weights that meet every target of the robust suite over three draws of its
-transformations and score level with the best of them, the shortest vector.
-``combined_spatial`` adds ShapeDNA, D2 and the spatial bag to the default's parts, for
+``combined_inout`` holds the volume and boundary bags, the surface bag, the shell
+harmonics and the inside/outside D2, the surface bag and the harmonics weighted most: the
+default of collections made before ``combined_inout_spatial``, and of those whose
+descriptor settings the spatial bag's words do not fit
+([`FALLBACK_RECIPE`][vhks.recipe.FALLBACK_RECIPE]).
+``combined_inout_spatial`` is the default: the same parts and the spatial bag, at weights
+that meet the isometry and local-scale targets over seven draws of the robust suite's
+transformations, fall on none of ``combined_inout``'s rows there and score level with the
+best of such weights, the shortest vector of those; it scored no lower than
+``combined_inout`` on any held-out set or fresh draw.
+``combined_spatial`` adds ShapeDNA, D2 and the spatial bag to ``combined_inout``'s parts, for
 collections where shapes of the same kind matter most: the grid's best score over
 seven draws, which no grid point met every robust target on; it needs the default
 descriptor settings (the spatial bag's words are the shipped ones)."""
 
-DEFAULT_RECIPE = "combined_inout"
+DEFAULT_RECIPE = "combined_inout_spatial"
 """The recipe of new collections and of the library's default vectors."""
+
+FALLBACK_RECIPE = "combined_inout"
+"""The default recipe for descriptor settings the spatial bag's (shipped) words do not fit
+(another signature, times or normalization): the default's parts but the spatial bag."""
 
 
 def get_recipe(name: str) -> Recipe:

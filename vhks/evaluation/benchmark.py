@@ -402,23 +402,23 @@ def _distances(
 def _recipe_vectors(
     features: list[dict], nulls: list[int], seed: int, vocabulary: Vocabulary | None
 ) -> np.ndarray:
-    """Vectors of the default recipe, shape (n_shapes, dim); words as for the bags."""
+    """Vectors of the default recipe, shape (n_shapes, dim); words as for the bags (the
+    spatial bag's are the shipped ones, as a collection's)."""
     from vhks.recipe import DEFAULT_RECIPE, get_recipe, log_shapedna
+    from vhks.spatial_bag import spatial_part
 
     recipe = get_recipe(DEFAULT_RECIPE)
     if vocabulary is None:
         volume = [f["weights"] for f in features]
         vocabulary = _fit_words(features, volume, nulls, seed)
-    return np.array(
-        [
-            recipe.vector(
-                *volume_and_boundary_bags(vocabulary, f),
-                {"shapedna": log_shapedna(f["shapedna"])}
-                | {name: f[name] for name in ("d2", "d1", *SOLID_PARTS)},
-            )
-            for f in features
-        ]
-    )
+    vectors = []
+    for f in features:
+        parts = {"shapedna": log_shapedna(f["shapedna"])}
+        parts |= {name: f[name] for name in ("d2", "d1", *SOLID_PARTS)}
+        if "spatial_bag" in recipe.global_parts:
+            parts["spatial_bag"] = spatial_part(f["spatial_boundary"], f["mode_rates"])
+        vectors.append(recipe.vector(*volume_and_boundary_bags(vocabulary, f), parts))
+    return np.array(vectors)
 
 
 def volume_and_boundary_bags(vocabulary: Vocabulary, features: dict) -> list[np.ndarray]:

@@ -30,8 +30,10 @@ that holds a candidate part ([`CANDIDATE_PARTS`][vhks.recipe.CANDIDATE_PARTS]) i
 reported but not shipped. A choice replaces the default only if it scores no lower
 than it on every held-out set and every robust row of the fresh draws; the report says
 whether this run's does, and which figures keep it out.
-The default (``combined_inout``) is the choice of an earlier run (draws 0 to 2
-selected, 3 and 4 held out) that met that rule against ``combined_robust``. After the
+The default (``combined_inout_spatial``) is the choice of the run at 6749fe0 (draws 0 to
+6 selected, 7 and 8 held out, no point meeting every target) that met that rule against
+``combined_inout``, itself the choice of an earlier run that met it against
+``combined_robust``. After the
 choice, the report gives the best rows any grid point reaches on the selection draws
 and on the fresh ones, as a ceiling of what the weights alone can reach there, and how
 far each transformation moves a shape against the distance between null shapes. The

@@ -102,7 +102,7 @@ GRID = {
 The grid of the run before (the recipes report at 431bb6b) with the shell harmonics at
 12 degrees beside (or in place of) the 8-degree ones: the mixed report's grid of the
 finer harmonics had its best points hold them at 1.5–2, the inside/outside D2 at 0.4–0.5
-and the spatial bag at ½ or less. The default's point (boundary ½, surface 2,
+and the spatial bag at ½ or less. ``combined_inout``'s point (boundary ½, surface 2,
 harmonics 2, inside/outside D2 0.15) is on it; the axes the run before never chose
 above their lowest weights (ShapeDNA, D2, D1, the spatial bag above ½) are thinner."""
 

@@ -820,6 +820,7 @@ COSTED = (
     "combined_robust",
     "combined_inout",
     "combined_spatial",
+    "combined_inout_spatial",
 )
 """Recipes the cost table times, besides every part (what every ingest computes)."""
 
@@ -831,6 +832,17 @@ recipe weighing it computes (timed as ``combined_spatial``)."""
 INGEST_PARTS = tuple(name for name in GLOBAL_PARTS if name != "spatial_bag")
 """The parts of [`EVERY_PART`][bench_recipes.EVERY_PART]."""
 
+EVERY_PART_SPATIAL = "every part and the spatial bag"
+"""The cost table's step of an ingest for a recipe that weighs the spatial bag (the default
+among them): every part of [`GLOBAL_PARTS`][vhks.recipe.GLOBAL_PARTS]."""
+
+STEPS = {
+    **{recipe: None for recipe in COSTED},
+    EVERY_PART: INGEST_PARTS,
+    EVERY_PART_SPATIAL: tuple(GLOBAL_PARTS),
+}
+"""The steps timed after describe: each recipe's parts (None), or the parts named."""
+
 
 def recipe_cost(paths: list[Path]) -> str:
     """Seconds per shape of describing, and of what follows it under each recipe.
@@ -839,9 +851,11 @@ def recipe_cost(paths: list[Path]) -> str:
     assignment, both samples, D2, D1 and ShapeDNA's logs. ``combined_surface``: and
     the surface bag. ``combined_rigid``: and the shell harmonics. ``combined_robust`` and
     ``combined_inout``: their parts, with both bags and samples as every ingest keeps
-    them; ``combined_spatial`` the same with the spatial bag. ``every part``, as an ingest
-    computes it for any recipe but a spatial one: both bags and samples and the parts of
-    [`INGEST_PARTS`][bench_recipes.INGEST_PARTS]. One process, in turn.
+    them; ``combined_spatial`` and ``combined_inout_spatial`` the same with the spatial
+    bag. ``every part``, as an ingest computes it for any recipe but a spatial one: both
+    bags and samples and the parts of [`INGEST_PARTS`][bench_recipes.INGEST_PARTS]; ``every
+    part and the spatial bag``, as it computes them for a spatial recipe, the default
+    among them. One process, in turn.
     """
     from vhks.bof import sample_descriptors
     from vhks.describe import describe
@@ -854,7 +868,7 @@ def recipe_cost(paths: list[Path]) -> str:
         "describe": [],
         "describe, ARPACK (`solver='cholmod'`)": [],
         "bag: after it": [],
-        **{f"{recipe}: after it": [] for recipe in (*COSTED, EVERY_PART)},
+        **{f"{step}: after it": [] for step in STEPS},
     }
     for path in paths:
         mesh = load_mesh(path)
@@ -869,8 +883,8 @@ def recipe_cost(paths: list[Path]) -> str:
         words.encode(descriptors, volume)
         sample_descriptors(descriptors, volume, 2048)
         seconds["bag: after it"].append(time.perf_counter() - clock)
-        for recipe in (*COSTED, EVERY_PART):
-            names = INGEST_PARTS if recipe == EVERY_PART else get_recipe(recipe).global_parts
+        for recipe, parts in STEPS.items():
+            names = parts if parts is not None else get_recipe(recipe).global_parts
             clock = time.perf_counter()
             boundary = bag_weights(volume, "boundary")
             words.encode_weighted(descriptors, [volume, boundary])
@@ -883,19 +897,21 @@ def recipe_cost(paths: list[Path]) -> str:
         lines.append(f"| {step} | {np.median(values):.3f} | {np.max(values):.3f} |")
     median = {step: float(np.median(values)) for step, values in seconds.items()}
     bag_path = median["describe"] + median["bag: after it"]
-    for recipe in (*COSTED, EVERY_PART):
+    for recipe, parts in STEPS.items():
         extra = median[f"{recipe}: after it"] - median["bag: after it"]
-        name = recipe.capitalize() if recipe == EVERY_PART else f"`{recipe}`"
+        name = recipe.capitalize() if parts is not None else f"`{recipe}`"
         lines.append(
             f"\n{name} adds {extra:.3f} s per shape: {100 * extra / bag_path:.1f} % of the "
             "`bag` path."
         )
     before = median["describe, ARPACK (`solver='cholmod'`)"] + median["bag: after it"]
-    now = median["describe"] + median[f"{EVERY_PART}: after it"]
+    spatial = "spatial_bag" in get_recipe(DEFAULT_RECIPE).global_parts
+    step = EVERY_PART_SPATIAL if spatial else EVERY_PART
+    now = median["describe"] + median[f"{step}: after it"]
     lines.append(
-        f"An ingest's description then costs {now:.3f} s (describe, every part) against "
-        f"{before:.3f} s for ARPACK's describe and `bag`, the path before the Lanczos solver "
-        f"and the recipes: {now / before:.2f}×."
+        f"An ingest's description under the default recipe (`{DEFAULT_RECIPE}`) then costs "
+        f"{now:.3f} s (describe, {step}) against {before:.3f} s for ARPACK's describe and "
+        f"`bag`, the path before the Lanczos solver and the recipes: {now / before:.2f}×."
     )
     return "\n".join(lines)
 

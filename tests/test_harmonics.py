@@ -36,7 +36,7 @@ def test_the_recurrence_gives_scipys_spherical_harmonics_and_they_are_orthonorma
     rng = np.random.default_rng(4)
     cosine = np.r_[-1.0, 1.0, 0.0, rng.uniform(-1, 1, 200)]
     polar, azimuth = np.arccos(cosine), rng.uniform(-np.pi, np.pi, len(cosine))
-    orders = associated_legendre(cosine, FINE_DEGREES)
+    orders = list(associated_legendre(cosine, FINE_DEGREES))
     assert [o.shape for o in orders] == [(len(cosine), FINE_DEGREES - m) for m in range(12)]
     for order, legendre in enumerate(orders):
         for degree in range(order, FINE_DEGREES):

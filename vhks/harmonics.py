@@ -19,6 +19,8 @@ changes when a shape bends: a recipe for collections of rigid objects uses it.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+
 import numpy as np
 
 from vhks.errors import ConfigError, MeshError
@@ -116,7 +118,7 @@ def shell_harmonics(centers: np.ndarray, mass: np.ndarray, degrees: int = DEGREE
     return amplitudes / amplitudes.sum()
 
 
-def associated_legendre(cosine: np.ndarray, degrees: int) -> list[np.ndarray]:
+def associated_legendre(cosine: np.ndarray, degrees: int) -> Iterator[np.ndarray]:
     """The orthonormal associated Legendre functions, order by order.
 
     P̄_l^m(cos θ) e^(imφ) is the spherical harmonic Y_l^m(θ, φ) (orthonormal on the
@@ -132,15 +134,15 @@ def associated_legendre(cosine: np.ndarray, degrees: int) -> list[np.ndarray]:
     degrees : int
         Degrees l = 0 … degrees − 1.
 
-    Returns
-    -------
-    list of np.ndarray, shape (N, degrees − m)
-        Entry m holds P̄_l^m for l = m … degrees − 1, one column per degree.
+    Yields
+    ------
+    np.ndarray, shape (N, degrees − m)
+        For m = 0 … degrees − 1 in turn, P̄_l^m for l = m … degrees − 1, one column per
+        degree (one order at a time, so that a large solid never holds them all).
     """
     x = np.asarray(cosine, dtype=np.float64)
     sine = np.sqrt(np.maximum(0.0, 1.0 - x * x))
     diagonal = np.full_like(x, np.sqrt(1 / (4 * np.pi)))
-    orders = []
     for m in range(degrees):
         if m > 0:
             diagonal = -np.sqrt((2 * m + 1) / (2 * m)) * sine * diagonal
@@ -151,8 +153,7 @@ def associated_legendre(cosine: np.ndarray, degrees: int) -> list[np.ndarray]:
             raise_by = np.sqrt((4 * degree**2 - 1) / (degree**2 - m**2))
             lower = np.sqrt(((degree - 1) ** 2 - m**2) / (4 * (degree - 1) ** 2 - 1))
             columns.append(raise_by * (x * columns[-1] - lower * columns[-2]))
-        orders.append(np.stack(columns, axis=1))
-    return orders
+        yield np.stack(columns, axis=1)
 
 
 def _shell_shares(position: np.ndarray) -> np.ndarray:

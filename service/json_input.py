@@ -55,25 +55,22 @@ def check_value(
         ``code`` naming the first problem found (``depth_code``, default ``code``,
         for nesting deeper than ``max_depth``).
     """
-    stack: list[tuple[Any, int, str]] = [(value, 0, what)]
+    if problem := _scalar_problem(value):
+        raise ServiceError(code, f"{what} {problem}")
+    # containers only: a long array of numbers formats no place name unless one is wrong
+    stack: list[tuple[Any, int, str]] = [(value, 0, what)] if isinstance(value, dict | list) else []
     while stack:
         item, depth, where = stack.pop()
-        if isinstance(item, dict | list):
-            if depth >= max_depth:
-                raise ServiceError(
-                    depth_code or code, f"{where} nests deeper than {max_depth} levels"
-                )
-            pairs = item.items() if isinstance(item, dict) else enumerate(item)
-            for key, child in pairs:
-                if isinstance(key, str):
-                    _check_text(key, f"a key of {where}", code)
+        if depth >= max_depth:
+            raise ServiceError(depth_code or code, f"{where} nests deeper than {max_depth} levels")
+        pairs = item.items() if isinstance(item, dict) else enumerate(item)
+        for key, child in pairs:
+            if isinstance(key, str) and (problem := _text_problem(key)):
+                raise ServiceError(code, f"a key of {where} {problem}")
+            if isinstance(child, dict | list):
                 stack.append((child, depth + 1, f"{where}[{key!r}]"))
-        elif isinstance(item, str):
-            _check_text(item, where, code)
-        elif isinstance(item, float) and not math.isfinite(item):
-            raise ServiceError(code, f"{where} is not a finite number")
-        elif isinstance(item, int) and not isinstance(item, bool) and abs(item) > INT64:
-            raise ServiceError(code, f"{where} is an integer beyond 64 bits")
+            elif problem := _scalar_problem(child):
+                raise ServiceError(code, f"{where}[{key!r}] {problem}")
 
 
 def check_metadata(metadata: Any) -> dict:
@@ -95,13 +92,25 @@ def check_metadata(metadata: Any) -> dict:
     return metadata
 
 
-def _check_text(text: str, where: str, code: str) -> None:
+def _scalar_problem(item: Any) -> str | None:
+    """What is wrong with a JSON scalar, or None (containers are not checked here)."""
+    if isinstance(item, float):
+        return None if math.isfinite(item) else "is not a finite number"
+    if isinstance(item, str):
+        return _text_problem(item)
+    if isinstance(item, int) and not isinstance(item, bool) and abs(item) > INT64:
+        return "is an integer beyond 64 bits"
+    return None
+
+
+def _text_problem(text: str) -> str | None:
     try:
         text.encode("utf-8")
     except UnicodeEncodeError:
-        raise ServiceError(code, f"{where} holds a lone surrogate (not valid Unicode)") from None
+        return "holds a lone surrogate (not valid Unicode)"
     if "\x00" in text:  # no database text type stores it (PostgreSQL refuses it)
-        raise ServiceError(code, f"{where} holds a NUL character")
+        return "holds a NUL character"
+    return None
 
 
 def _reject_constant(name: str) -> None:

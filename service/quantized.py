@@ -1,17 +1,25 @@
 """8-bit codes of a collection's vectors, whose scan bounds every exact L1 distance.
 
-A flat L1 scan of float32 vectors is bound by memory: a 328-value vector is
-1,312 bytes a shape. The codes hold each value in one byte, on a grid with one
+A flat L1 scan of float32 vectors is bound by memory: a 440-value vector is
+1,760 bytes a shape. The codes hold each value in one byte, on a grid with one
 offset and step per group of [`GROUP`][service.quantized.GROUP] consecutive
 values, and each vector's quantization residual r = Σ_d |x_d − x̂_d|. A query
-is coded on the same grid (residual r_q), and the scan gives, for every stored
+is clipped to the grid's range and coded on a grid
+[`QUERY_FINE`][service.quantized.QUERY_FINE] times finer (residual r_q, that much
+smaller than a vector's; the clipped part adds the same exact amount to every
+distance, since no x̂ lies outside the range), and the scan gives, for every stored
 vector,
 
-    S = Σ_groups step · Σ_(d in group) |c_qd − c_xd|  =  L1(q̂, x̂),
+    S = Σ_d |q̂_d − x̂_d|  =  L1(q̂, x̂),
 
 so by the triangle inequality the exact distance lies in [S − r − r_q, S + r + r_q].
 Whichever vectors' lower bound does not exceed the k-th smallest upper bound
 hold the k nearest: only those need their exact distance.
+
+The scan reads the stored bytes only: with the query's fine code written
+Fc + f (0 ≤ f < F), |F·a − (Fc + f)| = F·|a − c| + f when a ≤ c and
+F·|a − c| − f when a > c, so S is a sum of byte differences and of the f of the
+values above c, both in 8-bit lanes.
 
 The grid clips each group at the 0.1 and 99.9 percentiles of (a sample of) the
 finite values it was fitted on: a clipped value only widens its own vector's
@@ -55,10 +63,14 @@ FIT_SAMPLE = 65_536
 PUT_CHUNK = BLOCK
 """Vectors coded at a time."""
 
+QUERY_FINE = 16
+"""How many times finer than the stored vectors' grid a query is coded (a power of 2, at
+most 32: the fine remainders of GROUP values still sum within a byte)."""
+
 RELATIVE_SLACK = 1e-4
 """Relative widening of the k-th upper bound that covers float32 rounding: of the scan's
-sums (about 41 terms) and of faiss's exact distances (at most d · 2⁻²⁴ relative, 2e-5 at
-d = 328), so it holds for vectors up to a few thousand values."""
+sums (one term a group, 55 at d = 440) and of faiss's exact distances (at most d · 2⁻²⁴
+relative, 2.6e-5 at d = 440), so it holds for vectors up to a few thousand values."""
 
 
 class QuantizedScan:
@@ -212,27 +224,54 @@ class QuantizedScan:
             lower ≤ L1(query, vector) ≤ upper, before the float32 rounding that
             [`RELATIVE_SLACK`][service.quantized.RELATIVE_SLACK] covers.
         """
-        lower, upper = self._slot_bounds(query, run or in_turn, parts)
+        scanned, offset, residual, _ = self._scan(query, run or in_turn, parts, 1)
+        scanned += offset
+        slack = self._residual + residual  # inf for empty slots and non-finite vectors
         held = self._ids >= 0
-        return self._ids[held], lower[held], upper[held]
+        return self._ids[held], (scanned - slack)[held], (scanned + slack)[held]
 
-    def _slot_bounds(
-        self, query: np.ndarray, run: Callable[..., list], parts: int
-    ) -> tuple[np.ndarray, np.ndarray]:
-        """(lower, upper) per slot; an empty slot's are −inf and +inf."""
-        codes, residual = _quantize(query[None], self._low, self._step, self._groups * GROUP)
+    def _scan(
+        self, query: np.ndarray, run: Callable[..., list], parts: int, wanted: int
+    ) -> tuple[np.ndarray, float, np.float32, np.ndarray]:
+        """The scan of every slot.
+
+        Returns
+        -------
+        scanned : np.ndarray of float32, shape (slots,)
+            S − offset per slot.
+        offset : float
+            The part of S common to every slot.
+        residual : np.float32
+            The query's residual r_q.
+        smallest : np.ndarray of float64, shape (tasks·wanted,)
+            The ``wanted`` smallest S − offset + r of each task's slots (inf where a task
+            has fewer): the wanted-th smallest of them all plus offset + r_q is the
+            wanted-th smallest upper bound.
+        """
+        coarse, fine, offset, residual = _quantize_query(
+            query, self._low, self._step, self._groups * GROUP
+        )
         scanned = np.zeros(len(self._residual), dtype=np.float32)
         used = -(-self._end // BLOCK)  # past the last used slot, the slack is inf
         cuts = np.linspace(0, used, min(parts, used) + 1).astype(int)
+        smallest = np.full((max(len(cuts) - 1, 1), wanted), np.inf)
         tasks = [
             functools.partial(
-                _scan_blocks, self._codes, codes[0], self._group_step, first, last, scanned
+                _scan_blocks,
+                self._codes,
+                coarse,
+                fine,
+                self._group_step,
+                self._residual,
+                first,
+                last,
+                scanned,
+                smallest[task],
             )
-            for first, last in itertools.pairwise(cuts.tolist())
+            for task, (first, last) in enumerate(itertools.pairwise(cuts.tolist()))
         ]
         run(tasks)
-        slack = self._residual + residual[0]  # inf for empty slots and non-finite vectors
-        return scanned - slack, scanned + slack
+        return scanned, float(offset), residual, smallest.ravel()
 
     def candidates(
         self, query: np.ndarray, wanted: int, run: Callable[..., list] | None = None, parts: int = 1
@@ -257,11 +296,12 @@ class QuantizedScan:
         wanted = min(wanted, len(self))
         if wanted == 0:
             return np.empty(0, dtype=np.int64)
-        lower, upper = self._slot_bounds(query, run or in_turn, parts)
-        bound = float(np.partition(upper, wanted - 1)[wanted - 1])
-        # the wanted-th distance is at most `bound`: so is the lower bound of each of the
+        scanned, offset, residual, smallest = self._scan(query, run or in_turn, parts, wanted)
+        upper = np.partition(smallest, wanted - 1)[wanted - 1] + offset + residual
+        # the wanted-th distance is at most `upper`: so is the lower bound of each of the
         # wanted nearest, widened for the rounding of the scan and of the exact distances
-        chosen = self._ids[lower <= bound * (1 + RELATIVE_SLACK)]
+        limit = upper * (1 + RELATIVE_SLACK) - offset + residual
+        chosen = self._ids[scanned - self._residual <= limit]
         return chosen[chosen >= 0]
 
 
@@ -299,6 +339,49 @@ def _quantize(
     return codes.astype(np.uint8), rounded
 
 
+def _quantize_query(
+    query: np.ndarray, low: np.ndarray, step: np.ndarray, length: int
+) -> tuple[np.ndarray, np.ndarray, np.float32, np.float32]:
+    """A query's code on the grid QUERY_FINE times finer than the stored vectors'.
+
+    Parameters
+    ----------
+    query : np.ndarray, shape (d,)
+    low, step : np.ndarray, shape (length,)
+        The stored vectors' grid (see :func:`_quantize`).
+    length : int
+        Padded length, groups·GROUP.
+
+    Returns
+    -------
+    coarse, fine : np.ndarray of uint8, shape (length,)
+        The fine code QUERY_FINE·coarse + fine of each value, 0 ≤ fine < QUERY_FINE;
+        a padded value takes the stored vectors' code of 0, so it adds nothing to S.
+    offset : np.float32
+        The part of S that is the same for every vector: Σ_d step_d · fine_d / QUERY_FINE,
+        and how far the query lies outside the grid (exact, since no x̂ does).
+    residual : np.float32
+        Σ_d |q_d − q̂_d|, rounded up; inf for a query with a non-finite value.
+    """
+    query = np.asarray(query, dtype=np.float64).reshape(-1)
+    padded = np.zeros(length)
+    padded[: len(query)] = np.nan_to_num(query, nan=0.0, posinf=0.0, neginf=0.0)
+    # every stored x̂ lies in [low, top]: past them, |q − x̂| = |q − clipped| + |clipped − x̂|
+    clipped = np.clip(padded, low, low + 255 * step)
+    beyond = np.abs(padded - clipped)[: len(query)].sum()
+    codes = np.clip(np.rint((clipped - low) / step * QUERY_FINE), 0, 255 * QUERY_FINE)
+    padding = np.clip(np.rint((0.0 - low[len(query) :]) / step[len(query) :]), 0, 255)
+    codes[len(query) :] = padding * QUERY_FINE
+    residual = np.abs(clipped - (low + step * codes / QUERY_FINE))[: len(query)].sum()
+    coarse, fine = np.divmod(codes.astype(np.int64), QUERY_FINE)
+    offset = beyond + float((step * fine).sum() / QUERY_FINE)
+    if not (np.isfinite(query).all() and abs(offset) < np.finfo(np.float32).max):
+        offset, residual = 0.0, np.inf  # bounds that leave every vector to the exact scan
+    with np.errstate(over="ignore"):
+        rounded = np.nextafter(np.float32(residual), np.float32(np.inf))
+    return coarse.astype(np.uint8), fine.astype(np.uint8), np.float32(offset), rounded
+
+
 def _write_run(codes: np.ndarray, start: int, rows: np.ndarray) -> None:
     """Write the codes of consecutive slots start, start + 1, … (rows: shape (m, length))."""
     slot, done = start, 0
@@ -334,38 +417,77 @@ def in_pool(pool: Executor) -> Callable[[Sequence[Callable[[], T]]], list[T]]:
 
 
 @numba.njit(nogil=True, cache=True)
-def _scan_blocks(codes, query, step, first, last, out):  # pragma: no cover - compiled
-    """S = L1(q̂, x̂) of every vector of blocks [first, last), written to ``out``.
+def _scan_blocks(
+    codes, coarse, fine, step, residual, first, last, out, smallest
+):  # pragma: no cover - compiled
+    """S − offset of every vector of blocks [first, last), and the smallest of S − offset + r.
 
     Parameters
     ----------
     codes : np.ndarray of uint8, shape (blocks, groups·GROUP, BLOCK)
-    query : np.ndarray of uint8, shape (groups·GROUP,)
+    coarse, fine : np.ndarray of uint8, shape (groups·GROUP,)
+        The query's fine code QUERY_FINE·coarse + fine.
     step : np.ndarray of float32, shape (groups,)
+    residual : np.ndarray of float32, shape (blocks·BLOCK,)
+        Each slot's r (inf for an empty slot).
     first, last : int
     out : np.ndarray of float32, shape (blocks·BLOCK,)
+        Where S − offset is written.
+    smallest : np.ndarray of float64, shape (wanted,)
+        A max-heap, filled with inf, left holding the wanted smallest S − offset + r.
     """
     _, length, block = codes.shape
     sums = np.zeros(block, np.uint16)
+    above = np.zeros(block, np.uint8)
+    twice = np.float32(2.0 / QUERY_FINE)
     total = np.zeros(block, np.float32)
     for b in range(first, last):
         total[:] = 0
         for j in range(length):
-            q = query[j]
+            c = coarse[j]
+            f = fine[j]
             column = codes[b, j]
             for i in range(block):
                 a = column[i]
-                sums[i] += (a - q) if a > q else (q - a)
-            if j % GROUP == GROUP - 1:  # GROUP · 255 fits the 16-bit sums
+                # byte arithmetic throughout, so that the loop runs in 8-bit lanes
+                sums[i] += np.uint16(np.uint8(max(a, c) - min(a, c)))
+                above[i] += f if a > c else np.uint8(0)
+            # GROUP · 255 fits the 16-bit sums, GROUP · (QUERY_FINE − 1) the 8-bit ones
+            if j % GROUP == GROUP - 1:
                 s = step[j // GROUP]
                 for i in range(block):
-                    total[i] += s * np.float32(sums[i])
+                    total[i] += s * (np.float32(sums[i]) - twice * np.float32(above[i]))
                     sums[i] = 0
-        out[b * block : (b + 1) * block] = total
+                    above[i] = 0
+        start = b * block
+        out[start : start + block] = total
+        for i in range(block):
+            upper = np.float64(total[i]) + residual[start + i]
+            if upper < smallest[0]:
+                _replace_top(smallest, upper)
+
+
+@numba.njit(nogil=True, cache=True)
+def _replace_top(heap, value):  # pragma: no cover - compiled
+    """Put ``value`` in place of a max-heap's largest value and sift it down."""
+    i, size = 0, len(heap)
+    while True:
+        child = 2 * i + 1
+        if child >= size:
+            break
+        if child + 1 < size and heap[child + 1] > heap[child]:
+            child += 1
+        if heap[child] <= value:
+            break
+        heap[i] = heap[child]
+        i = child
+    heap[i] = value
 
 
 def warm_up() -> None:
     """Compile the scan (or load it from numba's cache) before a search needs it."""
     codes = np.zeros((1, GROUP, BLOCK), dtype=np.uint8)
     query = np.zeros(GROUP, dtype=np.uint8)
-    _scan_blocks(codes, query, np.ones(1, np.float32), 0, 1, np.empty(BLOCK, np.float32))
+    one = np.ones(BLOCK, np.float32)
+    scanned, smallest = np.empty(BLOCK, np.float32), np.full(1, np.inf)
+    _scan_blocks(codes, query, query, one[:1], one, 0, 1, scanned, smallest)

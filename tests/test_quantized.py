@@ -8,7 +8,15 @@ import numpy as np
 import pytest
 
 from service.index import BagIndex, ShapeCard
-from service.quantized import RELATIVE_SLACK, QuantizedScan, in_pool
+from service.quantized import (
+    GROUP,
+    QUERY_FINE,
+    RELATIVE_SLACK,
+    QuantizedScan,
+    _quantize,
+    _quantize_query,
+    in_pool,
+)
 
 
 def _l1(vectors: np.ndarray, query: np.ndarray) -> np.ndarray:
@@ -208,3 +216,35 @@ def test_bulk_adds_code_once_at_the_end() -> None:
     np.testing.assert_array_equal(coded.search(vectors[7], 9)[0], flat.search(vectors[7], 9)[0])
     coded.add([7], vectors[8][None], [_card()], code=False)  # codes would go stale: dropped
     assert coded._codes is None
+
+
+def test_scan_is_the_distance_of_the_coded_query_to_the_codes() -> None:
+    rng = np.random.default_rng(10)
+    dim = 45  # three padded values
+    vectors = _vectors(rng, 1500, dim)
+    scan = QuantizedScan(dim, [(np.arange(1500), vectors)])
+    query = _vectors(rng, 1, dim)[0] * 3  # some values past the grid
+    length = scan._groups * GROUP
+    coarse, fine, _, residual = _quantize_query(query, scan._low, scan._step, length)
+    codes, _ = _quantize(vectors, scan._low, scan._step, length)
+    stored = (scan._low + scan._step * codes)[:, :dim]
+    coded = (scan._low + scan._step * (coarse + fine / QUERY_FINE))[:dim]
+    clipped = np.clip(query, scan._low[:dim], (scan._low + 255 * scan._step)[:dim])
+    want = _l1(stored, coded) + np.abs(query - clipped).sum()
+    with ThreadPoolExecutor(1) as pool:
+        scanned, offset, _, _ = scan._scan(query, in_pool(pool), 2, 1)
+    slots = [scan._slot_of[shape_id] for shape_id in range(1500)]
+    np.testing.assert_allclose(scanned[slots] + offset, want, rtol=1e-5)
+    # a query's residual is its rounding to the fine grid: nothing for the clipped part
+    assert residual <= (scan._step[:dim] / (2 * QUERY_FINE)).sum() * (1 + 1e-6)
+    assert np.isclose(residual, np.abs(clipped - coded).sum(), rtol=1e-6)
+
+
+def test_a_query_with_values_beyond_float32_is_left_to_the_exact_scan() -> None:
+    rng = np.random.default_rng(11)
+    vectors = _vectors(rng, 500, 16)
+    scan = QuantizedScan(16, [(np.arange(500), vectors)])
+    query = np.full(16, 3e38, np.float32)
+    query[0] = np.nan
+    for bad in (query, np.full(16, 3e38, np.float32)):
+        assert len(scan.candidates(bad, 3)) == 500

@@ -8,7 +8,9 @@ Run ``make bench`` or ``python benchmarks/bench_service.py [--data DIR] [--repor
 * Search: 1k, 10k and 100k stored vectors (inserted directly into the database,
   random distributions of the default recipe's length, or of each of ``--dims``),
   then ``POST .../search`` by vector and by shape id from one client (latency
-  p50/p99) and from 16 concurrent clients, each its own process (latency and
+  p50/p99; a server per length at once, the client's requests taken by the lengths in
+  turn, so that their p50s share the host's slow spells and compare) and from 16
+  concurrent clients, each its own process, one server at a time (latency and
   requests per second). Client-side wall-clock times on localhost: the clients
   share the machine's cores with the server. ``--codes on,off`` measures each
   setting with and without the 8-bit codes of large indexes.
@@ -22,6 +24,7 @@ asserts nothing. Without the meshes (``--data`` or
 from __future__ import annotations
 
 import argparse
+import contextlib
 import multiprocessing
 import os
 import sys
@@ -144,48 +147,85 @@ def _timed(client: httpx.Client, bodies: list[dict], out: list[float]) -> None:
 
 
 def search_latency(
-    size: int, requests: int, clients: int, dim: int = DIM, threads: int = 0, codes: bool = True
+    size: int,
+    requests: int,
+    clients: int,
+    dims: list[int],
+    threads: int = 0,
+    codes: bool = True,
 ) -> list[str]:
-    """Rows of the latency table for one database size, vector length, search threads and
-    whether the index may scan 8-bit codes first (the default) or only the vectors."""
-    rows = []
+    """Rows of the latency table for one database size, search threads and whether the index
+    may scan 8-bit codes first (the default) or only the vectors, for each vector length.
+
+    A server per length runs at once; one client's searches go to them in turn, one
+    request each, so that the host's slow spells weigh on every length alike and their
+    p50s compare. Concurrent clients then measure each server on its own.
+    """
     rng = np.random.default_rng(size)
-    scan = "codes first" if codes and size * dim >= CODES_FROM else "vectors"
     environment = {"VHKS_SEARCH_THREADS": str(threads)}
     if not codes:
         environment["VHKS_SEARCH_CODES_FROM"] = "0"
-    with tempfile.TemporaryDirectory() as folder:
-        fill_database(Path(folder), size, dim=dim)
-        server = LiveServer(Path(folder), environment).start()
-        try:
-            for kind in ("vector", "id"):
-                with server.client() as client:
-                    _timed(client, _queries(kind, WARM_UP, size, rng, dim), [])  # caches, allocator
-                    single: list[float] = []
-                    _timed(client, _queries(kind, requests, size, rng, dim), single)
-                p50, p99 = percentiles(single)
-                rows.append(
-                    f"| {size:,} | {dim} | {threads or 'per core'} | {scan} | {kind} | 1 | "
-                    f"{p50:.2f} | {p99:.2f} | {1 / np.mean(single):.0f} |"
-                )
-                per_client = [
-                    _queries(kind, requests // clients, size, rng, dim) for _ in range(clients)
-                ]
-                with multiprocessing.get_context("fork").Pool(clients) as pool:
-                    start_at = time.perf_counter() + CLIENT_START_S  # all clients at once
-                    parts = pool.starmap(
-                        _client_run, [(server.url, b, start_at) for b in per_client]
-                    )
-                elapsed = max(end for end, _ in parts) - start_at
-                many = [seconds for _, part in parts for seconds in part]
-                p50, p99 = percentiles(many)
-                rows.append(
-                    f"| {size:,} | {dim} | {threads or 'per core'} | {scan} | {kind} | {clients} "
-                    f"| {p50:.2f} | {p99:.2f} | {len(many) / elapsed:.0f} |"
-                )
-        finally:
-            server.stop()
-    return rows
+    with contextlib.ExitStack() as stack:
+        servers = {}
+        for dim in dims:
+            folder = Path(stack.enter_context(tempfile.TemporaryDirectory()))
+            fill_database(folder, size, dim=dim)
+            servers[dim] = LiveServer(folder, environment).start()
+            stack.callback(servers[dim].stop)
+        rows = {dim: [] for dim in dims}
+        for kind in ("vector", "id"):
+            single = _interleaved(servers, kind, requests, size, rng)
+            for dim in dims:
+                rows[dim].append(_row(size, dim, threads, codes, kind, 1, single[dim]))
+                many, rate = _concurrent(servers[dim].url, kind, requests, clients, size, rng, dim)
+                rows[dim].append(_row(size, dim, threads, codes, kind, clients, many, rate))
+    return [row for dim in dims for row in rows[dim]]
+
+
+def _interleaved(
+    servers: dict, kind: str, requests: int, size: int, rng: np.random.Generator
+) -> dict[int, list[float]]:
+    """One client's latencies per vector length, the lengths' requests taken in turn."""
+    with contextlib.ExitStack() as stack:
+        clients = {dim: stack.enter_context(server.client()) for dim, server in servers.items()}
+        bodies = {dim: _queries(kind, WARM_UP + requests, size, rng, dim) for dim in servers}
+        seconds: dict[int, list[float]] = {dim: [] for dim in servers}
+        for turn in range(WARM_UP + requests):  # the first WARM_UP: caches, allocator
+            for dim, client in clients.items():
+                _timed(client, bodies[dim][turn : turn + 1], seconds[dim])
+    return {dim: times[WARM_UP:] for dim, times in seconds.items()}
+
+
+def _concurrent(
+    url: str, kind: str, requests: int, clients: int, size: int, rng: np.random.Generator, dim: int
+) -> tuple[list[float], float]:
+    """Latencies of ``clients`` concurrent clients, and the requests per second of them all."""
+    per_client = [_queries(kind, requests // clients, size, rng, dim) for _ in range(clients)]
+    with multiprocessing.get_context("fork").Pool(clients) as pool:
+        start_at = time.perf_counter() + CLIENT_START_S  # all clients at once
+        parts = pool.starmap(_client_run, [(url, b, start_at) for b in per_client])
+    elapsed = max(end for end, _ in parts) - start_at
+    many = [seconds for _, part in parts for seconds in part]
+    return many, len(many) / elapsed
+
+
+def _row(
+    size: int,
+    dim: int,
+    threads: int,
+    codes: bool,
+    kind: str,
+    clients: int,
+    seconds: list[float],
+    rate: float | None = None,
+) -> str:
+    scan = "codes first" if codes and size * dim >= CODES_FROM else "vectors"
+    p50, p99 = percentiles(seconds)
+    rate = 1 / np.mean(seconds) if rate is None else rate
+    return (
+        f"| {size:,} | {dim} | {threads or 'per core'} | {scan} | {kind} | {clients} | "
+        f"{p50:.2f} | {p99:.2f} | {rate:.0f} |"
+    )
 
 
 def _client_run(url: str, bodies: list[dict], start_at: float) -> tuple[float, list[float]]:
@@ -242,9 +282,9 @@ def main(argv: list[str] | None = None) -> int:
     ]
     for codes in (c.strip() == "on" for c in args.codes.split(",") if c.strip()):
         for threads in (int(t) for t in args.search_threads.split(",") if t):
-            for dim in (int(d) for d in args.dims.split(",") if d):
-                for size in (int(s) for s in args.sizes.split(",") if s):
-                    lines += search_latency(size, args.requests, args.clients, dim, threads, codes)
+            dims = [int(d) for d in args.dims.split(",") if d]
+            for size in (int(s) for s in args.sizes.split(",") if s):
+                lines += search_latency(size, args.requests, args.clients, dims, threads, codes)
     report.add("\n".join(lines))
     report.publish()
     return 0

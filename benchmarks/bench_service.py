@@ -9,7 +9,7 @@ Run ``make bench`` or ``python benchmarks/bench_service.py [--data DIR] [--repor
   random distributions of the default recipe's length, or of each of ``--dims``),
   then ``POST .../search`` by vector and by shape id from one client (latency
   p50/p99; a server per length at once, the client's requests taken by the lengths in
-  turn, so that their p50s share the host's slow spells and compare) and from 16
+  turns of 25, so that their p50s share the host's slow spells and compare) and from 16
   concurrent clients, each its own process, one server at a time (latency and
   requests per second). Client-side wall-clock times on localhost: the clients
   share the machine's cores with the server. ``--codes on,off`` measures each
@@ -49,6 +49,9 @@ DIM = DEFAULT_DIM
 """Length of the stored vectors: the default recipe's with the shipped words."""
 WARM_UP = 300
 """Searches run before each measurement (the first few hundred are slower)."""
+TURN = 25
+"""Requests one client sends a server before the next length's turn: the first of a turn
+finds the caches holding another server's data, the rest their own, as back to back."""
 CLIENT_START_S = 2.0
 """Seconds given to the client processes to start before they all begin."""
 
@@ -157,9 +160,9 @@ def search_latency(
     """Rows of the latency table for one database size, search threads and whether the index
     may scan 8-bit codes first (the default) or only the vectors, for each vector length.
 
-    A server per length runs at once; one client's searches go to them in turn, one
-    request each, so that the host's slow spells weigh on every length alike and their
-    p50s compare. Concurrent clients then measure each server on its own.
+    A server per length runs at once; one client's searches go to them in turns of
+    [`TURN`][bench_service.TURN] requests, so that the host's slow spells weigh on every
+    length alike and their p50s compare. Concurrent clients then measure each server on its own.
     """
     rng = np.random.default_rng(size)
     environment = {"VHKS_SEARCH_THREADS": str(threads)}
@@ -190,9 +193,9 @@ def _interleaved(
         clients = {dim: stack.enter_context(server.client()) for dim, server in servers.items()}
         bodies = {dim: _queries(kind, WARM_UP + requests, size, rng, dim) for dim in servers}
         seconds: dict[int, list[float]] = {dim: [] for dim in servers}
-        for turn in range(WARM_UP + requests):  # the first WARM_UP: caches, allocator
+        for start in range(0, WARM_UP + requests, TURN):  # the first WARM_UP: caches, allocator
             for dim, client in clients.items():
-                _timed(client, bodies[dim][turn : turn + 1], seconds[dim])
+                _timed(client, bodies[dim][start : start + TURN], seconds[dim])
     return {dim: times[WARM_UP:] for dim, times in seconds.items()}
 
 

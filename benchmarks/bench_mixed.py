@@ -2,7 +2,8 @@
 
 Run ``python benchmarks/bench_mixed.py [--data DIR] [--out DIR] [--k-max K]``. It reads (or
 fills) the descriptor cache of [`bench_recipes`][bench_recipes] under ``OUT/cache`` and
-reports, for the default recipe and ``combined_spatial``:
+reports, for the default recipe, ``combined_inout`` (the default before, and the fallback
+of other descriptor settings) and ``combined_spatial``:
 
 - the mixed row (mAP % at strength ≤ 5) of each of the nine draws, 0–6 (the recipes'
   selection) and 7–8 (held out), and over all of them;
@@ -49,7 +50,7 @@ from vhks.evaluation.benchmark import (
 )
 from vhks.evaluation.report import Report, add_report_option, script_argv
 from vhks.evaluation.transformations import TRANSFORMATIONS, mixed_draw
-from vhks.recipe import DEFAULT_RECIPE, Recipe, get_recipe
+from vhks.recipe import DEFAULT_RECIPE, FALLBACK_RECIPE, Recipe, get_recipe
 from vhks.threads import limit_threads
 
 SEEDS = (*br.SELECTION_SEEDS, *br.FRESH_SEEDS)
@@ -357,7 +358,12 @@ def main(argv: list[str] | None = None) -> int:
         f"Descriptor cache `{cache}`.\n\n"
         "## The mixed row per draw, mAP % at strength ≤ 5\n\n"
         + "\n".join(
-            per_draw_table(null_parts, drawn, own, [default, get_recipe("combined_spatial")])
+            per_draw_table(
+                null_parts,
+                drawn,
+                own,
+                [default, get_recipe(FALLBACK_RECIPE), get_recipe("combined_spatial")],
+            )
         )
     )
     rows, shares = misses(null_parts, drawn, queries, own, labels, default)

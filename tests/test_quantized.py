@@ -56,7 +56,9 @@ def test_bounds_are_tight_enough_to_leave_few_candidates() -> None:
     found = scan.candidates(query, 26)
     nearest = np.argsort(_l1(vectors, query))[:26]
     assert set(nearest) <= set(found.tolist())
-    assert len(found) < 0.1 * len(vectors)
+    # the query's own residual is a sixteenth of a vector's: on the vectors' grid this
+    # query left 1,415 candidates
+    assert len(found) < 0.02 * len(vectors)
 
 
 def test_candidates_follow_replacements_and_removals() -> None:

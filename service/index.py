@@ -152,8 +152,15 @@ class BagIndex:
         ``code=False`` leaves the codes to a later [`code`][service.index.BagIndex.code]
         (a bulk load codes once at its end, not at each doubling); codes held meanwhile
         are dropped.
+
+        Raises
+        ------
+        ValueError
+            When an id is given twice (the flat slices would keep both, the codes one).
         """
         ids = np.asarray(ids, dtype=np.int64)
+        if len(np.unique(ids)) != len(ids):
+            raise ValueError("the ids of one add must be unique")
         bags = np.ascontiguousarray(bags, dtype=np.float32).reshape(len(ids), self.dim)
         if code and self._wants_codes(len(self) + len(ids)):
             warm_up()  # compiled (once per process) before searches have to wait for it
@@ -336,8 +343,10 @@ class BagIndex:
             distances.append(faiss.pairwise_distances(query[None], bags, faiss.METRIC_L1)[0])
             found.append(ids[mask])
         distances, found = np.concatenate(distances), np.concatenate(found)
-        finite = np.isfinite(distances)  # the flat scan never returns an inf or NaN distance
-        return distances[finite][None], found[finite][None]
+        # as the flat scan, whose heap starts at float32's largest value: no distance of it,
+        # nor an inf or NaN one
+        kept = distances < np.finfo(np.float32).max
+        return distances[kept][None], found[kept][None]
 
     def search(
         self, bag: np.ndarray, k: int, allowed: np.ndarray | None = None

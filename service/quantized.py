@@ -72,6 +72,15 @@ RELATIVE_SLACK = 1e-4
 sums (one term a group, 55 at d = 440) and of faiss's exact distances (at most d · 2⁻²⁴
 relative, 2.6e-5 at d = 440), so it holds for vectors up to a few thousand values."""
 
+MIN_STEP = 2.0**-100
+"""Smallest step of the grid: a normal float32 far from the subnormals, so that the scan's
+products keep float32's relative precision (a finer range is coded more coarsely, its
+residuals wider)."""
+
+ABSOLUTE_SLACK = 2.0**-149
+"""Widening of the k-th upper bound per value for faiss's sums of subnormal float32 terms,
+whose rounding is absolute (half the least subnormal each), not relative."""
+
 
 class QuantizedScan:
     """The codes of a set of vectors by id, and the candidates a query's bounds leave.
@@ -147,6 +156,7 @@ class QuantizedScan:
         step = (high - low) / 255
         # a constant group still needs a positive step; its values are all at `low`
         step = np.where(step > 0, step, np.maximum(np.abs(low), 1.0) * 1e-6)
+        step = np.maximum(step, MIN_STEP)
         return np.repeat(low, GROUP), np.repeat(step, GROUP)
 
     def put(self, ids: Sequence[int] | np.ndarray, vectors: np.ndarray) -> None:
@@ -238,7 +248,7 @@ class QuantizedScan:
         Returns
         -------
         scanned : np.ndarray of float32, shape (slots,)
-            S − offset per slot.
+            S − offset per slot (inf where the sum passes float32's range).
         offset : float
             The part of S common to every slot.
         residual : np.float32
@@ -271,7 +281,7 @@ class QuantizedScan:
             for task, (first, last) in enumerate(itertools.pairwise(cuts.tolist()))
         ]
         run(tasks)
-        return scanned, float(offset), residual, smallest.ravel()
+        return scanned, offset, residual, smallest.ravel()
 
     def candidates(
         self, query: np.ndarray, wanted: int, run: Callable[..., list] | None = None, parts: int = 1
@@ -300,8 +310,11 @@ class QuantizedScan:
         upper = np.partition(smallest, wanted - 1)[wanted - 1] + offset + residual
         # the wanted-th distance is at most `upper`: so is the lower bound of each of the
         # wanted nearest, widened for the rounding of the scan and of the exact distances
-        limit = upper * (1 + RELATIVE_SLACK) - offset + residual
-        chosen = self._ids[scanned - self._residual <= limit]
+        limit = upper * (1 + RELATIVE_SLACK) + self.dim * ABSOLUTE_SLACK - offset + residual
+        with np.errstate(invalid="ignore"):  # inf − inf: a NaN, not chosen by the bound
+            chosen = (scanned - self._residual <= limit) | np.isinf(scanned)
+        # a sum past float32's range (inf) bounds nothing: its vector is chosen
+        chosen = self._ids[chosen]
         return chosen[chosen >= 0]
 
 
@@ -341,7 +354,7 @@ def _quantize(
 
 def _quantize_query(
     query: np.ndarray, low: np.ndarray, step: np.ndarray, length: int
-) -> tuple[np.ndarray, np.ndarray, np.float32, np.float32]:
+) -> tuple[np.ndarray, np.ndarray, float, np.float32]:
     """A query's code on the grid QUERY_FINE times finer than the stored vectors'.
 
     Parameters
@@ -357,7 +370,7 @@ def _quantize_query(
     coarse, fine : np.ndarray of uint8, shape (length,)
         The fine code QUERY_FINE·coarse + fine of each value, 0 ≤ fine < QUERY_FINE;
         a padded value takes the stored vectors' code of 0, so it adds nothing to S.
-    offset : np.float32
+    offset : float
         The part of S that is the same for every vector: Σ_d step_d · fine_d / QUERY_FINE,
         and how far the query lies outside the grid (exact, since no x̂ does).
     residual : np.float32
@@ -379,7 +392,7 @@ def _quantize_query(
         offset, residual = 0.0, np.inf  # bounds that leave every vector to the exact scan
     with np.errstate(over="ignore"):
         rounded = np.nextafter(np.float32(residual), np.float32(np.inf))
-    return coarse.astype(np.uint8), fine.astype(np.uint8), np.float32(offset), rounded
+    return coarse.astype(np.uint8), fine.astype(np.uint8), float(offset), rounded
 
 
 def _write_run(codes: np.ndarray, start: int, rows: np.ndarray) -> None:
@@ -488,6 +501,6 @@ def warm_up() -> None:
     """Compile the scan (or load it from numba's cache) before a search needs it."""
     codes = np.zeros((1, GROUP, BLOCK), dtype=np.uint8)
     query = np.zeros(GROUP, dtype=np.uint8)
-    one = np.ones(BLOCK, np.float32)
+    residual = np.ones(BLOCK, np.float32)
     scanned, smallest = np.empty(BLOCK, np.float32), np.full(1, np.inf)
-    _scan_blocks(codes, query, query, one[:1], one, 0, 1, scanned, smallest)
+    _scan_blocks(codes, query, query, residual[:1], residual, 0, 1, scanned, smallest)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import warnings
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
@@ -250,3 +251,55 @@ def test_a_query_with_values_beyond_float32_is_left_to_the_exact_scan() -> None:
     query[0] = np.nan
     for bad in (query, np.full(16, 3e38, np.float32)):
         assert len(scan.candidates(bad, 3)) == 500
+
+
+def _subnormal_step() -> list[tuple[np.ndarray, np.ndarray]]:
+    """A grid whose step is a subnormal float32 (a float32 step would be 33 % off)."""
+    tiny = np.float32(2.0**-149)
+    first = np.array([[0]] * 10 + [[383 * tiny]] * 10, np.float32)
+    return [(np.arange(20), first), (np.arange(100, 117), np.full((17, 1), -450 * tiny))]
+
+
+def _largest_distance() -> list[tuple[np.ndarray, np.ndarray]]:
+    """A distance of exactly float32's largest value, which the flat scan never returns."""
+    return [(np.arange(2), np.array([[0], [np.finfo(np.float32).max]], np.float32))]
+
+
+def _sums_past_float32() -> list[tuple[np.ndarray, np.ndarray]]:
+    """Codes whose distance sums pass float32's range while exact distances do not."""
+    big = 1e38
+    near = ((np.array([108] * 4 + [109] * 4) - 0.49) * big / 255)[None]
+    far = np.zeros((17, 8))
+    far[:, 0], far[:, 1:] = 3e38, 0.06e38
+    return [
+        (np.arange(20), np.array([[0.0] * 8] * 10 + [[big] * 8] * 10)),
+        (np.array([100]), near),
+        (np.arange(200, 217), far),
+    ]
+
+
+@pytest.mark.parametrize("adds", [_subnormal_step, _largest_distance, _sums_past_float32])
+def test_extreme_magnitudes_answer_as_the_flat_scan(adds) -> None:
+    parts = adds()
+    dim = parts[0][1].shape[1]
+    coded, flat = _pair(dim, 1)
+    for index in (coded, flat):
+        for ids, vectors in parts:
+            index.add(ids, np.asarray(vectors, np.float32), [_card()] * len(ids))
+        if adds is _subnormal_step:
+            index.remove(np.arange(10))  # the grid stays fitted on the vectors removed
+    query = np.zeros(dim, np.float32)
+    for k in (1, 2, 11):
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            got = coded.search(query, k)
+        want = flat.search(query, k)
+        np.testing.assert_array_equal(got[0], want[0])
+        np.testing.assert_array_equal(got[1], want[1])
+
+
+def test_an_add_with_an_id_twice_is_refused() -> None:
+    index = BagIndex(4, 1, codes_from=1)
+    with pytest.raises(ValueError, match="unique"):
+        index.add([1, 2, 1], np.ones((3, 4), np.float32), [_card()] * 3)
+    assert len(index) == 0

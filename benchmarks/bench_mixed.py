@@ -33,6 +33,7 @@ from __future__ import annotations
 import argparse
 import os
 from collections import Counter
+from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
 
@@ -59,17 +60,17 @@ SEEDS = (*br.SELECTION_SEEDS, *br.FRESH_SEEDS)
 PEOPLE = ("tosca_5k/david", "tosca_5k/michael", "tosca_5k/victoria")
 """The near twins behind most misses."""
 
-VARIANTS = {
-    "inside/outside D2 × 2": {"d2_inout": 0.5},
-    "inside/outside D2 × 4": {"d2_inout": 1.0},
-    "inside/outside D2 × 6": {"d2_inout": 1.5},
-    "power 0.4": {"power": 0.4},
-    "power ⅓": {"power": 1 / 3},
-    "thickness 0.25": {"thickness": 0.25},
-    "thickness 1": {"thickness": 1.0},
+VARIANTS: dict[str, Callable[[Recipe], dict]] = {
+    "inside/outside D2 × 2": lambda recipe: {"d2_inout": 2 * recipe.d2_inout},
+    "inside/outside D2 × 4": lambda recipe: {"d2_inout": 4 * recipe.d2_inout},
+    "inside/outside D2 × 6": lambda recipe: {"d2_inout": 6 * recipe.d2_inout},
+    "power 0.4": lambda recipe: {"power": 0.4},
+    "power ⅓": lambda recipe: {"power": 1 / 3},
+    "thickness 0.25": lambda recipe: {"thickness": 0.25},
+    "thickness 1": lambda recipe: {"thickness": 1.0},
 }
-"""Changes to the default recipe measured (its inside/outside D2 weighs 0.249, its power ½;
-it holds no thickness, the candidate part)."""
+"""Changes to the default recipe measured, from its weights (the thickness is a candidate
+part it does not hold)."""
 
 
 def mixed_ranks(
@@ -282,7 +283,7 @@ def variants_table(default: Recipe, selection: tuple, fresh: tuple, shrec: br.Pa
         "|---|---:|---:|---:|---:|---:|",
     ]
     recipes = {f"`{default.name}`": default}
-    recipes |= {name: replace(default, **change) for name, change in VARIANTS.items()}
+    recipes |= {name: replace(default, **change(default)) for name, change in VARIANTS.items()}
     for name, recipe in recipes.items():
         chosen, held_out = br.robust_rows(*selection, recipe), br.robust_rows(*fresh, recipe)
         classes = br.class_map(shrec, recipe)

@@ -52,6 +52,10 @@ class ShapeCard:
 TIE_MARGIN = 16
 """Extra neighbours fetched so that ties at the k-th distance are broken by id."""
 
+TIE_GROWTH = 8
+"""How many times more neighbours a query fetches again when ties at its k-th distance
+fill every one it fetched."""
+
 
 class ReadWriteLock:
     """Many readers or one writer; a waiting writer goes before readers that come after it.
@@ -292,8 +296,12 @@ class BagIndex:
             if wanted == 0:
                 return [(np.empty(0, np.int64), np.empty(0, np.float32))] * len(queries)
             distances, ids = self._scan(queries, wanted, allowed)
+            rows = [
+                self._past_ties(query, row_distances, row_ids, k, wanted, allowed)
+                for query, row_distances, row_ids in zip(queries, distances, ids, strict=True)
+            ]
         ranked = []
-        for row_ids, row_distances in zip(ids, distances, strict=True):
+        for row_distances, row_ids in rows:
             keep = row_ids >= 0
             row_ids, row_distances = row_ids[keep], row_distances[keep]
             order = np.lexsort((row_ids, row_distances))[:k]
@@ -330,6 +338,23 @@ class BagIndex:
         )
         del bits
         return found
+
+    def _past_ties(
+        self,
+        query: np.ndarray,
+        distances: np.ndarray,
+        ids: np.ndarray,
+        k: int,
+        wanted: int,
+        allowed: np.ndarray | None,
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """A query's row, scanned again with more neighbours while vectors tied at its k-th
+        distance may lie past its end (the flat scan keeps ``wanted`` of any ties, not the
+        lowest ids); shapes (m,) each."""
+        while wanted < len(self) and _cut_in_a_tie(distances, ids, k, wanted):
+            wanted = min(wanted * TIE_GROWTH, len(self))
+            distances, ids = (row[0] for row in self._scan(query[None], wanted, allowed))
+        return distances, ids
 
     def _exact(self, query: np.ndarray, ids: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Exact distances of a query to the stored bags of ``ids``, shape (1, m) each.
@@ -388,6 +413,14 @@ vectors instead."""
 def _slice_pool() -> ThreadPoolExecutor:
     """The threads that scan slices, shared by every index."""
     return ThreadPoolExecutor(os.cpu_count() or 1, thread_name_prefix="slice-scan")
+
+
+def _cut_in_a_tie(distances: np.ndarray, ids: np.ndarray, k: int, wanted: int) -> bool:
+    """Whether a row of ``wanted`` neighbours ends at its k-th distance, so that more vectors
+    at that distance may have been left out (rows of shape (m,), in any order)."""
+    if len(ids) != wanted or len(ids) < k or (ids < 0).any():
+        return False
+    return bool(distances.max() <= np.partition(distances, k - 1)[k - 1])
 
 
 def _nearest(

@@ -303,3 +303,25 @@ def test_an_add_with_an_id_twice_is_refused() -> None:
     with pytest.raises(ValueError, match="unique"):
         index.add([1, 2, 1], np.ones((3, 4), np.float32), [_card()] * 3)
     assert len(index) == 0
+
+
+@pytest.mark.parametrize("threads", [1, 0])
+def test_more_ties_than_the_margin_are_broken_by_id(threads: int) -> None:
+    rng = np.random.default_rng(12)
+    coded, flat = _pair(16, threads)
+    vectors = rng.random((400, 16)).astype(np.float32)
+    vectors[:60] = vectors[0]  # 60 ties, stored with the highest ids first
+    ids = np.arange(400)[::-1].copy()
+    for index in (coded, flat):
+        index.add(ids, vectors, [_card()] * 400)
+    tied = np.sort(ids[:60])
+    for index in (coded, flat):
+        for k in (1, 10, 50):
+            found, distances = index.search(vectors[0], k)
+            np.testing.assert_array_equal(found, tied[:k])
+            assert np.all(distances == 0)
+        allowed = ids[::2]  # a filter leaves 30 of the ties
+        found, _ = index.search(vectors[0], 5, allowed)
+        np.testing.assert_array_equal(found, np.sort(np.intersect1d(allowed, tied))[:5])
+        (batch, _), _ = index.search_many(vectors[[0, 100]], 3)
+        np.testing.assert_array_equal(batch, tied[:3])

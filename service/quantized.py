@@ -235,10 +235,11 @@ class QuantizedScan:
             [`RELATIVE_SLACK`][service.quantized.RELATIVE_SLACK] covers.
         """
         scanned, offset, residual, _ = self._scan(query, run or in_turn, parts, 1)
-        scanned += offset
-        slack = self._residual + residual  # inf for empty slots and non-finite vectors
-        held = self._ids >= 0
-        return self._ids[held], (scanned - slack)[held], (scanned + slack)[held]
+        with np.errstate(over="ignore"):  # past float32's range: inf, as it should be
+            scanned += offset
+            slack = self._residual + residual  # inf for empty slots and non-finite vectors
+            held = self._ids >= 0
+            return self._ids[held], (scanned - slack)[held], (scanned + slack)[held]
 
     def _scan(
         self, query: np.ndarray, run: Callable[..., list], parts: int, wanted: int
@@ -248,15 +249,16 @@ class QuantizedScan:
         Returns
         -------
         scanned : np.ndarray of float32, shape (slots,)
-            S − offset per slot (inf where the sum passes float32's range).
+            S − offset per slot, which may be negative (±inf or NaN where the sum passes
+            float32's range).
         offset : float
             The part of S common to every slot.
         residual : np.float32
             The query's residual r_q.
         smallest : np.ndarray of float64, shape (tasks·wanted,)
-            The ``wanted`` smallest S − offset + r of each task's slots (inf where a task
-            has fewer): the wanted-th smallest of them all plus offset + r_q is the
-            wanted-th smallest upper bound.
+            The ``wanted`` smallest finite S − offset + r of each task's slots (inf where a
+            task has fewer): the wanted-th smallest of them all plus offset + r_q bounds
+            the wanted-th smallest distance.
         """
         coarse, fine, offset, residual = _quantize_query(
             query, self._low, self._step, self._groups * GROUP
@@ -311,9 +313,9 @@ class QuantizedScan:
         # the wanted-th distance is at most `upper`: so is the lower bound of each of the
         # wanted nearest, widened for the rounding of the scan and of the exact distances
         limit = upper * (1 + RELATIVE_SLACK) + self.dim * ABSOLUTE_SLACK - offset + residual
-        with np.errstate(invalid="ignore"):  # inf − inf: a NaN, not chosen by the bound
-            chosen = (scanned - self._residual <= limit) | np.isinf(scanned)
-        # a sum past float32's range (inf) bounds nothing: its vector is chosen
+        with np.errstate(invalid="ignore", over="ignore"):  # past float32's range
+            chosen = (scanned - self._residual <= limit) | ~np.isfinite(scanned)
+        # a sum past float32's range (±inf, or NaN) bounds nothing: its vector is chosen
         chosen = self._ids[chosen]
         return chosen[chosen >= 0]
 
@@ -447,7 +449,7 @@ def _scan_blocks(
     out : np.ndarray of float32, shape (blocks·BLOCK,)
         Where S − offset is written.
     smallest : np.ndarray of float64, shape (wanted,)
-        A max-heap, filled with inf, left holding the wanted smallest S − offset + r.
+        A max-heap, filled with inf, left holding the wanted smallest finite S − offset + r.
     """
     _, length, block = codes.shape
     sums = np.zeros(block, np.uint16)
@@ -476,7 +478,7 @@ def _scan_blocks(
         out[start : start + block] = total
         for i in range(block):
             upper = np.float64(total[i]) + residual[start + i]
-            if upper < smallest[0]:
+            if -np.inf < upper < smallest[0]:  # a sum past float32's range bounds nothing
                 _replace_top(smallest, upper)
 
 

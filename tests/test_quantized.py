@@ -17,6 +17,7 @@ from service.quantized import (
     _quantize,
     _quantize_query,
     in_pool,
+    in_turn,
 )
 
 
@@ -325,3 +326,34 @@ def test_more_ties_than_the_margin_are_broken_by_id(threads: int) -> None:
         np.testing.assert_array_equal(found, np.sort(np.intersect1d(allowed, tied))[:5])
         (batch, _), _ = index.search_many(vectors[[0, 100]], 3)
         np.testing.assert_array_equal(batch, tied[:3])
+
+
+def test_a_scan_sum_below_float32s_range_bounds_nothing() -> None:
+    """The scan's part of S less its common offset may be negative: past −FLT_MAX it is
+    −inf, which must neither bound the k-th distance nor drop its vector."""
+    rng = np.random.default_rng(13)
+    dim = 440
+    vectors = rng.uniform(-1.7e38, 1.7e38, size=(300, dim)).astype(np.float32)
+    coded, flat = _pair(dim, 1)
+    for index in (coded, flat):
+        index.add(np.arange(300), vectors, [_card()] * 300)
+    scan = coded._codes
+    low, step = scan._low[:dim], scan._step[:dim]
+    codes = rng.integers(10, 200, size=dim)
+    query = (low + step * (codes + 15 / 16)).astype(np.float32)  # fine code 16c + 15
+    # 30 vectors coded c + 1 everywhere (scanned −inf), and a nearer one coded c
+    above = (low + step * (codes + 1.49)).astype(np.float32)
+    below = (low + step * (codes + 0.49)).astype(np.float32)
+    for index in (coded, flat):
+        index.add(np.arange(1000, 1030), np.repeat(above[None], 30, axis=0), [_card()] * 30)
+        index.add([2000], below[None], [_card()])
+    scanned, _, _, _ = scan._scan(query, in_turn, 1, 1)
+    assert np.isneginf(scanned[scan._slot_of[1000]])
+    for k in (1, 5):
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            got = coded.search(query, k)
+        want = flat.search(query, k)
+        assert want[0][0] == 2000
+        np.testing.assert_array_equal(got[0], want[0])
+        np.testing.assert_array_equal(got[1], want[1])

@@ -16,10 +16,11 @@ so by the triangle inequality the exact distance lies in [S − r − r_q, S + r
 Whichever vectors' lower bound does not exceed the k-th smallest upper bound
 hold the k nearest: only those need their exact distance.
 
-The scan reads the stored bytes only: with the query's fine code written
-Fc + f (0 ≤ f < F), |F·a − (Fc + f)| = F·|a − c| + f when a ≤ c and
-F·|a − c| − f when a > c, so S is a sum of byte differences and of the f of the
-values above c, both in 8-bit lanes.
+The scan reads the stored bytes only: with the query's fine code Q (a multiple of
+1/F of the stored grid's step), each term s·|a − Q/F| is (s/F)·|F·a − Q|, an
+integer difference that the compiled loop takes in 16-bit lanes (a group's sum,
+at most GROUP·255·F, fits them), so the scan needs one multiply by its step a
+group.
 
 The grid clips each group at the 0.1 and 99.9 percentiles of (a sample of) the
 finite values it was fitted on: a clipped value only widens its own vector's
@@ -64,8 +65,9 @@ PUT_CHUNK = BLOCK
 """Vectors coded at a time."""
 
 QUERY_FINE = 16
-"""How many times finer than the stored vectors' grid a query is coded (a power of 2, at
-most 32: the fine remainders of GROUP values still sum within a byte)."""
+"""How many times finer than the stored vectors' grid a query is coded (a power of 2, so
+that the fine step is exact; at most 32, so that a group's sum of fine differences,
+GROUP · 255 · QUERY_FINE, fits 16 bits)."""
 
 RELATIVE_SLACK = 1e-4
 """Relative widening of the k-th upper bound that covers float32 rounding: of the scan's
@@ -132,7 +134,8 @@ class QuantizedScan:
                 residual[end : end + len(coded)] = rounded
                 slot_ids[end : end + len(coded)] = ids[chunk]
                 end += len(coded)
-        self._low, self._step, self._group_step = low, step, step[::GROUP].astype(np.float32)
+        self._low, self._step = low, step
+        self._fine_step = (step[::GROUP] / QUERY_FINE).astype(np.float32)
         self._codes, self._residual, self._ids = codes, residual, slot_ids
         self._slot_of = dict(zip(slot_ids[:end].tolist(), range(end), strict=True))
         self._free: list[int] = []
@@ -249,10 +252,9 @@ class QuantizedScan:
         Returns
         -------
         scanned : np.ndarray of float32, shape (slots,)
-            S − offset per slot, which may be negative (±inf or NaN where the sum passes
-            float32's range).
+            S − offset per slot, ≥ 0 (inf where the sum passes float32's range).
         offset : float
-            The part of S common to every slot.
+            The part of S common to every slot: how far the query lies outside the grid.
         residual : np.float32
             The query's residual r_q.
         smallest : np.ndarray of float64, shape (tasks·wanted,)
@@ -260,9 +262,7 @@ class QuantizedScan:
             task has fewer): the wanted-th smallest of them all plus offset + r_q bounds
             the wanted-th smallest distance.
         """
-        coarse, fine, offset, residual = _quantize_query(
-            query, self._low, self._step, self._groups * GROUP
-        )
+        fine, offset, residual = _quantize_query(query, self._low, self._step, self._groups * GROUP)
         scanned = np.zeros(len(self._residual), dtype=np.float32)
         used = -(-self._end // BLOCK)  # past the last used slot, the slack is inf
         cuts = np.linspace(0, used, min(parts, used) + 1).astype(int)
@@ -271,9 +271,8 @@ class QuantizedScan:
             functools.partial(
                 _scan_blocks,
                 self._codes,
-                coarse,
                 fine,
-                self._group_step,
+                self._fine_step,
                 self._residual,
                 first,
                 last,
@@ -315,7 +314,7 @@ class QuantizedScan:
         limit = upper * (1 + RELATIVE_SLACK) + self.dim * ABSOLUTE_SLACK - offset + residual
         with np.errstate(invalid="ignore", over="ignore"):  # past float32's range
             chosen = (scanned - self._residual <= limit) | ~np.isfinite(scanned)
-        # a sum past float32's range (±inf, or NaN) bounds nothing: its vector is chosen
+        # a sum past float32's range (inf) bounds nothing: its vector is chosen
         chosen = self._ids[chosen]
         return chosen[chosen >= 0]
 
@@ -356,7 +355,7 @@ def _quantize(
 
 def _quantize_query(
     query: np.ndarray, low: np.ndarray, step: np.ndarray, length: int
-) -> tuple[np.ndarray, np.ndarray, float, np.float32]:
+) -> tuple[np.ndarray, float, np.float32]:
     """A query's code on the grid QUERY_FINE times finer than the stored vectors'.
 
     Parameters
@@ -369,12 +368,12 @@ def _quantize_query(
 
     Returns
     -------
-    coarse, fine : np.ndarray of uint8, shape (length,)
-        The fine code QUERY_FINE·coarse + fine of each value, 0 ≤ fine < QUERY_FINE;
+    fine : np.ndarray of uint16, shape (length,)
+        The fine code Q of each value, 0 ≤ Q ≤ 255·QUERY_FINE, at low + step·Q/QUERY_FINE;
         a padded value takes the stored vectors' code of 0, so it adds nothing to S.
     offset : float
-        The part of S that is the same for every vector: Σ_d step_d · fine_d / QUERY_FINE,
-        and how far the query lies outside the grid (exact, since no x̂ does).
+        The part of S that is the same for every vector: how far the query lies outside
+        the grid (exact, since no x̂ does).
     residual : np.float32
         Σ_d |q_d − q̂_d|, rounded up; inf for a query with a non-finite value.
     """
@@ -383,18 +382,16 @@ def _quantize_query(
     padded[: len(query)] = np.nan_to_num(query, nan=0.0, posinf=0.0, neginf=0.0)
     # every stored x̂ lies in [low, top]: past them, |q − x̂| = |q − clipped| + |clipped − x̂|
     clipped = np.clip(padded, low, low + 255 * step)
-    beyond = np.abs(padded - clipped)[: len(query)].sum()
+    offset = float(np.abs(padded - clipped)[: len(query)].sum())
     codes = np.clip(np.rint((clipped - low) / step * QUERY_FINE), 0, 255 * QUERY_FINE)
     padding = np.clip(np.rint((0.0 - low[len(query) :]) / step[len(query) :]), 0, 255)
     codes[len(query) :] = padding * QUERY_FINE
     residual = np.abs(clipped - (low + step * codes / QUERY_FINE))[: len(query)].sum()
-    coarse, fine = np.divmod(codes.astype(np.int64), QUERY_FINE)
-    offset = beyond + float((step * fine).sum() / QUERY_FINE)
-    if not (np.isfinite(query).all() and abs(offset) < np.finfo(np.float32).max):
+    if not (np.isfinite(query).all() and offset < float(np.finfo(np.float32).max)):
         offset, residual = 0.0, np.inf  # bounds that leave every vector to the exact scan
     with np.errstate(over="ignore"):
         rounded = np.nextafter(np.float32(residual), np.float32(np.inf))
-    return coarse.astype(np.uint8), fine.astype(np.uint8), float(offset), rounded
+    return codes.astype(np.uint16), offset, rounded
 
 
 def _write_run(codes: np.ndarray, start: int, rows: np.ndarray) -> None:
@@ -433,16 +430,17 @@ def in_pool(pool: Executor) -> Callable[[Sequence[Callable[[], T]]], list[T]]:
 
 @numba.njit(nogil=True, cache=True)
 def _scan_blocks(
-    codes, coarse, fine, step, residual, first, last, out, smallest
+    codes, fine, step, residual, first, last, out, smallest
 ):  # pragma: no cover - compiled
     """S − offset of every vector of blocks [first, last), and the smallest of S − offset + r.
 
     Parameters
     ----------
     codes : np.ndarray of uint8, shape (blocks, groups·GROUP, BLOCK)
-    coarse, fine : np.ndarray of uint8, shape (groups·GROUP,)
-        The query's fine code QUERY_FINE·coarse + fine.
+    fine : np.ndarray of uint16, shape (groups·GROUP,)
+        The query's fine code Q.
     step : np.ndarray of float32, shape (groups,)
+        The fine grid's step of each group (the stored grid's over QUERY_FINE).
     residual : np.ndarray of float32, shape (blocks·BLOCK,)
         Each slot's r (inf for an empty slot).
     first, last : int
@@ -453,32 +451,28 @@ def _scan_blocks(
     """
     _, length, block = codes.shape
     sums = np.zeros(block, np.uint16)
-    above = np.zeros(block, np.uint8)
-    twice = np.float32(2.0 / QUERY_FINE)
     total = np.zeros(block, np.float32)
+    scale = np.uint16(QUERY_FINE)
     for b in range(first, last):
         total[:] = 0
         for j in range(length):
-            c = coarse[j]
-            f = fine[j]
+            q = fine[j]
             column = codes[b, j]
             for i in range(block):
-                a = column[i]
-                # byte arithmetic throughout, so that the loop runs in 8-bit lanes
-                sums[i] += np.uint16(np.uint8(max(a, c) - min(a, c)))
-                above[i] += f if a > c else np.uint8(0)
-            # GROUP · 255 fits the 16-bit sums, GROUP · (QUERY_FINE − 1) the 8-bit ones
+                # 16-bit arithmetic throughout (each result cast back), so that the loop
+                # runs in 16-bit lanes; GROUP · 255 · QUERY_FINE fits them
+                x = np.uint16(np.uint16(column[i]) * scale)
+                sums[i] = np.uint16(sums[i] + np.uint16(max(x, q) - min(x, q)))
             if j % GROUP == GROUP - 1:
                 s = step[j // GROUP]
                 for i in range(block):
-                    total[i] += s * (np.float32(sums[i]) - twice * np.float32(above[i]))
+                    total[i] += s * np.float32(sums[i])
                     sums[i] = 0
-                    above[i] = 0
         start = b * block
         out[start : start + block] = total
         for i in range(block):
             upper = np.float64(total[i]) + residual[start + i]
-            if -np.inf < upper < smallest[0]:  # a sum past float32's range bounds nothing
+            if upper < smallest[0]:  # inf (a sum past float32's range) bounds nothing
                 _replace_top(smallest, upper)
 
 
@@ -502,7 +496,7 @@ def _replace_top(heap, value):  # pragma: no cover - compiled
 def warm_up() -> None:
     """Compile the scan (or load it from numba's cache) before a search needs it."""
     codes = np.zeros((1, GROUP, BLOCK), dtype=np.uint8)
-    query = np.zeros(GROUP, dtype=np.uint8)
+    query = np.zeros(GROUP, dtype=np.uint16)
     residual = np.ones(BLOCK, np.float32)
     scanned, smallest = np.empty(BLOCK, np.float32), np.full(1, np.inf)
-    _scan_blocks(codes, query, query, residual[:1], residual, 0, 1, scanned, smallest)
+    _scan_blocks(codes, query, residual[:1], residual, 0, 1, scanned, smallest)

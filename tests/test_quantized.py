@@ -229,10 +229,10 @@ def test_scan_is_the_distance_of_the_coded_query_to_the_codes() -> None:
     scan = QuantizedScan(dim, [(np.arange(1500), vectors)])
     query = _vectors(rng, 1, dim)[0] * 3  # some values past the grid
     length = scan._groups * GROUP
-    coarse, fine, _, residual = _quantize_query(query, scan._low, scan._step, length)
+    fine, _, residual = _quantize_query(query, scan._low, scan._step, length)
     codes, _ = _quantize(vectors, scan._low, scan._step, length)
     stored = (scan._low + scan._step * codes)[:, :dim]
-    coded = (scan._low + scan._step * (coarse + fine / QUERY_FINE))[:dim]
+    coded = (scan._low + scan._step * fine / QUERY_FINE)[:dim]
     clipped = np.clip(query, scan._low[:dim], (scan._low + 255 * scan._step)[:dim])
     want = _l1(stored, coded) + np.abs(query - clipped).sum()
     with ThreadPoolExecutor(1) as pool:
@@ -328,9 +328,10 @@ def test_more_ties_than_the_margin_are_broken_by_id(threads: int) -> None:
         np.testing.assert_array_equal(batch, tied[:3])
 
 
-def test_a_scan_sum_below_float32s_range_bounds_nothing() -> None:
-    """The scan's part of S less its common offset may be negative: past −FLT_MAX it is
-    −inf, which must neither bound the k-th distance nor drop its vector."""
+def test_a_query_just_below_huge_codes_ranks_as_the_flat_scan() -> None:
+    """Vectors a fine step above the query's fine code, near float32's largest values: the
+    scan's part of S stays finite and ≥ 0 (an earlier scan subtracted the fine remainders
+    and came to −inf here), and the nearer vector is found."""
     rng = np.random.default_rng(13)
     dim = 440
     vectors = rng.uniform(-1.7e38, 1.7e38, size=(300, dim)).astype(np.float32)
@@ -341,14 +342,14 @@ def test_a_scan_sum_below_float32s_range_bounds_nothing() -> None:
     low, step = scan._low[:dim], scan._step[:dim]
     codes = rng.integers(10, 200, size=dim)
     query = (low + step * (codes + 15 / 16)).astype(np.float32)  # fine code 16c + 15
-    # 30 vectors coded c + 1 everywhere (scanned −inf), and a nearer one coded c
+    # 30 vectors coded c + 1 everywhere, and a nearer one coded c
     above = (low + step * (codes + 1.49)).astype(np.float32)
     below = (low + step * (codes + 0.49)).astype(np.float32)
     for index in (coded, flat):
         index.add(np.arange(1000, 1030), np.repeat(above[None], 30, axis=0), [_card()] * 30)
         index.add([2000], below[None], [_card()])
     scanned, _, _, _ = scan._scan(query, in_turn, 1, 1)
-    assert np.isneginf(scanned[scan._slot_of[1000]])
+    assert 0 <= scanned[scan._slot_of[1000]] < np.inf
     for k in (1, 5):
         with warnings.catch_warnings():
             warnings.simplefilter("error")

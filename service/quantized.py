@@ -16,11 +16,11 @@ so by the triangle inequality the exact distance lies in [S − r − r_q, S + r
 Whichever vectors' lower bound does not exceed the k-th smallest upper bound
 hold the k nearest: only those need their exact distance.
 
-The scan reads the stored bytes only: with the query's fine code Q (a multiple of
-1/F of the stored grid's step), each term s·|a − Q/F| is (s/F)·|F·a − Q|, an
-integer difference that the compiled loop takes in 16-bit lanes (a group's sum,
-at most GROUP·255·F, fits them), so the scan needs one multiply by its step a
-group.
+The scan reads the stored bytes only: with a stored value x̂ = low + s·a (a byte a)
+and the query's q̂ = low + s·Q/F on the fine grid (F = QUERY_FINE, Q an integer),
+|q̂ − x̂| = (s/F)·|F·a − Q|, an integer difference that the compiled loop takes in
+16-bit lanes (a group's sum, at most GROUP·255·F, fits them), so the scan needs one
+multiply by its step a group.
 
 The grid clips each group at the 0.1 and 99.9 percentiles of (a sample of) the
 finite values it was fitted on: a clipped value only widens its own vector's

@@ -244,6 +244,26 @@ def test_scan_is_the_distance_of_the_coded_query_to_the_codes() -> None:
     assert np.isclose(residual, np.abs(clipped - coded).sum(), rtol=1e-6)
 
 
+def test_the_largest_group_sums_do_not_wrap() -> None:
+    """Codes at either end of the grid against a query at the other: each group sums
+    GROUP · 255 · QUERY_FINE fine steps, the most its 16-bit lanes hold."""
+    dim = 440
+    rng = np.random.default_rng(14)
+    vectors = rng.uniform(0, 1, size=(2048, dim)).astype(np.float32)
+    vectors[0], vectors[1] = 0.0, 1.0
+    scan = QuantizedScan(dim, [(np.arange(2048), vectors)])
+    low, step = scan._low[:dim], scan._step[:dim]
+    bottom, top = low, low + 255 * step  # the codes 0 and 255 of every value
+    scan.put([0, 1], np.stack([bottom, top]).astype(np.float32))
+    for query, far in ((top, 0), (bottom, 1)):
+        fine, offset, _ = _quantize_query(query, scan._low, scan._step, scan._groups * GROUP)
+        assert offset < 1e-3 * step.sum()
+        assert {int(fine[:dim].min()), int(fine[:dim].max())} <= {0, 255 * QUERY_FINE}
+        scanned, _, _, _ = scan._scan(query.astype(np.float32), in_turn, 1, 1)
+        np.testing.assert_allclose(scanned[scan._slot_of[far]], (255 * step).sum(), rtol=1e-5)
+        assert scanned[scan._slot_of[1 - far]] <= 1e-5 * (255 * step).sum()
+
+
 def test_a_query_with_values_beyond_float32_is_left_to_the_exact_scan() -> None:
     rng = np.random.default_rng(11)
     vectors = _vectors(rng, 500, 16)

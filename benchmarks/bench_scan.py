@@ -20,6 +20,7 @@ default ``docs/results/scan.md``; asserts nothing.
 from __future__ import annotations
 
 import argparse
+import itertools
 import sys
 import time
 from collections.abc import Callable
@@ -58,13 +59,13 @@ def timings(size: int, dim: int, rounds: int, seed: int = 0) -> dict[str, Callab
     flat = faiss.IndexFlat(dim, faiss.METRIC_L1)
     flat.add(vectors)
     wanted = K + TIE_MARGIN
-    turn = iter(range(10**9))
+    fresh = itertools.cycle(queries)
 
     return {
-        "scan": lambda: scan._scan(queries[next(turn) % rounds], in_turn, 1, wanted),
-        "candidates": lambda: scan.candidates(queries[next(turn) % rounds], wanted, in_turn, 1),
+        "scan": lambda: scan._scan(next(fresh), in_turn, 1, wanted),
+        "candidates": lambda: scan.candidates(next(fresh), wanted, in_turn, 1),
         "read the codes": lambda: read_every_byte(scan._codes),
-        "faiss flat scan": lambda: flat.search(queries[next(turn) % rounds][None], wanted),
+        "faiss flat scan": lambda: flat.search(next(fresh)[None], wanted),
     }
 
 

@@ -21,6 +21,9 @@ of other descriptor settings) and ``combined_spatial``:
   fresh draws, and per weight of the spatial bag the point with the best selection mixed
   row among those meeting the isometry and local-scale targets there (ties broken by the
   score), on every set;
+- a weight per coordinate of the default vector, learned from the queries of the
+  selection draws ([`learned_weights`][learned_weights]): the robust rows with the weights
+  fitted on every shape, and with each shape's queries ranked by weights fitted without it;
 - with ``--k-max K``, the null shapes and mixed queries described again with ``k_max = K``
   (cache ``OUT/cache-kK``): the default's mixed row over the nine draws at K and at the
   shipped cap, and how many queries stop at the shipped cap.
@@ -39,6 +42,7 @@ from pathlib import Path
 
 import bench_recipes as br
 import numpy as np
+from learned_weights import learned_weights_table
 
 from vhks import load_mesh
 from vhks.describe import DescribeConfig
@@ -401,6 +405,19 @@ def main(argv: list[str] | None = None) -> int:
                 fresh,
                 {"SHREC'07 B": shrec.subset(half_b), "psb_soups": soups},
                 default,
+            )
+        )
+    )
+    report.add(
+        "## A weight per coordinate, learned\n\n"
+        "The default's vector with a weight per coordinate (still one vector compared by "
+        "L1), fitted on triplets of the selection draws' queries (a query, its own null, "
+        "another null): once on every shape, and once per shape without its queries and "
+        "null, that shape's queries then ranked by those weights, as an upload the weights "
+        "never saw would be. SHREC'07 and psb_soups are held out.\n\n"
+        + "\n".join(
+            learned_weights_table(
+                selection_draws, fresh, {"SHREC'07": shrec, "psb_soups": soups}, default
             )
         )
     )

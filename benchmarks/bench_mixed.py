@@ -23,7 +23,8 @@ of other descriptor settings) and ``combined_spatial``:
   score), on every set;
 - a weight per coordinate of the default vector, learned from the queries of the
   selection draws ([`learned_weights`][learned_weights]): the robust rows with the weights
-  fitted on every shape, and with each shape's queries ranked by weights fitted without it;
+  fitted on every shape, with each shape's queries ranked by weights fitted without it, and
+  with weights fitted on SHREC'07's half A under the mixed transformations;
 - with ``--k-max K``, the null shapes and mixed queries described again with ``k_max = K``
   (cache ``OUT/cache-kK``): the default's mixed row over the nine draws at K and at the
   shipped cap, and how many queries stop at the shipped cap.
@@ -42,7 +43,7 @@ from pathlib import Path
 
 import bench_recipes as br
 import numpy as np
-from learned_weights import learned_weights_table
+from learned_weights import TRAINING_SEEDS, learned_weights_table, transformed_shapes
 
 from vhks import load_mesh
 from vhks.describe import DescribeConfig
@@ -408,16 +409,28 @@ def main(argv: list[str] | None = None) -> int:
             )
         )
     )
+    other = transformed_shapes(
+        [class_shapes(shrec_folder)[i] for i in half_a],
+        cache,
+        args.workers,
+    )
     report.add(
         "## A weight per coordinate, learned\n\n"
         "The default's vector with a weight per coordinate (still one vector compared by "
-        "L1), fitted on triplets of the selection draws' queries (a query, its own null, "
-        "another null): once on every shape, and once per shape without its queries and "
+        "L1), fitted on triplets (a query, its own null, another null): of the selection "
+        "draws' queries once on every shape, and once per shape without its queries and "
         "null, that shape's queries then ranked by those weights, as an upload the weights "
-        "never saw would be. SHREC'07 and psb_soups are held out.\n\n"
+        "never saw would be; and of SHREC'07's half A, each shape its own null under the "
+        f"mixed transformations (draws {', '.join(map(str, TRAINING_SEEDS))}), shapes the "
+        "suite does not hold. SHREC'07's half B and psb_soups are held out of every fit."
+        "\n\n"
         + "\n".join(
             learned_weights_table(
-                selection_draws, fresh, {"SHREC'07": shrec, "psb_soups": soups}, default
+                selection_draws,
+                fresh,
+                ("SHREC'07 half A, transformed", other),
+                {"SHREC'07 half B": shrec.subset(half_b), "psb_soups": soups},
+                default,
             )
         )
     )

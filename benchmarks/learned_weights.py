@@ -8,16 +8,23 @@ towards 1 (the default). [`learned_weights_table`][learned_weights.learned_weigh
 reports the robust rows twice: with w fitted on every shape's queries (the figures a weighting
 reaches on the shapes it was fitted on), and with each shape's queries ranked by a w fitted
 without that shape (its queries and its null left out), which is what an upload, a shape the
-weighting never saw, would get.
+weighting never saw, would get; and with w fitted on other shapes altogether
+([`transformed_shapes`][learned_weights.transformed_shapes]: SHREC'07's half A, each shape
+its own null, under the mixed transformations), which asks whether robustness learned on
+some shapes carries over to others.
 """
 
 from __future__ import annotations
+
+from dataclasses import replace
+from pathlib import Path
 
 import bench_recipes as br
 import numpy as np
 from scipy.optimize import minimize
 
 from vhks.evaluation.benchmark import Query
+from vhks.evaluation.transformations import STRENGTHS
 from vhks.recipe import Recipe
 
 FITS: tuple[tuple[float, float], ...] = ((0.01, 0.03), (0.001, 0.03))
@@ -26,6 +33,38 @@ softplus's temperature as a share of the triplets' median summed gap."""
 
 ROWS = ("isometry", "local scale", "mixed")
 """The robust rows reported."""
+
+TRAINING_SEEDS = (0, 1)
+"""The draws of the mixed transformations of the other shapes the weights are fitted on."""
+
+
+def transformed_shapes(
+    shapes: list[Query], cache: Path, workers: int
+) -> tuple[br.Parts, list[Query]]:
+    """Shapes as a robust suite of their own: each its own null, under mixed transformations.
+
+    Parameters
+    ----------
+    shapes : list of Query
+        Null shapes (of a class set: their labels are classes).
+    cache : Path
+        The benchmark's descriptor cache.
+    workers : int
+        Processes describing what the cache lacks.
+
+    Returns
+    -------
+    tuple of (br.Parts, list of Query)
+        The nulls, then their mixed queries at strengths 1 … 5 of each draw of
+        [`TRAINING_SEEDS`][learned_weights.TRAINING_SEEDS], labelled by their own file.
+    """
+    nulls = [Query(f"{q.label}/{q.path.stem}", q.path, "null", 0) for q in shapes]
+    moved = [replace(q, transformation="mixed", strength=s) for q in nulls for s in STRENGTHS]
+    drawn = [br._parts(nulls, cache, workers)]
+    drawn += [br._parts(moved, cache, workers, seed) for seed in TRAINING_SEEDS]
+    fields = br.Parts.__dataclass_fields__
+    pooled = br.Parts(*(np.concatenate([getattr(p, f) for p in drawn]) for f in fields))
+    return pooled, nulls + moved * len(TRAINING_SEEDS)
 
 
 def triplet_gaps(
@@ -138,7 +177,11 @@ def _left_out_rows(
 
 
 def learned_weights_table(
-    selection: tuple, fresh: tuple, classes: dict[str, br.Parts], recipe: Recipe
+    selection: tuple,
+    fresh: tuple,
+    other: tuple[str, tuple],
+    classes: dict[str, br.Parts],
+    recipe: Recipe,
 ) -> list[str]:
     """Markdown rows: the robust rows of the recipe and of learned weightings of its vector.
 
@@ -147,9 +190,12 @@ def learned_weights_table(
     selection, fresh : tuple of (br.Parts, list of Query)
         The robust suite over the selection draws (the weights are fitted on them) and over
         the fresh ones.
+    other : tuple of (str, (br.Parts, list of Query))
+        The name of other shapes and their own robust suite
+        ([`transformed_shapes`][learned_weights.transformed_shapes]).
     classes : dict of str to br.Parts
-        Held-out class sets, by name: their leave-one-out mAP / nearest neighbour with the
-        weights fitted on every shape.
+        Class sets held out of every fit, by name: their leave-one-out mAP / nearest
+        neighbour with the weights fitted on every shape or on the other shapes.
     recipe : Recipe
         The recipe whose vectors are weighted.
     """
@@ -195,8 +241,15 @@ def learned_weights_table(
         lines.append(
             line(
                 name,
-                "the other shapes",
+                "the others of the suite",
                 *_left_out_rows(selection, fresh, recipe, ridge, temperature),
             )
+        )
+        other_parts, other_queries = other[1]
+        weights = fit_coordinate_weights(
+            triplet_gaps(other_parts.vectors(recipe), other_queries), ridge, temperature
+        )
+        lines.append(
+            line(name, other[0], rows(*selection, weights), rows(*fresh, weights), weights)
         )
     return lines

@@ -183,9 +183,13 @@ def _draws(
     moved = [q for q in queries if q.transformation not in ("null", "isometry")]
     drawn = [_parts(fixed, cache, workers)]
     drawn += [_parts(moved, cache, workers, seed) for seed in seeds]
+    return pooled(drawn), fixed + moved * len(seeds)
+
+
+def pooled(drawn: list[Parts]) -> Parts:
+    """Sets of shapes' parts as one set, in order."""
     fields = Parts.__dataclass_fields__
-    pooled = Parts(*(np.concatenate([getattr(p, f) for p in drawn]) for f in fields))
-    return pooled, fixed + moved * len(seeds)
+    return Parts(*(np.concatenate([getattr(p, f) for p in drawn]) for f in fields))
 
 
 def _parts(queries: list[Query], cache: Path, workers: int, seed: int = 0) -> Parts:

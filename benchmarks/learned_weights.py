@@ -5,7 +5,7 @@ by L1. [`fit_coordinate_weights`][learned_weights.fit_coordinate_weights] fits w
 of the selection draws (a query, its own null shape, another null shape) so that the other
 null lies farther than the own one: a softplus of the scaled gap, plus a ridge pulling w
 towards 1 (the default). [`learned_weights_table`][learned_weights.learned_weights_table]
-reports the robust rows twice: with w fitted on every shape's queries (the figures a weighting
+reports the robust rows three ways: with w fitted on every shape's queries (the figures a weighting
 reaches on the shapes it was fitted on), and with each shape's queries ranked by a w fitted
 without that shape (its queries and its null left out), which is what an upload, a shape the
 weighting never saw, would get; and with w fitted on other shapes altogether
@@ -62,9 +62,7 @@ def transformed_shapes(
     moved = [replace(q, transformation="mixed", strength=s) for q in nulls for s in STRENGTHS]
     drawn = [br._parts(nulls, cache, workers)]
     drawn += [br._parts(moved, cache, workers, seed) for seed in TRAINING_SEEDS]
-    fields = br.Parts.__dataclass_fields__
-    pooled = br.Parts(*(np.concatenate([getattr(p, f) for p in drawn]) for f in fields))
-    return pooled, nulls + moved * len(TRAINING_SEEDS)
+    return br.pooled(drawn), nulls + moved * len(TRAINING_SEEDS)
 
 
 def triplet_gaps(

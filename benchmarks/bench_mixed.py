@@ -384,7 +384,8 @@ def main(argv: list[str] | None = None) -> int:
     )
     selection_draws = br._draws(everything, cache, args.workers, br.SELECTION_SEEDS)
     fresh = br._draws(everything, cache, args.workers, br.FRESH_SEEDS)
-    shrec = br._parts(class_shapes(shrec_folder), cache, args.workers)
+    shrec_shapes = class_shapes(shrec_folder)
+    shrec = br._parts(shrec_shapes, cache, args.workers)
     report.add(
         "## Variants of the default\n\nRobust rows of draws 0–6 but the held-out mixed one; "
         "SHREC'07 as a whole.\n\n"
@@ -409,11 +410,7 @@ def main(argv: list[str] | None = None) -> int:
             )
         )
     )
-    other = transformed_shapes(
-        [class_shapes(shrec_folder)[i] for i in half_a],
-        cache,
-        args.workers,
-    )
+    other = transformed_shapes([shrec_shapes[i] for i in half_a], cache, args.workers)
     report.add(
         "## A weight per coordinate, learned\n\n"
         "The default's vector with a weight per coordinate (still one vector compared by "

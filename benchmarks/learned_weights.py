@@ -150,12 +150,14 @@ def _row_precisions(
 
 
 def _left_out_rows(
-    selection: tuple, fresh: tuple, recipe: Recipe, ridge: float, temperature: float
+    suite: tuple[np.ndarray, list[Query]],
+    held: tuple[np.ndarray, list[Query]],
+    ridge: float,
+    temperature: float,
 ) -> tuple[dict[str, float], dict[str, float]]:
-    """The rows of the selection and fresh draws, each shape's queries ranked by weights fitted
-    without it."""
-    (chosen, queries), (held, held_queries) = selection, fresh
-    vectors, held_vectors = chosen.vectors(recipe), held.vectors(recipe)
+    """The rows of the selection and fresh draws (vectors and queries), each shape's queries
+    ranked by weights fitted without it."""
+    (vectors, queries), (held_vectors, held_queries) = suite, held
     pooled: dict[str, list] = {}
     pooled_held: dict[str, list] = {}
     for i in br._nulls(queries):
@@ -167,11 +169,12 @@ def _left_out_rows(
             pooled.setdefault(name, []).extend(values)
         for name, values in _row_precisions(held_vectors * weights, held_queries, label).items():
             pooled_held.setdefault(name, []).extend(values)
+    return _means(pooled), _means(pooled_held)
 
-    def means(rows: dict[str, list]) -> dict[str, float]:
-        return {name: 100 * float(np.mean(values)) for name, values in rows.items()}
 
-    return means(pooled), means(pooled_held)
+def _means(precisions: dict) -> dict[str, float]:
+    """Per row, the mean of its queries' average precisions, %."""
+    return {name: 100 * float(np.mean(values)) for name, values in precisions.items()}
 
 
 def learned_weights_table(
@@ -204,50 +207,44 @@ def learned_weights_table(
         "|---|---|---:|---:|---:|---:|" + "---:|" * len(classes),
     ]
 
+    suite = (selection[0].vectors(recipe), selection[1])
+    held = (fresh[0].vectors(recipe), fresh[1])
+    other_suite = (other[1][0].vectors(recipe), other[1][1])
+    class_sets = [(parts.vectors(recipe), parts.labels) for parts in classes.values()]
+
     def line(
         name: str,
         fitted: str,
         chosen: dict[str, float],
-        held: dict[str, float],
+        fresh_rows: dict[str, float],
         weights: np.ndarray | None = None,
     ) -> str:
         cells = []
-        for parts in classes.values():
+        for vectors, labels in class_sets:
             if weights is None:
                 cells.append("—")
                 continue
-            figures = br.leave_one_out(parts.vectors(recipe) * weights, parts.labels)
+            figures = br.leave_one_out(vectors * weights, labels)
             cells.append(f"{figures[0]:.1f} / {figures[1]:.1f}")
         return (
             f"| {name} | {fitted} | {chosen['isometry']:.2f} | {chosen['local scale']:.2f} "
-            f"| {chosen['mixed']:.2f} | {held['mixed']:.2f} | " + " | ".join(cells) + " |"
+            f"| {chosen['mixed']:.2f} | {fresh_rows['mixed']:.2f} | " + " | ".join(cells) + " |"
         )
 
-    def rows(parts: br.Parts, queries: list[Query], weights: np.ndarray) -> dict[str, float]:
-        precisions = _row_precisions(parts.vectors(recipe) * weights, queries)
-        return {name: 100 * float(np.mean(values)) for name, values in precisions.items()}
+    def weighted(weights: np.ndarray) -> tuple[dict[str, float], dict[str, float]]:
+        return tuple(
+            _means(_row_precisions(vectors * weights, queries))
+            for vectors, queries in (suite, held)
+        )
 
-    vectors = selection[0].vectors(recipe)
-    ones = np.ones(vectors.shape[1])
-    lines.append(line(f"`{recipe.name}`", "—", rows(*selection, ones), rows(*fresh, ones), ones))
+    ones = np.ones(suite[0].shape[1])
+    lines.append(line(f"`{recipe.name}`", "—", *weighted(ones), ones))
     for ridge, temperature in FITS:
         name = f"learned, ridge {ridge:g}, temperature {temperature:g}"
-        weights = fit_coordinate_weights(triplet_gaps(vectors, selection[1]), ridge, temperature)
-        lines.append(
-            line(name, "every shape", rows(*selection, weights), rows(*fresh, weights), weights)
-        )
-        lines.append(
-            line(
-                name,
-                "the others of the suite",
-                *_left_out_rows(selection, fresh, recipe, ridge, temperature),
-            )
-        )
-        other_parts, other_queries = other[1]
-        weights = fit_coordinate_weights(
-            triplet_gaps(other_parts.vectors(recipe), other_queries), ridge, temperature
-        )
-        lines.append(
-            line(name, other[0], rows(*selection, weights), rows(*fresh, weights), weights)
-        )
+        weights = fit_coordinate_weights(triplet_gaps(*suite), ridge, temperature)
+        lines.append(line(name, "every shape", *weighted(weights), weights))
+        left_out = _left_out_rows(suite, held, ridge, temperature)
+        lines.append(line(name, "the others of the suite", *left_out))
+        weights = fit_coordinate_weights(triplet_gaps(*other_suite), ridge, temperature)
+        lines.append(line(name, other[0], *weighted(weights), weights))
     return lines
